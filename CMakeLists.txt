@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(stokeslux VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(STOKESLUX_WERROR "Treat compiler warnings as errors" ON)
+option(STOKESLUX_TESTS "Build the test suite" ON)
+
+add_compile_options(-Wall -Wextra)
+if(STOKESLUX_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+
+if(STOKESLUX_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  enable_testing()
+endif()
+
+# Adds a GoogleTest executable for one layer; its tests sit beside the sources they test.
+function(stokeslux_layer_tests name)
+  if(STOKESLUX_TESTS)
+    cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+    add_executable(${name} ${T_SOURCES})
+    target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
+endfunction()
+
+# One static library per layer (DESIGN.md); each links only the layers above it.
+add_subdirectory(src/core)
+add_subdirectory(src/optics)
+add_subdirectory(src/io)
+add_subdirectory(src/cli)
+
+# Formatting is part of the suite, so CI fails on unformatted code.
+find_program(CLANG_FORMAT clang-format)
+if(STOKESLUX_TESTS AND CLANG_FORMAT)
+  file(GLOB_RECURSE STOKESLUX_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp
+       ${PROJECT_SOURCE_DIR}/src/*.h ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+  add_test(NAME clang_format COMMAND ${CLANG_FORMAT} --dry-run -Werror ${STOKESLUX_SOURCES})
+endif()

@@ -1,0 +1,32 @@
+// The `stokeslux` command: one subcommand per job (DESIGN.md, command line).
+
+#include <cstdio>
+#include <exception>
+
+#include <fmt/format.h>
+#include <CLI/CLI.hpp>
+
+#include "cli/fresnel_command.h"
+#include "cli/usage_error.h"
+
+int main(int argc, char** argv) {
+  using namespace stokeslux;
+  CLI::App app{"stokeslux: polarized lighting calculations by Monte Carlo local estimates"};
+  app.require_subcommand(1);
+  int status = 0;
+  add_fresnel_command(app, status);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version are "errors" with status 0 in CLI11.
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kUsageErrorStatus;
+  } catch (const UsageError& e) {
+    fmt::print(stderr, "stokeslux: error: {}\n", e.what());
+    return kUsageErrorStatus;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "stokeslux: internal error: {}\n", e.what());
+    return 1;
+  }
+  return status;
+}
