@@ -39,7 +39,10 @@ endfunction()
 # One static library per layer (DESIGN.md); each links only the layers above it.
 add_subdirectory(src/core)
 add_subdirectory(src/optics)
+add_subdirectory(src/scene)
 add_subdirectory(src/io)
+add_subdirectory(src/transport)
+add_subdirectory(src/run)
 add_subdirectory(src/cli)
 
 # Formatting is part of the suite, so CI fails on unformatted code.

@@ -8,7 +8,10 @@ BUILD_DIR="${BUILD_DIR:-$ROOT/build}"
 install_missing_packages
 build_stokeslux "$BUILD_DIR"
 
-# The main job. Until the transport engine lands this inspects the optics core: Fresnel
-# reflection of the paper's n = 1.5 surfaces, and of a metal at 45 degrees.
-"$BUILD_DIR/src/cli/stokeslux" fresnel --ior 1.5
-"$BUILD_DIR/src/cli/stokeslux" fresnel --ior 0.96+6.69i --angle 45
+# The main job: the paper experiment (MODEL.md section 6). The paper room swept over the
+# specular fraction a of its walls, with and without polarization on the same paths;
+# table.md, sweep.csv, sweep.json and sweep.png land in results/paper_room/.
+cd "$ROOT"
+"$BUILD_DIR/src/cli/stokeslux" sweep examples/paper_room.yaml \
+  --param materials.wall.specular_fraction=0,0.2,0.4,0.6,0.8,1 \
+  --histories "${HISTORIES:-2000000}" --out results/paper_room

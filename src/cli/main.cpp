@@ -7,6 +7,8 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/fresnel_command.h"
+#include "cli/run_command.h"
+#include "cli/sweep_command.h"
 #include "cli/usage_error.h"
 
 int main(int argc, char** argv) {
@@ -14,6 +16,8 @@ int main(int argc, char** argv) {
   CLI::App app{"stokeslux: polarized lighting calculations by Monte Carlo local estimates"};
   app.require_subcommand(1);
   int status = 0;
+  add_run_command(app, status);
+  add_sweep_command(app, status);
   add_fresnel_command(app, status);
   try {
     app.parse(argc, argv);

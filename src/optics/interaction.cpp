@@ -19,4 +19,10 @@ Stokes interact(const Stokes& in, const Vec3& normal, const Vec3& d_out, const M
   return out;
 }
 
+double interact_intensity(const Stokes& in, const Vec3& normal, const Mueller& m) {
+  if (m(0, 1) == 0 && m(0, 2) == 0 && m(0, 3) == 0) return m(0, 0) * in.L[0];
+  const Stokes local = in.in_frame(plane_of_incidence_axis(in.frame.dir, normal, in.frame.ref));
+  return m(0, 0) * local.L[0] + m(0, 1) * local.L[1] + m(0, 2) * local.L[2] + m(0, 3) * local.L[3];
+}
+
 }  // namespace stokeslux

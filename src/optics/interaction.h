@@ -23,6 +23,10 @@ Vec3 plane_of_incidence_axis(const Vec3& d, const Vec3& n, const Vec3& fallback)
 // flux for a delta lobe, per steradian for a BRDF). The normal may face either side.
 Stokes interact(const Stokes& in, const Vec3& normal, const Vec3& d_out, const Mueller& m);
 
+// L0 of interact(...) alone, as a detector reads it: only row 0 of m is needed, and the
+// frame rotation is skipped when that row ignores polarization (a depolarizing lobe).
+double interact_intensity(const Stokes& in, const Vec3& normal, const Mueller& m);
+
 // The scalar twin: the intensity factor of polarization-blind transport, the unpolarized
 // reflectance M(0,0) (MODEL.md section 3, "without polarization").
 inline double interact_scalar(double in, const Mueller& m) {

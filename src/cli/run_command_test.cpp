@@ -1,0 +1,89 @@
+// `stokeslux run` end to end.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cli/cli_test_support.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using stokeslux::testing::run_stokeslux;
+
+const std::string kExample = std::string(STOKESLUX_SOURCE_DIR) + "/examples/paper_room.yaml";
+
+fs::path temp_path(const std::string& name) {
+  return fs::temp_directory_path() / ("stokeslux_run_test_" + name);
+}
+
+TEST(RunCommand, PrintsTheTableAndWritesTheResultsJson) {
+  const fs::path out = temp_path("ok.json");
+  fs::remove(out);
+  const auto r =
+      run_stokeslux("run " + kExample + " --histories 20000 --threads 2 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("E_pol (lx)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("P22"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(" ± "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("histories/s"), std::string::npos) << r.output;
+  std::ifstream in(out);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["histories"], 20000);
+  EXPECT_EQ(j["threads"], 2);
+  EXPECT_EQ(j["seed"], 1);
+  EXPECT_EQ(j["estimator"], "local");
+  ASSERT_EQ(j["detectors"].size(), 9u);
+  for (const char* key : {"name", "position", "normal", "E_pol", "E_pol_err", "E_scalar",
+                          "E_scalar_err", "dE", "dE_err", "E_direct"})
+    EXPECT_TRUE(j["detectors"][0].contains(key)) << key;
+  EXPECT_GT(j["seconds"].get<double>(), 0);
+  fs::remove(out);
+}
+
+TEST(RunCommand, SetOverridesAndSeedChangeTheRun) {
+  const auto r = run_stokeslux("run " + kExample +
+                               " --histories 5000 --seed 9 --set simulation.polarization=off");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("polarization off, seed 9"), std::string::npos) << r.output;
+}
+
+TEST(RunCommand, BadInputExitsTwoAndLeavesNoOutputFile) {
+  const fs::path out = temp_path("bad.json");
+  fs::remove(out);
+  const struct {
+    std::string args, message;
+  } cases[] = {
+      {"run /nonexistent.yaml", "/nonexistent.yaml: cannot read"},
+      {"run " + kExample + " --set materials.wall.ior=-1", "--set materials.wall.ior=-1"},
+      {"run " + kExample + " --set simulation.estimator=complete", "not available yet"},
+      {"run " + kExample + " --set nonsense", "expected KEY=VALUE"},
+      {"run " + kExample + " --histories 0", "--histories"},
+  };
+  for (const auto& c : cases) {
+    const auto r = run_stokeslux(c.args + " --out " + out.string());
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
+    EXPECT_FALSE(fs::exists(out)) << c.args;
+  }
+  const auto r = run_stokeslux("run " + kExample + " --out /nonexistent/dir/r.json");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("does not exist"), std::string::npos) << r.output;
+}
+
+TEST(RunCommand, ErrorsInTheFileNameLineAndColumn) {
+  const fs::path scene = temp_path("broken.yaml");
+  std::ifstream in(kExample);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find("radius: 0.05"), 12, "radius: -0.05");
+  std::ofstream(scene) << text;
+  const auto r = run_stokeslux("run " + scene.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find(scene.string() + ":12:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("lights.0.radius: must be positive"), std::string::npos) << r.output;
+  fs::remove(scene);
+}
+
+}  // namespace

@@ -1,0 +1,38 @@
+#pragma once
+// Options shared by the commands that run simulations (run, sweep): --set, --histories,
+// --seed, --threads.
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "io/scene_file.h"
+#include "run/runner.h"
+
+namespace stokeslux {
+
+struct RunOptions {
+  std::vector<std::string> sets;
+  std::uint64_t histories = 0;  // 0: from the scene file
+  std::uint64_t seed = 0;
+  bool seed_given = false;
+  int threads = 0;
+
+  void add_to(CLI::App& cmd);
+  // The --set options parsed (UsageError on a malformed one).
+  std::vector<Override> overrides() const;
+  // Applies --histories and --seed to the scene file's settings.
+  void apply(SimulationSettings& s) const;
+  RunSettings run_settings(const SimulationSettings& s) const;
+};
+
+// Loads the scene with the overrides, turning input errors into UsageError.
+SceneFile load_scene_or_usage_error(const std::string& path, const std::vector<Override>& o);
+
+// Fails with UsageError unless the folder that would hold `path` exists, so that a long run
+// does not end in an unwritable output.
+void check_output_folder(const std::string& path);
+
+}  // namespace stokeslux

@@ -1,0 +1,56 @@
+#include "io/results_json.h"
+
+namespace stokeslux {
+
+namespace {
+
+nlohmann::ordered_json vec(const Vec3& v) {
+  return {v.x, v.y, v.z};
+}
+
+void put(nlohmann::ordered_json& j, const std::string& key, const Estimate& e) {
+  j[key] = e.mean;
+  j[key + "_err"] = e.err;
+}
+
+}  // namespace
+
+nlohmann::ordered_json results_to_json(const Scene& scene, const RunResult& r,
+                                       const std::string& scene_path) {
+  const TransportOptions& t = r.settings.transport;
+  nlohmann::ordered_json j;
+  j["scene"] = scene_path;
+  j["histories"] = r.histories;
+  j["seconds"] = r.seconds;
+  j["threads"] = r.threads;
+  j["seed"] = r.settings.seed;
+  j["estimator"] = estimator_name(r.settings.estimator);
+  j["polarization"] = polarization_name(r.settings.polarization);
+  j["histories_per_second"] = r.seconds > 0 ? static_cast<double>(r.histories) / r.seconds : 0.0;
+  j["counters"] = {{"collisions", r.counters.collisions},
+                   {"shadow_rays", r.counters.shadow_rays},
+                   {"leaked", r.counters.leaked},
+                   {"truncated", r.counters.truncated}};
+  nlohmann::ordered_json dets = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < r.detectors.size(); ++i) {
+    const DetectorResult& d = r.detectors[i];
+    const PointDetector& p = scene.detectors[i];
+    nlohmann::ordered_json o;
+    o["name"] = p.name;
+    o["position"] = vec(p.position);
+    o["normal"] = vec(p.normal);
+    if (t.polarized) put(o, "E_pol", d.pol);
+    if (t.scalar) put(o, "E_scalar", d.scalar);
+    if (t.polarized && t.scalar) {
+      put(o, "dE", d.diff);
+      put(o, "rel_diff", relative_difference(d));
+    }
+    put(o, "E_direct", d.direct);
+    put(o, "E_indirect", d.indirect);
+    dets.push_back(o);
+  }
+  j["detectors"] = dets;
+  return j;
+}
+
+}  // namespace stokeslux

@@ -1,0 +1,291 @@
+#include "io/scene_file.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <fmt/format.h>
+
+namespace stokeslux {
+
+namespace {
+
+class SceneBuilder {
+ public:
+  explicit SceneBuilder(const YamlReader& r) : r_(r) {}
+
+  SceneFile build(const YAML::Node& root) {
+    SceneFile out;
+    if (!root.IsMap())
+      r_.fail(root, "", "a scene must be a map with materials, surfaces, lights, detectors");
+    r_.check_map(root, "", {"materials", "surfaces", "lights", "detectors", "simulation"});
+    if (root["materials"]) materials(root["materials"], out.scene);
+    if (root["surfaces"]) surfaces(root["surfaces"], out.scene);
+    lights(r_.require(root, "", "lights"), out.scene);
+    detectors(r_.require(root, "", "detectors"), out.scene);
+    if (root["simulation"]) simulation(root["simulation"], out.settings);
+    return out;
+  }
+
+ private:
+  void materials(const YAML::Node& node, Scene& scene) {
+    const std::string path = "materials";
+    if (!node.IsMap()) r_.fail(node, path, "expected a map from material names to materials");
+    for (const auto& kv : node) {
+      const std::string name = kv.first.as<std::string>();
+      if (names_.count(name)) r_.fail(kv.first, path, fmt::format("duplicate material '{}'", name));
+      names_[name] = static_cast<int>(scene.materials.size());
+      scene.material_names.push_back(name);
+      scene.materials.push_back(material(kv.second, join(path, name)));
+    }
+  }
+
+  Material material(const YAML::Node& m, const std::string& path) {
+    if (!m.IsMap()) r_.fail(m, path, "expected a map with a 'type'");
+    const int type = r_.choice(r_.require(m, path, "type"), join(path, "type"),
+                               {"lambert", "fresnel", "mirror", "mix"});
+    auto reflectance = [&](const char* key) {
+      return r_.in_range(r_.require(m, path, key), join(path, key), 0, 1);
+    };
+    auto ior = [&] { return r_.ior(r_.require(m, path, "ior"), join(path, "ior")); };
+    switch (type) {
+      case 0:
+        r_.check_map(m, path, {"type", "reflectance"});
+        return Material::lambert(reflectance("reflectance"));
+      case 1:
+        r_.check_map(m, path, {"type", "ior"});
+        return Material::fresnel(ior());
+      case 2:
+        r_.check_map(m, path, {"type", "reflectance"});
+        return Material::mirror(reflectance("reflectance"));
+      default: {
+        r_.check_map(m, path,
+                     {"type", "specular_fraction", "diffuse_reflectance", "specular", "ior",
+                      "specular_reflectance"});
+        const double a = reflectance("specular_fraction");
+        const double rho_d = reflectance("diffuse_reflectance");
+        const bool mirror = m["specular"] && r_.choice(m["specular"], join(path, "specular"),
+                                                       {"fresnel", "mirror"}) == 1;
+        if (mirror) {
+          if (m["ior"])
+            r_.fail(m["ior"], path, "'ior' belongs to a Fresnel lobe, not 'specular: mirror'");
+          return Material::mix_mirror(a, reflectance("specular_reflectance"), rho_d);
+        }
+        if (m["specular_reflectance"])
+          r_.fail(m["specular_reflectance"], path,
+                  "'specular_reflectance' needs 'specular: mirror'; a Fresnel lobe takes 'ior'");
+        return Material::mix(a, ior(), rho_d);
+      }
+    }
+  }
+
+  int material_ref(const YAML::Node& s, const std::string& path) {
+    const YAML::Node n = r_.require(s, path, "material");
+    const std::string name = r_.string(n, join(path, "material"));
+    const auto it = names_.find(name);
+    if (it == names_.end()) {
+      std::string known;
+      for (const auto& [k, v] : names_)
+        known += (known.empty() ? "" : ", ") + k;
+      r_.fail(
+          n, join(path, "material"),
+          fmt::format("unknown material '{}' (defined: {})", name, known.empty() ? "none" : known));
+    }
+    return it->second;
+  }
+
+  bool facing_inward(const YAML::Node& s, const std::string& path) {
+    return r_.choice(r_.require(s, path, "facing"), join(path, "facing"), {"inward", "outward"}) ==
+           0;
+  }
+
+  Vec3 point(const YAML::Node& s, const std::string& path, const char* key) {
+    return r_.vec3(r_.require(s, path, key), join(path, key));
+  }
+
+  void surfaces(const YAML::Node& node, Scene& scene) {
+    r_.sequence(node, "surfaces");
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const YAML::Node s = node[i];
+      const std::string path = join("surfaces", i);
+      if (!s.IsMap()) r_.fail(s, path, "expected a map with a 'type'");
+      const int type = r_.choice(r_.require(s, path, "type"), join(path, "type"),
+                                 {"box", "rect", "disc", "sphere"});
+      switch (type) {
+        case 0: {
+          r_.check_map(s, path, {"type", "min", "max", "material", "facing"});
+          const Vec3 lo = point(s, path, "min"), hi = point(s, path, "max");
+          for (int a = 0; a < 3; ++a)
+            if (!(hi[a] > lo[a]))
+              r_.fail(s["max"], join(path, "max"),
+                      "the box must have positive size: every component of max must exceed min");
+          add_box(scene, lo, hi, material_ref(s, path), facing_inward(s, path));
+          break;
+        }
+        case 1: {
+          r_.check_map(s, path, {"type", "center", "u", "v", "material"});
+          const Vec3 c = point(s, path, "center"), u = point(s, path, "u"), v = point(s, path, "v");
+          if (length(u) == 0) r_.fail(s["u"], join(path, "u"), "half-extent must not be zero");
+          if (length(v) == 0) r_.fail(s["v"], join(path, "v"), "half-extent must not be zero");
+          if (std::fabs(dot(u, v)) > 1e-9 * length(u) * length(v))
+            r_.fail(s["v"], join(path, "v"), "u and v must be perpendicular");
+          scene.primitives.push_back(make_rect(c, u, v, material_ref(s, path), true));
+          break;
+        }
+        case 2: {
+          r_.check_map(s, path, {"type", "center", "normal", "radius", "material"});
+          const Vec3 c = point(s, path, "center");
+          const Vec3 n = r_.direction(r_.require(s, path, "normal"), join(path, "normal"));
+          const double radius = r_.positive(r_.require(s, path, "radius"), join(path, "radius"));
+          scene.primitives.push_back(make_disc(c, n, radius, material_ref(s, path)));
+          break;
+        }
+        default: {
+          r_.check_map(s, path, {"type", "center", "radius", "material", "facing"});
+          const Vec3 c = point(s, path, "center");
+          const double radius = r_.positive(r_.require(s, path, "radius"), join(path, "radius"));
+          scene.primitives.push_back(
+              make_sphere(c, radius, facing_inward(s, path), material_ref(s, path)));
+          break;
+        }
+      }
+    }
+  }
+
+  // Six one-sided rectangles whose normals face into (inward) or out of the box.
+  static void add_box(Scene& scene, const Vec3& lo, const Vec3& hi, int material, bool inward) {
+    const Vec3 c = 0.5 * (lo + hi), h = 0.5 * (hi - lo);
+    const Vec3 e[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    for (int a = 0; a < 3; ++a) {
+      const int b = (a + 1) % 3, cc = (a + 2) % 3;  // e[b] x e[cc] = e[a]
+      const Vec3 u = h[b] * e[b], v = h[cc] * e[cc];
+      for (int side = 0; side < 2; ++side) {
+        // The min face's inward normal is +e[a]; u x v gives it.
+        const bool plus_normal = (side == 0) == inward;
+        const Vec3 center = c + (side == 0 ? -h[a] : h[a]) * e[a];
+        scene.primitives.push_back(plus_normal ? make_rect(center, u, v, material, false)
+                                               : make_rect(center, v, u, material, false));
+      }
+    }
+  }
+
+  void lights(const YAML::Node& node, Scene& scene) {
+    r_.sequence(node, "lights");
+    if (node.size() == 0) r_.fail(node, "lights", "at least one light is needed");
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const YAML::Node l = node[i];
+      const std::string path = join("lights", i);
+      if (!l.IsMap()) r_.fail(l, path, "expected a map with a 'type'");
+      r_.choice(r_.require(l, path, "type"), join(path, "type"), {"disc"});
+      r_.check_map(l, path, {"type", "center", "normal", "radius", "flux", "material"});
+      const Vec3 c = point(l, path, "center");
+      const Vec3 n = r_.direction(r_.require(l, path, "normal"), join(path, "normal"));
+      const double radius = r_.positive(r_.require(l, path, "radius"), join(path, "radius"));
+      const double flux = r_.positive(r_.require(l, path, "flux"), join(path, "flux"));
+      // The light's body is a disc that absorbs unless it is given a material.
+      const int material = l["material"] ? material_ref(l, path) : -1;
+      Primitive body = make_disc(c, n, radius, material);
+      body.light = static_cast<int>(scene.lights.size());
+      scene.primitives.push_back(body);
+      scene.lights.push_back(DiscLight::make(c, n, radius, flux));
+    }
+  }
+
+  void detectors(const YAML::Node& node, Scene& scene) {
+    r_.sequence(node, "detectors");
+    if (node.size() == 0) r_.fail(node, "detectors", "at least one detector is needed");
+    std::map<std::string, int> seen;
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const YAML::Node d = node[i];
+      const std::string path = join("detectors", i);
+      if (!d.IsMap()) r_.fail(d, path, "expected a map with a position and a normal");
+      r_.check_map(d, path, {"type", "name", "position", "normal"});
+      if (d["type"]) r_.choice(d["type"], join(path, "type"), {"point"});
+      PointDetector det;
+      det.name = d["name"] ? r_.string(d["name"], join(path, "name")) : fmt::format("P{}", i);
+      if (det.name.empty()) r_.fail(d["name"], join(path, "name"), "must not be empty");
+      if (!seen.emplace(det.name, 1).second)
+        r_.fail(d["name"], join(path, "name"),
+                fmt::format("duplicate detector name '{}'", det.name));
+      det.position = point(d, path, "position");
+      det.normal = r_.direction(r_.require(d, path, "normal"), join(path, "normal"));
+      scene.detectors.push_back(det);
+    }
+  }
+
+  void simulation(const YAML::Node& s, SimulationSettings& rs) {
+    const std::string path = "simulation";
+    r_.check_map(
+        s, path,
+        {"histories", "seed", "polarization", "estimator", "roulette_threshold", "max_bounces"});
+    if (s["histories"])
+      rs.histories = r_.integer(s["histories"], join(path, "histories"), 1, std::uint64_t(1) << 53);
+    if (s["seed"]) rs.seed = r_.integer(s["seed"], join(path, "seed"), 0, std::uint64_t(1) << 53);
+    if (s["polarization"])
+      rs.set_polarization(static_cast<PolarizationMode>(
+          r_.choice(s["polarization"], join(path, "polarization"), {"on", "off", "both"})));
+    if (s["estimator"]) {
+      rs.estimator = static_cast<EstimatorKind>(r_.choice(
+          s["estimator"], join(path, "estimator"), {"local", "complete", "backward", "direct"}));
+      if (const std::string why = estimator_unavailable_reason(rs.estimator); !why.empty())
+        r_.fail(s["estimator"], join(path, "estimator"), why);
+    }
+    if (s["roulette_threshold"])
+      rs.transport.roulette_threshold =
+          r_.in_range(s["roulette_threshold"], join(path, "roulette_threshold"), 1e-6, 1);
+    if (s["max_bounces"])
+      rs.transport.max_bounces =
+          static_cast<int>(r_.integer(s["max_bounces"], join(path, "max_bounces"), 1, 1000000));
+  }
+
+  const YamlReader& r_;
+  std::map<std::string, int> names_;
+};
+
+SceneFile load(const std::string& text, const std::string& name,
+               const std::vector<Override>& overrides) {
+  const YamlReader reader(name, overrides);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(fmt::format("{}:{}:{}: YAML syntax error: {}", name, e.mark.line + 1,
+                                 e.mark.column + 1, e.msg));
+  }
+  if (!root.IsMap())
+    reader.fail(root, "", "a scene must be a map with lights, detectors and surfaces");
+  for (const Override& o : overrides)
+    apply_override(root, o);
+  try {
+    return SceneBuilder(reader).build(root);
+  } catch (const YAML::Exception& e) {
+    // A structural surprise the checks above did not foresee still names the place.
+    throw InputError(fmt::format("{}:{}:{}: {}", name, e.mark.line + 1, e.mark.column + 1, e.msg));
+  }
+}
+
+}  // namespace
+
+SceneFile load_scene_text(const std::string& text, const std::string& name,
+                          const std::vector<Override>& overrides) {
+  SceneFile f = load(text, name, overrides);
+  f.path = name;
+  return f;
+}
+
+SceneFile load_scene_file(const std::string& path, const std::vector<Override>& overrides) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(
+        fmt::format("{}: cannot read the scene file: {}", path,
+                    std::filesystem::exists(path, ec) ? "not a regular file" : "no such file"));
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream buf;
+  buf << in.rdbuf();
+  if (!in) throw InputError(fmt::format("{}: cannot read the scene file", path));
+  return load_scene_text(buf.str(), path, overrides);
+}
+
+}  // namespace stokeslux

@@ -1,0 +1,236 @@
+// Scene files: the happy path, and every kind of bad input reported with file, line and
+// column.
+
+#include "io/scene_file.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+namespace stokeslux {
+namespace {
+
+const char* kGood = R"(materials:
+  wall: {type: mix, specular_fraction: 0.6, ior: 1.5, diffuse_reflectance: 0.5}
+  glass: {type: fresnel, ior: "0.96+6.69i"}
+  paint: {type: lambert, reflectance: 0.7}
+  chrome: {type: mirror, reflectance: 0.5}
+  satin: {type: mix, specular: mirror, specular_fraction: 0.3, specular_reflectance: 0.9, diffuse_reflectance: 0.4}
+surfaces:
+  - {type: box, min: [0, 0, 0], max: [1, 1, 1], material: wall, facing: inward}
+  - {type: rect, center: [0.5, 0.5, 0.3], u: [0.2, 0, 0], v: [0, 0.1, 0], material: glass}
+  - {type: disc, center: [0.2, 0.2, 0.5], normal: [0, 0, 1], radius: 0.1, material: paint}
+  - {type: sphere, center: [0.5, 0.5, 0.5], radius: 0.1, material: chrome, facing: outward}
+lights:
+  - {type: disc, center: [0.5, 0.5, 0.9999], normal: [0, 0, -1], radius: 0.05, flux: 1000}
+detectors:
+  - {name: centre, position: [0.5, 0.5, 0], normal: [0, 0, 1]}
+  - {position: [0.25, 0.5, 0], normal: [0, 0, 2]}
+simulation:
+  histories: 1e5
+  seed: 3
+  polarization: on
+  estimator: local
+)";
+
+TEST(SceneFile, ReadsEveryShapeMaterialLightAndDetector) {
+  const SceneFile f = load_scene_text(kGood, "good.yaml");
+  EXPECT_EQ(f.scene.materials.size(), 5u);
+  EXPECT_EQ(f.scene.material_names[1], "glass");
+  EXPECT_EQ(f.scene.materials[1].ior, Complex(0.96, 6.69));
+  EXPECT_EQ(f.scene.materials[4].specular, SpecularModel::mirror);
+  EXPECT_EQ(f.scene.materials[4].specular_reflectance, 0.9);
+  // 6 box faces, rect, disc, sphere, and the light's body.
+  ASSERT_EQ(f.scene.primitives.size(), 10u);
+  EXPECT_EQ(f.scene.primitives[9].light, 0);
+  EXPECT_EQ(f.scene.primitives[9].material, -1);
+  EXPECT_EQ(f.scene.detectors[1].name, "P1");
+  EXPECT_EQ(f.scene.detectors[1].normal.z, 1);  // normalized
+  EXPECT_EQ(f.settings.histories, 100000u);
+  EXPECT_EQ(f.settings.seed, 3u);
+  EXPECT_TRUE(f.settings.transport.polarized);
+  EXPECT_FALSE(f.settings.transport.scalar);
+}
+
+TEST(SceneFile, InwardBoxFacesPointIntoTheBox) {
+  const SceneFile f = load_scene_text(kGood, "good.yaml");
+  const Vec3 centre{0.5, 0.5, 0.5};
+  for (int i = 0; i < 6; ++i) {
+    const Primitive& p = f.scene.primitives[i];
+    EXPECT_GT(dot(centre - p.center, p.normal), 0) << i;
+    EXPECT_FALSE(p.two_sided);
+  }
+  const SceneFile out = load_scene_text(kGood, "good.yaml", {{"surfaces.0.facing", "outward"}});
+  for (int i = 0; i < 6; ++i)
+    EXPECT_LT(dot(centre - out.scene.primitives[i].center, out.scene.primitives[i].normal), 0);
+}
+
+TEST(SceneFile, OverridesReplaceAndCreateKeys) {
+  const SceneFile f = load_scene_text(kGood, "good.yaml",
+                                      {{"materials.wall.specular_fraction", "0.2"},
+                                       {"surfaces.2.radius", "0.3"},
+                                       {"simulation.estimator", "local"},
+                                       {"lights.0.flux", "500"}});
+  EXPECT_EQ(f.scene.materials[0].specular_fraction, 0.2);
+  EXPECT_EQ(f.scene.primitives[7].radius, 0.3);
+  EXPECT_EQ(f.scene.lights[0].flux, 500);
+  const SceneFile g = load_scene_text(
+      "lights: [{type: disc, center: [0,0,1], normal: [0,0,-1], radius: 0.1, flux: 1}]\n"
+      "detectors: [{position: [0,0,0], normal: [0,0,1]}]\n",
+      "tiny.yaml", {{"simulation.histories", "42"}});
+  EXPECT_EQ(g.settings.histories, 42u);
+}
+
+struct BadCase {
+  const char* what;
+  std::vector<Override> overrides;
+  const char* location;  // expected at the start of the message
+  const char* message;   // expected somewhere in it
+};
+
+TEST(SceneFile, EveryBadInputNamesFileLineAndColumn) {
+  const BadCase cases[] = {
+      {"unknown key",
+       {{"materials.wall.colour", "red"}},
+       "--set materials.wall.colour=red",
+       "unknown key 'colour'"},
+      {"unknown material type",
+       {{"materials.paint.type", "velvet"}},
+       "--set materials.paint.type=velvet",
+       "unknown value 'velvet'"},
+      {"unknown surface type",
+       {{"surfaces.1.type", "cone"}},
+       "--set surfaces.1.type=cone",
+       "unknown value 'cone'"},
+      {"wrong type",
+       {{"surfaces.2.radius", "big"}},
+       "--set surfaces.2.radius=big",
+       "expected a number"},
+      {"wrong shape",
+       {{"surfaces.2.center", "[1, 2]"}},
+       "--set surfaces.2.center=[1, 2]",
+       "three numbers"},
+      {"non-finite", {{"lights.0.flux", ".nan"}}, "--set lights.0.flux=.nan", "finite"},
+      {"negative radius",
+       {{"surfaces.2.radius", "-0.1"}},
+       "--set surfaces.2.radius=-0.1",
+       "positive"},
+      {"zero normal",
+       {{"detectors.0.normal", "[0, 0, 0]"}},
+       "--set detectors.0.normal=[0, 0, 0]",
+       "zero vector"},
+      {"unknown material",
+       {{"surfaces.1.material", "gold"}},
+       "--set surfaces.1.material=gold",
+       "unknown material 'gold'"},
+      {"reflectance above 1",
+       {{"materials.paint.reflectance", "1.5"}},
+       "--set materials.paint.reflectance=1.5",
+       "[0, 1]"},
+      {"bad ior", {{"materials.glass.ior", "1.5+"}}, "--set materials.glass.ior=1.5+", "malformed"},
+      {"fractional histories",
+       {{"simulation.histories", "10.5"}},
+       "--set simulation.histories=10.5",
+       "whole number"},
+      {"zero histories",
+       {{"simulation.histories", "0"}},
+       "--set simulation.histories=0",
+       "must be in"},
+      {"bad polarization",
+       {{"simulation.polarization", "maybe"}},
+       "--set simulation.polarization=maybe",
+       "on, off, both"},
+      {"complete refused",
+       {{"simulation.estimator", "complete"}},
+       "--set simulation.estimator=complete",
+       "not available yet"},
+      {"out of range index",
+       {{"surfaces.9.radius", "1"}},
+       "--set surfaces.9.radius=1",
+       "out of range"},
+  };
+  for (const BadCase& c : cases) {
+    try {
+      load_scene_text(kGood, "good.yaml", c.overrides);
+      ADD_FAILURE() << c.what << ": no error";
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_EQ(m.rfind(c.location, 0), 0u) << c.what << ": " << m;
+      EXPECT_NE(m.find(c.message), std::string::npos) << c.what << ": " << m;
+    }
+  }
+}
+
+// Errors inside the file itself carry file:line:column (1-based).
+void expect_error_at(const std::string& text, const std::string& location,
+                     const std::string& message) {
+  try {
+    load_scene_text(text, "scene.yaml");
+    ADD_FAILURE() << "no error for:\n" << text;
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind(location, 0), 0u) << m;
+    EXPECT_NE(m.find(message), std::string::npos) << m;
+  }
+}
+
+std::string with_line(const std::string& from, const std::string& to) {
+  std::string s = kGood;
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return s.replace(at, from.size(), to);
+}
+
+TEST(SceneFile, LineAndColumnOfErrorsInTheFile) {
+  expect_error_at(with_line("radius: 0.1, material: paint", "radius: 0, material: paint"),
+                  "scene.yaml:10:70:", "surfaces.2.radius: must be positive");
+  expect_error_at(with_line("reflectance: 0.7", "reflectence: 0.7"),
+                  "scene.yaml:4:26:", "unknown key 'reflectence'");
+  expect_error_at(with_line("material: paint}", "material: pain}"),
+                  "scene.yaml:10:85:", "unknown material 'pain'");
+  expect_error_at(with_line("radius: 0.05, flux: 1000", "radius: 0.05"),
+                  "scene.yaml:13:5:", "lights.0: missing key 'flux'");
+  expect_error_at(with_line("max: [1, 1, 1]", "max: [1, 0, 1]"),
+                  "scene.yaml:8:38:", "positive size");
+  expect_error_at(with_line("normal: [0, 0, 2]", "normal: [0, 0, .inf]"),
+                  "scene.yaml:16:47:", "finite");
+  expect_error_at(with_line("histories: 1e5", "histories: many"),
+                  "scene.yaml:18:14:", "expected a number");
+  expect_error_at(with_line("u: [0.2, 0, 0]", "u: [0, 0, 0]"),
+                  "scene.yaml:9:46:", "must not be zero");
+  expect_error_at(with_line("facing: outward}", "facing: sideways}"),
+                  "scene.yaml:11:84:", "inward, outward");
+  expect_error_at(with_line("  chrome:", "  paint:"), "scene.yaml:5:3:", "duplicate material");
+  expect_error_at("lights: [}\n", "scene.yaml:1:", "YAML syntax error");
+  expect_error_at("- just\n- a list\n", "scene.yaml:1:1:", "must be a map");
+  expect_error_at("detectors: []\nlights: []\n", "scene.yaml:2:9:", "at least one light");
+  expect_error_at(with_line("lights:", "lamps:"), "scene.yaml:12:1:", "unknown key 'lamps'");
+}
+
+TEST(SceneFile, UnreadableFiles) {
+  try {
+    load_scene_file("/nonexistent/scene.yaml");
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/scene.yaml: cannot read"),
+              std::string::npos);
+  }
+  try {
+    load_scene_file(std::filesystem::temp_directory_path().string());
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos);
+  }
+}
+
+TEST(SceneFile, ReadsFromDisk) {
+  const auto path = std::filesystem::temp_directory_path() / "stokeslux_scene_file_test.yaml";
+  std::ofstream(path) << kGood;
+  EXPECT_EQ(load_scene_file(path.string()).scene.detectors.size(), 2u);
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace stokeslux

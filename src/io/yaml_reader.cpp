@@ -1,0 +1,198 @@
+#include "io/yaml_reader.h"
+
+#include <cmath>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "io/ior_text.h"
+
+namespace stokeslux {
+
+std::string join(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+std::string join(const std::string& path, std::size_t index) {
+  return join(path, std::to_string(index));
+}
+
+Override parse_override(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError(
+        fmt::format("--set {}: expected KEY=VALUE, for example "
+                    "materials.wall.specular_fraction=0.6",
+                    text));
+  return {text.substr(0, eq), text.substr(eq + 1)};
+}
+
+void apply_override(YAML::Node& root, const Override& o) {
+  YAML::Node value;
+  try {
+    value = YAML::Load(o.value);
+  } catch (const YAML::Exception& e) {
+    throw InputError(fmt::format("{}: malformed value: {}", o.text(), e.msg));
+  }
+  if (o.value.empty()) throw InputError(fmt::format("{}: the value is empty", o.text()));
+  std::vector<std::string> keys;
+  for (std::size_t start = 0;;) {
+    const auto dot = o.key.find('.', start);
+    keys.push_back(o.key.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  YAML::Node cur = root;
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const std::string& k = keys[i];
+    if (k.empty()) throw InputError(fmt::format("{}: empty key in the path", o.text()));
+    const bool last = i + 1 == keys.size();
+    if (cur.IsSequence()) {
+      std::size_t idx = 0;
+      try {
+        std::size_t used = 0;
+        idx = std::stoul(k, &used);
+        if (used != k.size()) throw std::invalid_argument(k);
+      } catch (const std::exception&) {
+        throw InputError(fmt::format("{}: expected a list index, got '{}'", o.text(), k));
+      }
+      if (idx >= cur.size())
+        throw InputError(fmt::format("{}: index {} is out of range (the list has {} entries)",
+                                     o.text(), idx, cur.size()));
+      if (last) {
+        cur[idx] = value;
+        return;
+      }
+      YAML::Node next = cur[idx];
+      cur.reset(next);
+    } else {
+      if (!cur.IsMap() && !cur.IsNull())
+        throw InputError(fmt::format("{}: '{}' is not a map", o.text(), k));
+      if (last) {
+        cur[k] = value;
+        return;
+      }
+      if (!cur[k]) cur[k] = YAML::Node(YAML::NodeType::Map);
+      YAML::Node next = cur[k];
+      cur.reset(next);
+    }
+  }
+}
+
+std::string YamlReader::location(const YAML::Node& node, const std::string& path) const {
+  for (auto it = overrides_.rbegin(); it != overrides_.rend(); ++it)
+    if (path == it->key || path.rfind(it->key + ".", 0) == 0) return it->text();
+  if (node.IsDefined()) {
+    const YAML::Mark m = node.Mark();
+    if (m.line >= 0) return fmt::format("{}:{}:{}", file_, m.line + 1, m.column + 1);
+  }
+  return file_;
+}
+
+void YamlReader::fail(const YAML::Node& node, const std::string& path,
+                      const std::string& message) const {
+  if (path.empty()) throw InputError(fmt::format("{}: {}", location(node, path), message));
+  throw InputError(fmt::format("{}: {}: {}", location(node, path), path, message));
+}
+
+void YamlReader::check_map(const YAML::Node& node, const std::string& path,
+                           std::initializer_list<const char*> allowed) const {
+  if (!node.IsMap()) fail(node, path, "expected a map of keys and values");
+  std::set<std::string> seen;
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    bool known = false;
+    for (const char* a : allowed)
+      known = known || key == a;
+    if (!known) {
+      std::string list;
+      for (const char* a : allowed)
+        list += (list.empty() ? "" : ", ") + std::string(a);
+      fail(kv.first, join(path, key), fmt::format("unknown key '{}' (allowed: {})", key, list));
+    }
+    if (!seen.insert(key).second)
+      fail(kv.first, join(path, key), fmt::format("duplicate key '{}'", key));
+  }
+}
+
+YAML::Node YamlReader::require(const YAML::Node& map, const std::string& path,
+                               const char* key) const {
+  const YAML::Node v = map[key];
+  if (!v) fail(map, path, fmt::format("missing key '{}'", key));
+  return v;
+}
+
+double YamlReader::number(const YAML::Node& node, const std::string& path) const {
+  if (!node.IsScalar()) fail(node, path, "expected a number");
+  double v = 0;
+  try {
+    v = node.as<double>();
+  } catch (const YAML::Exception&) {
+    fail(node, path, fmt::format("expected a number, got '{}'", node.Scalar()));
+  }
+  if (!std::isfinite(v)) fail(node, path, fmt::format("must be finite, got '{}'", node.Scalar()));
+  return v;
+}
+
+double YamlReader::positive(const YAML::Node& node, const std::string& path) const {
+  const double v = number(node, path);
+  if (v <= 0) fail(node, path, fmt::format("must be positive, got {}", v));
+  return v;
+}
+
+double YamlReader::in_range(const YAML::Node& node, const std::string& path, double lo,
+                            double hi) const {
+  const double v = number(node, path);
+  if (v < lo || v > hi) fail(node, path, fmt::format("must be in [{}, {}], got {}", lo, hi, v));
+  return v;
+}
+
+std::uint64_t YamlReader::integer(const YAML::Node& node, const std::string& path, std::uint64_t lo,
+                                  std::uint64_t hi) const {
+  const double v = number(node, path);
+  if (v != std::floor(v)) fail(node, path, fmt::format("must be a whole number, got {}", v));
+  if (v < static_cast<double>(lo) || v > static_cast<double>(hi))
+    fail(node, path, fmt::format("must be in [{}, {}], got {}", lo, hi, v));
+  return static_cast<std::uint64_t>(v);
+}
+
+std::string YamlReader::string(const YAML::Node& node, const std::string& path) const {
+  if (!node.IsScalar()) fail(node, path, "expected a string");
+  return node.Scalar();
+}
+
+int YamlReader::choice(const YAML::Node& node, const std::string& path,
+                       std::initializer_list<const char*> choices) const {
+  const std::string s = string(node, path);
+  int i = 0;
+  std::string list;
+  for (const char* c : choices) {
+    if (s == c) return i;
+    list += (list.empty() ? "" : ", ") + std::string(c);
+    ++i;
+  }
+  fail(node, path, fmt::format("unknown value '{}' (expected one of: {})", s, list));
+}
+
+Vec3 YamlReader::vec3(const YAML::Node& node, const std::string& path) const {
+  if (!node.IsSequence() || node.size() != 3)
+    fail(node, path, "expected a list of three numbers [x, y, z]");
+  return {number(node[0], path), number(node[1], path), number(node[2], path)};
+}
+
+Vec3 YamlReader::direction(const YAML::Node& node, const std::string& path) const {
+  const Vec3 v = vec3(node, path);
+  if (length_squared(v) == 0) fail(node, path, "must not be the zero vector");
+  return normalize(v);
+}
+
+Complex YamlReader::ior(const YAML::Node& node, const std::string& path) const {
+  const IorParse p = parse_ior(string(node, path));
+  if (!p.error.empty()) fail(node, path, p.error);
+  return p.value;
+}
+
+void YamlReader::sequence(const YAML::Node& node, const std::string& path) const {
+  if (!node.IsSequence()) fail(node, path, "expected a list");
+}
+
+}  // namespace stokeslux

@@ -1,0 +1,31 @@
+#pragma once
+// The progress line of a run on stderr: histories done, elapsed time and an estimate of
+// the time left. Redrawn in place on a terminal; on a pipe or log, a line every few
+// seconds.
+
+#include <cstdio>
+#include <string>
+
+#include "run/runner.h"
+
+namespace stokeslux {
+
+class ProgressReporter {
+ public:
+  explicit ProgressReporter(std::string label = {}, std::FILE* out = stderr);
+  void operator()(const Progress& p);
+  // Ends the line on a terminal.
+  void finish();
+
+ private:
+  std::string label_;
+  std::FILE* out_;
+  bool tty_;
+  double last_print_ = -1e9;
+  bool drawn_ = false;
+};
+
+// "1.2 s", "3 min 20 s", "1 h 05 min".
+std::string format_duration(double seconds);
+
+}  // namespace stokeslux

@@ -1,0 +1,38 @@
+#pragma once
+// Runs histories of an estimator over all cores and turns them into per-detector means
+// and standard errors.
+//
+// Reproducibility: history i always draws from Rng(seed, i), histories are grouped into
+// fixed chunks whose sums are merged in chunk order, so the numbers do not depend on the
+// number of threads.
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "scene/results.h"
+#include "scene/scene.h"
+#include "transport/estimator.h"
+#include "transport/tally.h"
+
+namespace stokeslux {
+
+struct Progress {
+  std::uint64_t done = 0, total = 0;
+  double elapsed = 0;  // seconds
+};
+
+struct RunSettings {
+  SimulationSettings simulation;
+  int threads = 0;                                // 0: every core
+  std::function<void(const Progress&)> progress;  // called between rounds of chunks
+};
+
+RunResult run_simulation(const Scene& scene, const RunSettings& settings);
+
+// Histories [first, first + count) on the calling thread, added to `tallies`.
+void trace_histories(const Estimator& estimator, std::uint64_t seed, bool polarized,
+                     std::uint64_t first, std::uint64_t count, HistoryScores& scratch,
+                     std::vector<DetectorTally>& tallies, PathCounters& counters);
+
+}  // namespace stokeslux

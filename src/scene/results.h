@@ -1,0 +1,48 @@
+#pragma once
+// What a simulation produces (the results contract of DESIGN.md): per detector the mean
+// and standard error of the polarized and scalar illuminance, their paired difference,
+// the direct and the indirect part, and counters of what the paths did.
+
+#include <cstdint>
+#include <vector>
+
+#include "scene/simulation.h"
+
+namespace stokeslux {
+
+struct Estimate {
+  double mean = 0, err = 0;  // err: one standard error
+};
+
+struct DetectorResult {
+  Estimate pol, scalar, diff, direct, indirect;  // lux; diff = pol - scalar on the same paths
+};
+
+// dE / E_scalar, the relative effect of polarization, with its standard error (first-order
+// propagation; dE's error dominates since dE is paired and small).
+Estimate relative_difference(const DetectorResult& d);
+
+struct PathCounters {
+  std::uint64_t collisions = 0;
+  std::uint64_t shadow_rays = 0;
+  std::uint64_t leaked = 0;     // rays that left the scene without hitting anything
+  std::uint64_t truncated = 0;  // histories stopped by the bounce limit (a bias if not 0)
+
+  void merge(const PathCounters& o) {
+    collisions += o.collisions;
+    shadow_rays += o.shadow_rays;
+    leaked += o.leaked;
+    truncated += o.truncated;
+  }
+};
+
+struct RunResult {
+  std::uint64_t histories = 0;
+  double seconds = 0;
+  int threads = 0;
+  SimulationSettings settings;
+  std::vector<DetectorResult> detectors;  // in the order of Scene::detectors
+  PathCounters counters;
+};
+
+}  // namespace stokeslux

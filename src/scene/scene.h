@@ -1,0 +1,35 @@
+#pragma once
+// The scene the transport layer sees: materials, primitives (surfaces and the bodies of
+// lights), lights and detectors, all resolved to indices, plus ray queries. Linear search
+// over analytic primitives: rooms of a few dozen primitives need no acceleration structure.
+
+#include <string>
+#include <vector>
+
+#include "optics/material.h"
+#include "scene/detectors.h"
+#include "scene/lights.h"
+#include "scene/shapes.h"
+
+namespace stokeslux {
+
+struct Scene {
+  std::vector<Material> materials;
+  std::vector<std::string> material_names;
+  std::vector<Primitive> primitives;
+  std::vector<DiscLight> lights;
+  std::vector<PointDetector> detectors;
+
+  double total_flux() const;
+  // Picks a light with probability proportional to its flux; u uniform in [0, 1).
+  int pick_light(double u) const;
+
+  // Nearest hit along the ray beyond t_min, skipping primitive `skip` (the planar
+  // primitive the ray leaves, which it cannot hit again; -1 for none).
+  Hit intersect(const Ray& ray, int skip, double t_min = 1e-9) const;
+  // True if anything blocks the open segment from `from` (on primitive `skip`) to `to`.
+  // Stops at the first blocker.
+  bool occluded(const Vec3& from, const Vec3& to, int skip) const;
+};
+
+}  // namespace stokeslux

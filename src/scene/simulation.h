@@ -1,0 +1,43 @@
+#pragma once
+// How a scene is to be simulated: the `simulation` block of a scene file. Kept with the
+// scene so that the io layer can read it and the transport layer obey it.
+
+#include <cstdint>
+#include <string>
+
+namespace stokeslux {
+
+enum class EstimatorKind { local, complete, backward, direct };
+enum class PolarizationMode { on, off, both };
+
+const char* estimator_name(EstimatorKind k);
+const char* polarization_name(PolarizationMode m);
+
+// Why `kind` cannot run in this build, or an empty string if it can.
+std::string estimator_unavailable_reason(EstimatorKind kind);
+
+// What rides along each path and how paths end.
+struct TransportOptions {
+  bool polarized = true;  // Stokes vectors
+  bool scalar = true;     // polarization-blind intensity on the same path
+  // Russian roulette below this fraction of the source flux: survive with probability
+  // weight / (threshold * flux) and carry weight / probability (unbiased).
+  double roulette_threshold = 0.1;
+  int max_bounces = 1000;  // safety stop for lossless scenes; counted as `truncated`
+};
+
+struct SimulationSettings {
+  std::uint64_t histories = 1000000;
+  std::uint64_t seed = 1;
+  EstimatorKind estimator = EstimatorKind::local;
+  PolarizationMode polarization = PolarizationMode::both;
+  TransportOptions transport;  // polarized/scalar follow `polarization`
+
+  void set_polarization(PolarizationMode m) {
+    polarization = m;
+    transport.polarized = m != PolarizationMode::off;
+    transport.scalar = m != PolarizationMode::on;
+  }
+};
+
+}  // namespace stokeslux

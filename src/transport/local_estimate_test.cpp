@@ -1,0 +1,201 @@
+// The local estimate against analytic answers (MODEL.md sections 5-6).
+
+#include "transport/local_estimate.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "io/scene_file.h"
+#include "run/runner.h"
+
+namespace stokeslux {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+const char* kPaperRoom = R"(
+materials:
+  wall: {type: mix, specular_fraction: 0.6, ior: 1.5, diffuse_reflectance: 0.5}
+  black: {type: lambert, reflectance: 0}
+surfaces:
+  - {type: box, min: [0, 0, 0], max: [1, 1, 1], material: wall, facing: inward}
+lights:
+  - {type: disc, center: [0.5, 0.5, 0.9999], normal: [0, 0, -1], radius: 0.05, flux: 1000}
+detectors:
+  - {name: P11, position: [0.25, 0.25, 0], normal: [0, 0, 1]}
+  - {name: P21, position: [0.50, 0.25, 0], normal: [0, 0, 1]}
+  - {name: P31, position: [0.75, 0.25, 0], normal: [0, 0, 1]}
+  - {name: P12, position: [0.25, 0.50, 0], normal: [0, 0, 1]}
+  - {name: P22, position: [0.50, 0.50, 0], normal: [0, 0, 1]}
+  - {name: P32, position: [0.75, 0.50, 0], normal: [0, 0, 1]}
+  - {name: P13, position: [0.25, 0.75, 0], normal: [0, 0, 1]}
+  - {name: P23, position: [0.50, 0.75, 0], normal: [0, 0, 1]}
+  - {name: P33, position: [0.75, 0.75, 0], normal: [0, 0, 1]}
+simulation: {histories: 100000, seed: 7}
+)";
+
+SceneFile paper_room(std::vector<Override> o = {}) {
+  return load_scene_text(kPaperRoom, "paper_room", o);
+}
+
+RunResult run(const SceneFile& f, int threads = 2) {
+  RunSettings s;
+  s.simulation = f.settings;
+  s.threads = threads;
+  return run_simulation(f.scene, s);
+}
+
+// MODEL.md section 6: a Lambertian disc (radius R, luminance L) seen from a point on a
+// parallel plane at distance h and offset d from its axis.
+double disc_illuminance(double L, double R, double h, double d) {
+  const double a = h * h + d * d;
+  return kPi * L / 2 * (1 - (a - R * R) / std::sqrt(std::pow(a + R * R, 2) - 4 * d * d * R * R));
+}
+
+TEST(LocalEstimate, DirectLightMatchesTheDiscFormulaAtTheNinePaperRoomPoints) {
+  const SceneFile f =
+      paper_room({{"surfaces.0.material", "black"}, {"simulation.histories", "200000"}});
+  const RunResult r = run(f);
+  const double L = 1000 / (kPi * kPi * 0.05 * 0.05);
+  for (std::size_t i = 0; i < r.detectors.size(); ++i) {
+    const Vec3 p = f.scene.detectors[i].position;
+    const double expected = disc_illuminance(L, 0.05, 0.9999, std::hypot(p.x - 0.5, p.y - 0.5));
+    const Estimate& e = r.detectors[i].pol;
+    EXPECT_NEAR(e.mean, expected, 4 * e.err) << f.scene.detectors[i].name;
+    EXPECT_NEAR(e.mean, expected, 0.003 * expected) << f.scene.detectors[i].name;
+    EXPECT_LT(e.err, 0.003 * expected);
+    EXPECT_EQ(r.detectors[i].indirect.mean, 0);  // black walls reflect nothing
+  }
+  // The reference values of MODEL.md section 6.
+  EXPECT_NEAR(disc_illuminance(L, 0.05, 0.9999, 0), 317.579, 1e-3);
+  EXPECT_NEAR(disc_illuminance(L, 0.05, 0.9999, 0.25), 281.467, 1e-3);
+  EXPECT_NEAR(disc_illuminance(L, 0.05, 0.9999, std::sqrt(0.125)), 251.171, 1e-3);
+}
+
+// An inward Lambertian sphere with a small light inside: the reflected illuminance is the
+// same everywhere on the wall, rho Phi / (A (1 - rho)), A = 4 pi R^2.
+void check_integrating_sphere(double rho) {
+  const std::string text = R"(
+materials: {paint: {type: lambert, reflectance: )" +
+                           std::to_string(rho) + R"(}}
+surfaces: [{type: sphere, center: [0, 0, 0], radius: 1, material: paint, facing: inward}]
+lights: [{type: disc, center: [0, 0, 0], normal: [0, 0, -1], radius: 0.001, flux: 1000}]
+detectors:
+  - {name: top, position: [0, 0, 1], normal: [0, 0, -1]}
+  - {name: side, position: [0.6, 0, 0.8], normal: [-0.6, 0, -0.8]}
+  - {name: bottom, position: [0, 0, -1], normal: [0, 0, 1]}
+  - {name: low, position: [0, -0.8, -0.6], normal: [0, 0.8, 0.6]}
+simulation: {histories: 200000, seed: 3}
+)";
+  const SceneFile f = load_scene_text(text, "sphere");
+  const RunResult r = run(f);
+  const double expected = rho * 1000 / (4 * kPi * (1 - rho));
+  for (std::size_t i = 0; i < r.detectors.size(); ++i) {
+    const Estimate& e = r.detectors[i].indirect;
+    EXPECT_NEAR(e.mean, expected, 4 * e.err) << f.scene.detectors[i].name << " rho " << rho;
+    EXPECT_LT(e.err, 0.01 * expected);
+  }
+  EXPECT_EQ(r.detectors[0].direct.mean, 0);  // the light faces down
+  EXPECT_GT(r.detectors[2].direct.mean, 0);
+  EXPECT_EQ(r.counters.leaked, 0u);
+  EXPECT_EQ(r.counters.truncated, 0u);
+}
+
+TEST(LocalEstimate, IntegratingSphereHalfReflecting) {
+  check_integrating_sphere(0.5);
+}
+TEST(LocalEstimate, IntegratingSphereNinetyPercent) {
+  check_integrating_sphere(0.9);
+}
+
+TEST(LocalEstimate, WithoutASpecularPartPolarizedEqualsScalarHistoryByHistory) {
+  const SceneFile f = paper_room({{"materials.wall.specular_fraction", "0"}});
+  const LocalEstimator estimator(f.scene, f.settings.transport);
+  HistoryScores h(f.scene.detectors.size());
+  PathCounters counters;
+  for (std::uint64_t i = 0; i < 20000; ++i) {
+    Rng rng(1, i);
+    h.clear();
+    estimator.trace(rng, h, counters);
+    for (std::size_t k = 0; k < h.pol.size(); ++k)
+      ASSERT_EQ(h.pol[k], h.scalar[k]) << i;
+  }
+  EXPECT_GT(counters.collisions, 20000u);
+}
+
+TEST(LocalEstimate, PolarizationChangesSomeHistoriesWithASpecularPart) {
+  const SceneFile f = paper_room({{"materials.wall.specular_fraction", "0.8"}});
+  const LocalEstimator estimator(f.scene, f.settings.transport);
+  HistoryScores h(f.scene.detectors.size());
+  PathCounters counters;
+  int differing = 0;
+  for (std::uint64_t i = 0; i < 20000; ++i) {
+    Rng rng(1, i);
+    h.clear();
+    estimator.trace(rng, h, counters);
+    differing += h.pol[4] != h.scalar[4];
+  }
+  EXPECT_GT(differing, 100);
+}
+
+TEST(LocalEstimate, OneAndTwoThreadsGiveIdenticalNumbers) {
+  const SceneFile f = paper_room({{"simulation.histories", "70000"}});
+  const RunResult one = run(f, 1), two = run(f, 2);
+  for (std::size_t i = 0; i < one.detectors.size(); ++i) {
+    EXPECT_EQ(one.detectors[i].pol.mean, two.detectors[i].pol.mean);
+    EXPECT_EQ(one.detectors[i].pol.err, two.detectors[i].pol.err);
+    EXPECT_EQ(one.detectors[i].scalar.mean, two.detectors[i].scalar.mean);
+    EXPECT_EQ(one.detectors[i].diff.mean, two.detectors[i].diff.mean);
+  }
+  EXPECT_EQ(one.counters.collisions, two.counters.collisions);
+}
+
+TEST(LocalEstimate, AnotherSeedGivesOtherNumbersWithinTheErrors) {
+  const SceneFile a = paper_room(), b = paper_room({{"simulation.seed", "8"}});
+  const RunResult ra = run(a), rb = run(b);
+  for (std::size_t i = 0; i < ra.detectors.size(); ++i) {
+    EXPECT_NE(ra.detectors[i].pol.mean, rb.detectors[i].pol.mean);
+    EXPECT_NEAR(ra.detectors[i].pol.mean, rb.detectors[i].pol.mean,
+                4 * std::hypot(ra.detectors[i].pol.err, rb.detectors[i].pol.err));
+  }
+}
+
+TEST(LocalEstimate, PolarizationOffTracksOnlyTheScalarWeight) {
+  const SceneFile both = paper_room();
+  const SceneFile off = paper_room({{"simulation.polarization", "off"}});
+  const RunResult rb = run(both), ro = run(off);
+  for (std::size_t i = 0; i < rb.detectors.size(); ++i) {
+    EXPECT_EQ(ro.detectors[i].pol.mean, 0);
+    // The roulette follows the tracked weights, so the paths differ; the answers may not.
+    EXPECT_NEAR(ro.detectors[i].scalar.mean, rb.detectors[i].scalar.mean,
+                4 * std::hypot(ro.detectors[i].scalar.err, rb.detectors[i].scalar.err));
+    EXPECT_NEAR(ro.detectors[i].indirect.mean + ro.detectors[i].direct.mean,
+                ro.detectors[i].scalar.mean, 1e-9);
+  }
+}
+
+// Fixed-seed regression of the paper room at a = 0.6 (100000 histories, seed 7). These
+// numbers change only when the sampling itself changes; then they are regenerated with
+//   stokeslux run examples/paper_room.yaml --histories 100000 --seed 7 --out r.json
+// after checking that the new numbers agree with these within their errors.
+TEST(LocalEstimate, PaperRoomRegressionAtA06) {
+  const double expected_pol[9] = {291.26708031532019, 322.99447914696924, 291.55369397942894,
+                                  322.77603667425683, 359.94377601999003, 323.05620537757238,
+                                  291.23766798720112, 323.02207550533569, 291.51933402960429};
+  const double expected_scalar[9] = {291.26350717117771, 322.99001884388701, 291.55020294660801,
+                                     322.77170565023164, 359.93914846806007, 323.05217253408631,
+                                     291.23370263065215, 323.01769688116786, 291.51568554000363};
+  const RunResult r = run(paper_room());
+  for (int i = 0; i < 9; ++i) {
+    EXPECT_NEAR(r.detectors[i].pol.mean, expected_pol[i], 1e-9 * expected_pol[i]) << i;
+    EXPECT_NEAR(r.detectors[i].scalar.mean, expected_scalar[i], 1e-9 * expected_scalar[i]) << i;
+    // Sanity: the direct part alone is 251-318 lx and a = 0.6 walls add 10-20 %.
+    EXPECT_GT(r.detectors[i].pol.mean, 260);
+    EXPECT_LT(r.detectors[i].pol.mean, 380);
+  }
+}
+
+}  // namespace
+}  // namespace stokeslux
