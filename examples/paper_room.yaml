@@ -26,4 +26,6 @@ simulation:
   histories: 1000000
   seed: 1
   polarization: both
-  estimator: local   # the paper's pure local estimate; it misses specular-to-detector paths
+  # complete: the paper's pure local estimate plus the paths it misses (those whose last
+  # reflection before a detector is specular); both are reported. local: the paper's alone.
+  estimator: complete

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Plots a `stokeslux sweep` CSV: illuminance at every detector against the swept
-parameter with and without polarization (error bars: one standard error), and the
-relative difference dE / E_scalar in a second panel.
+parameter with and without polarization (error bars: one standard error), the pure local
+estimate beside the complete one when the CSV has both, and the relative difference
+dE / E_scalar in a second panel.
 
 usage: plot_sweep.py SWEEP.csv OUT.png
 """
@@ -34,12 +35,16 @@ def main(csv_path, png_path):
         top.errorbar(x, [float(r["E_scalar"]) for r in rs],
                      yerr=[float(r["E_scalar_err"]) for r in rs], color=col, marker="x", ms=5,
                      capsize=3, ls="--", label=f"{name} scalar")
+        if all(r["E_pol_local"] for r in rs) and rs[0]["estimator"] != "local":
+            top.plot(x, [float(r["E_pol_local"]) for r in rs], color=col, ls=":", lw=1.2,
+                     label=f"{name} local estimate" if i == 0 else None)
         bottom.errorbar(x, [100 * float(r["rel_diff"]) for r in rs],
                         yerr=[100 * float(r["rel_diff_err"]) for r in rs], color=col, marker="o",
                         ms=4, capsize=3, label=name)
     top.set_ylabel("illuminance E (lx)")
     top.set_title(f"{os.path.basename(csv_path)}: sweep of {param}\n"
-                  "solid: with polarization, dashed: without (error bars: 1 s.e.)")
+                  "solid: with polarization, dashed: without, dotted: the paper's pure local "
+                  "estimate (error bars: 1 s.e.)")
     top.grid(alpha=0.3)
     top.legend(fontsize=7, ncol=3)
     bottom.axhline(0, color="black", lw=0.8)

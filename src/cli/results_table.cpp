@@ -17,15 +17,22 @@ std::string results_table(const Scene& scene, const RunResult& r) {
   auto cell = [&](bool on, const Estimate& e, double scale = 1) {
     return on ? format_with_error(scale * e.mean, scale * e.err) : std::string("-");
   };
-  std::string s =
-      fmt::format("{:<{}}  {:>22}  {:>22}  {:>20}  {:>18}  {:>20}\n", "detector", width,
-                  "E_pol (lx)", "E_scalar (lx)", "dE (lx)", "dE/E_scalar (%)", "E_direct (lx)");
+  const bool local = r.reports_local_part();
   const bool both = t.polarized && t.scalar;
+  std::string s =
+      fmt::format("{:<{}}  {:>22}  {:>22}  {:>20}  {:>18}  {:>20}", "detector", width, "E_pol (lx)",
+                  "E_scalar (lx)", "dE (lx)", "dE/E_scalar (%)", "E_direct (lx)");
+  if (local) s += fmt::format("  {:>22}  {:>20}", "local estimate (lx)", "missed by local");
+  s += "\n";
   for (std::size_t i = 0; i < r.detectors.size(); ++i) {
     const DetectorResult& d = r.detectors[i];
-    s += fmt::format("{:<{}}  {:>22}  {:>22}  {:>20}  {:>18}  {:>20}\n", scene.detectors[i].name,
+    s += fmt::format("{:<{}}  {:>22}  {:>22}  {:>20}  {:>18}  {:>20}", scene.detectors[i].name,
                      width, cell(t.polarized, d.pol), cell(t.scalar, d.scalar), cell(both, d.diff),
                      cell(both, relative_difference(d), 100), cell(true, d.direct));
+    if (local)
+      s += fmt::format("  {:>22}  {:>20}", cell(true, t.polarized ? d.local_pol : d.local_scalar),
+                       cell(true, d.missed));
+    s += "\n";
   }
   s += fmt::format(
       "{} histories in {} ({:.3g} histories/s) on {} threads; estimator {}, polarization {}, "

@@ -34,7 +34,9 @@ TEST(RunCommand, PrintsTheTableAndWritesTheResultsJson) {
   EXPECT_EQ(j["histories"], 20000);
   EXPECT_EQ(j["threads"], 2);
   EXPECT_EQ(j["seed"], 1);
-  EXPECT_EQ(j["estimator"], "local");
+  EXPECT_EQ(j["estimator"], "complete");
+  EXPECT_TRUE(j["detectors"][0].contains("E_pol_local"));
+  EXPECT_TRUE(j["detectors"][0].contains("missed_by_local"));
   ASSERT_EQ(j["detectors"].size(), 9u);
   for (const char* key : {"name", "position", "normal", "E_pol", "E_pol_err", "E_scalar",
                           "E_scalar_err", "dE", "dE_err", "E_direct"})
@@ -58,7 +60,7 @@ TEST(RunCommand, BadInputExitsTwoAndLeavesNoOutputFile) {
   } cases[] = {
       {"run /nonexistent.yaml", "/nonexistent.yaml: cannot read"},
       {"run " + kExample + " --set materials.wall.ior=-1", "--set materials.wall.ior=-1"},
-      {"run " + kExample + " --set simulation.estimator=complete", "not available yet"},
+      {"run " + kExample + " --set simulation.estimator=direct", "not available yet"},
       {"run " + kExample + " --set nonsense", "expected KEY=VALUE"},
       {"run " + kExample + " --histories 0", "--histories"},
   };

@@ -9,16 +9,18 @@ double Stokes::degree_of_polarization() const {
   return std::sqrt(L[1] * L[1] + L[2] * L[2] + L[3] * L[3]) / L[0];
 }
 
-Stokes Stokes::in_frame(const Vec3& new_ref) const {
+Mueller frame_rotation(const Frame& from, const Vec3& to_ref) {
   // cos phi and sin phi are the projections of the new axis on the old (x, y); the double
   // angles follow without trig.
-  const double c = dot(new_ref, frame.ref);
-  const double s = dot(new_ref, frame.y());
-  const double norm2 = c * c + s * s;  // 1 for a unit new_ref perpendicular to dir
-  const double cos2 = (c * c - s * s) / norm2;
-  const double sin2 = 2 * c * s / norm2;
+  const double c = dot(to_ref, from.ref);
+  const double s = dot(to_ref, from.y());
+  const double norm2 = c * c + s * s;  // 1 for a unit to_ref perpendicular to dir
+  return rotator_from_double_angle((c * c - s * s) / norm2, 2 * c * s / norm2);
+}
+
+Stokes Stokes::in_frame(const Vec3& new_ref) const {
   Stokes out;
-  out.L = rotator_from_double_angle(cos2, sin2) * L;
+  out.L = frame_rotation(frame, new_ref) * L;
   out.frame = {frame.dir, new_ref};
   return out;
 }

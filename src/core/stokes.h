@@ -23,6 +23,11 @@ struct Stokes {
   Stokes in_frame(const Vec3& new_ref) const;
 };
 
+// R(phi) of eq. 2-3 for turning the reference axis of `from` into `to_ref` (a unit vector
+// perpendicular to from.dir): components in `from` times this are components in the new
+// frame. Computed from projections, without trig.
+Mueller frame_rotation(const Frame& from, const Vec3& to_ref);
+
 inline Stokes unpolarized(double intensity, const Frame& frame) {
   return {{intensity, 0, 0, 0}, frame};
 }

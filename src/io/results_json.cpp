@@ -45,6 +45,11 @@ nlohmann::ordered_json results_to_json(const Scene& scene, const RunResult& r,
       put(o, "dE", d.diff);
       put(o, "rel_diff", relative_difference(d));
     }
+    if (r.reports_local_part()) {
+      if (t.polarized) put(o, "E_pol_local", d.local_pol);
+      if (t.scalar) put(o, "E_scalar_local", d.local_scalar);
+      put(o, "missed_by_local", d.missed);
+    }
     put(o, "E_direct", d.direct);
     put(o, "E_indirect", d.indirect);
     dets.push_back(o);

@@ -235,6 +235,9 @@ class SceneBuilder {
     if (s["roulette_threshold"])
       rs.transport.roulette_threshold =
           r_.in_range(s["roulette_threshold"], join(path, "roulette_threshold"), 1e-6, 1);
+    if (s["roulette_depth"])
+      rs.transport.roulette_depth =
+          static_cast<int>(r_.integer(s["roulette_depth"], join(path, "roulette_depth"), 0, 1000));
     if (s["max_bounces"])
       rs.transport.max_bounces =
           static_cast<int>(r_.integer(s["max_bounces"], join(path, "max_bounces"), 1, 1000000));

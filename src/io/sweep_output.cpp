@@ -15,27 +15,51 @@ std::string format_with_error(double mean, double err) {
   return fmt::format("{:.{}f} ± {:.{}f}", mean, decimals, err, decimals);
 }
 
+namespace {
+
+// Percentages of E: the relative polarization effect, and what the local estimate misses.
+Estimate percent_of(const Estimate& part, const Estimate& whole) {
+  if (whole.mean == 0) return {};
+  return {100 * part.mean / whole.mean, 100 * part.err / whole.mean};
+}
+
+std::string pm(const Estimate& e) {
+  return format_with_error(e.mean, e.err);
+}
+
+}  // namespace
+
 std::string sweep_markdown(const Scene& scene, const Sweep& sweep) {
+  const bool local_part = !sweep.points.empty() && sweep.points[0].result.reports_local_part();
   std::string s = fmt::format(
       "# Sweep of `{}` in `{}`\n\n"
-      "Illuminance in lux, ± one standard error. dE = E_pol - E_scalar on the same paths.\n\n"
-      "| {} | detector | E_pol | E_scalar | dE | dE / E_scalar (%) | E_direct |\n"
-      "| --- | --- | --- | --- | --- | --- | --- |\n",
-      sweep.key, sweep.scene_path, sweep.key);
+      "Illuminance in lux, ± one standard error. dE = E_pol - E_scalar on the same paths.\n",
+      sweep.key, sweep.scene_path);
+  if (local_part)
+    s += "E_pol and E_scalar are the complete estimate; \"local\" is the paper's pure local\n"
+         "estimate on the same histories, which misses every path whose last reflection\n"
+         "before the detector is specular (\"missed\", in % of the complete E_pol).\n";
+  s += fmt::format("\n| {} | detector | E_pol | E_scalar | dE | dE / E_scalar (%) |", sweep.key);
+  s += local_part ? " E_pol local | E_scalar local | missed (%) |" : "";
+  s += " E_direct |\n|";
+  for (int i = 0; i < (local_part ? 10 : 7); ++i)
+    s += " --- |";
+  s += "\n";
   for (const SweepPoint& p : sweep.points)
     for (std::size_t i = 0; i < p.result.detectors.size(); ++i) {
       const DetectorResult& d = p.result.detectors[i];
-      const Estimate rel = relative_difference(d);
-      s += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", p.value, scene.detectors[i].name,
-                       format_with_error(d.pol.mean, d.pol.err),
-                       format_with_error(d.scalar.mean, d.scalar.err),
-                       format_with_error(d.diff.mean, d.diff.err),
-                       format_with_error(100 * rel.mean, 100 * rel.err),
-                       format_with_error(d.direct.mean, d.direct.err));
+      s += fmt::format("| {} | {} | {} | {} | {} | {} |", p.value, scene.detectors[i].name,
+                       pm(d.pol), pm(d.scalar), pm(d.diff), pm(percent_of(d.diff, d.scalar)));
+      if (local_part)
+        s += fmt::format(" {} | {} | {} |", pm(d.local_pol), pm(d.local_scalar),
+                         pm(percent_of(d.missed, d.pol)));
+      s += fmt::format(" {} |\n", pm(d.direct));
     }
-  s += "\n| " + sweep.key + " | histories | seconds | histories/s |\n| --- | --- | --- | --- |\n";
+  s += "\n| " + sweep.key + " | estimator | histories | seconds | histories/s |\n";
+  s += "| --- | --- | --- | --- | --- |\n";
   for (const SweepPoint& p : sweep.points)
-    s += fmt::format("| {} | {} | {:.1f} | {:.3g} |\n", p.value, p.result.histories,
+    s += fmt::format("| {} | {} | {} | {:.1f} | {:.3g} |\n", p.value,
+                     estimator_name(p.result.settings.estimator), p.result.histories,
                      p.result.seconds, p.result.histories / std::max(p.result.seconds, 1e-9));
   return s;
 }
@@ -43,7 +67,9 @@ std::string sweep_markdown(const Scene& scene, const Sweep& sweep) {
 std::string sweep_csv(const Scene& scene, const Sweep& sweep) {
   std::string s =
       "param,value,detector,x,y,z,E_pol,E_pol_err,E_scalar,E_scalar_err,dE,dE_err,rel_diff,"
-      "rel_diff_err,E_direct,E_direct_err,E_indirect,E_indirect_err,histories,seconds\n";
+      "rel_diff_err,E_direct,E_direct_err,E_indirect,E_indirect_err,E_pol_local,"
+      "E_pol_local_err,E_scalar_local,E_scalar_local_err,missed,missed_err,estimator,histories,"
+      "seconds\n";
   for (const SweepPoint& p : sweep.points)
     for (std::size_t i = 0; i < p.result.detectors.size(); ++i) {
       const DetectorResult& d = p.result.detectors[i];
@@ -51,11 +77,18 @@ std::string sweep_csv(const Scene& scene, const Sweep& sweep) {
       const Estimate rel = relative_difference(d);
       s += fmt::format(
           "{},{},{},{},{},{},{:.9g},{:.3g},{:.9g},{:.3g},{:.6g},{:.3g},{:.6g},{:.3g},"
-          "{:.9g},{:.3g},{:.9g},{:.3g},{},{:.3f}\n",
+          "{:.9g},{:.3g},{:.9g},{:.3g},",
           sweep.key, p.value, det.name, det.position.x, det.position.y, det.position.z, d.pol.mean,
           d.pol.err, d.scalar.mean, d.scalar.err, d.diff.mean, d.diff.err, rel.mean, rel.err,
-          d.direct.mean, d.direct.err, d.indirect.mean, d.indirect.err, p.result.histories,
-          p.result.seconds);
+          d.direct.mean, d.direct.err, d.indirect.mean, d.indirect.err);
+      if (p.result.has_local_part)
+        s += fmt::format("{:.9g},{:.3g},{:.9g},{:.3g},{:.6g},{:.3g},", d.local_pol.mean,
+                         d.local_pol.err, d.local_scalar.mean, d.local_scalar.err, d.missed.mean,
+                         d.missed.err);
+      else
+        s += ",,,,,,";
+      s += fmt::format("{},{},{:.3f}\n", estimator_name(p.result.settings.estimator),
+                       p.result.histories, p.result.seconds);
     }
   return s;
 }

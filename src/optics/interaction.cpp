@@ -25,4 +25,31 @@ double interact_intensity(const Stokes& in, const Vec3& normal, const Mueller& m
   return m(0, 0) * local.L[0] + m(0, 1) * local.L[1] + m(0, 2) * local.L[2] + m(0, 3) * local.L[3];
 }
 
+Importance interact_adjoint(const Importance& out, const Vec3& normal, const Vec3& d_in,
+                            const Mueller& m) {
+  // The forward step's frames: s from d_in (falling back to the outgoing axis where d_in is
+  // along the normal, as the forward step keeps its ray's axis), and the outgoing axis
+  // from d_out = out.frame.dir.
+  const Vec3 out_axis = plane_of_incidence_axis(out.frame.dir, normal, out.frame.ref);
+  const Vec3 s = plane_of_incidence_axis(d_in, normal, out_axis);
+  // Light leaving in the frame (out_axis) reaches the importance's frame by R(phi); the
+  // row vector picks up R(phi) then m on its right.
+  const Mueller rm = frame_rotation({out.frame.dir, out_axis}, out.frame.ref) * m;
+  Importance in;
+  for (int j = 0; j < 4; ++j) {
+    double v = 0;
+    for (int i = 0; i < 4; ++i)
+      v += out.row[i] * rm(i, j);
+    in.row[j] = v;
+  }
+  in.frame = {d_in, s};
+  return in;
+}
+
+double measure(const Importance& w, const Stokes& light) {
+  if (w.row[1] == 0 && w.row[2] == 0 && w.row[3] == 0) return w.row[0] * light.L[0];
+  const Stokes l = light.in_frame(w.frame.ref);
+  return w.row[0] * l.L[0] + w.row[1] * l.L[1] + w.row[2] * l.L[2] + w.row[3] * l.L[3];
+}
+
 }  // namespace stokeslux

@@ -27,6 +27,28 @@ Stokes interact(const Stokes& in, const Vec3& normal, const Vec3& d_out, const M
 // frame rotation is skipped when that row ignores polarization (a depolarizing lobe).
 double interact_intensity(const Stokes& in, const Vec3& normal, const Mueller& m);
 
+// Importance: the adjoint of a Stokes vector, for paths traced from the detector back
+// towards the lights (MODEL.md eq. 5 read right to left). `row` is the first row of the
+// path's transfer matrix: the detector's reading is row . L for light of Stokes vector L
+// travelling along frame.dir in `frame`. A detector reads intensity, so a fresh path has
+// row = (W, 0, 0, 0), and only this row of the 4x4 product ever matters.
+struct Importance {
+  StokesVector row{};
+  Frame frame;  // frame.dir: the direction the light travels, towards the detector
+};
+
+// One interaction step backwards: `out` is the importance of light leaving the surface
+// along out.frame.dir; the result is the importance of light arriving along d_in, in the
+// plane-of-incidence frame of d_in. row_new = row . R(out axis -> out.frame) . m, with the
+// same frames as interact(), so that (interact_adjoint(w, ...).row . L) equals
+// (w.row . interact(L, ...).L) for every L.
+Importance interact_adjoint(const Importance& out, const Vec3& normal, const Vec3& d_in,
+                            const Mueller& m);
+
+// The reading row . L with the light's Stokes vector rotated into the importance's frame
+// (same direction).
+double measure(const Importance& w, const Stokes& light);
+
 // The scalar twin: the intensity factor of polarization-blind transport, the unpolarized
 // reflectance M(0,0) (MODEL.md section 3, "without polarization").
 inline double interact_scalar(double in, const Mueller& m) {

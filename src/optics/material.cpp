@@ -54,6 +54,12 @@ Mueller Material::diffuse_brdf(const Vec3& d_in, const Vec3& d_out, const Vec3& 
   return depolarizer(diffuse_brdf_scalar(d_in, d_out, n));
 }
 
+double Material::diffuse_pdf(const Vec3& d_in, const Vec3& d_out, const Vec3& n) const {
+  if (!has_diffuse() || dot(d_in, n) * dot(d_out, n) >= 0) return 0;
+  const double a = specular == SpecularModel::none ? 0.0 : specular_fraction;
+  return (1 - a) * std::fabs(dot(d_out, n)) / std::numbers::pi;
+}
+
 Mueller Material::specular_mueller(double cos_incidence) const {
   switch (specular) {
     case SpecularModel::fresnel:

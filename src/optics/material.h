@@ -60,6 +60,10 @@ struct Material {
   Mueller diffuse_brdf(const Vec3& d_in, const Vec3& d_out, const Vec3& n) const;
   double diffuse_brdf_scalar(const Vec3& d_in, const Vec3& d_out, const Vec3& n) const;
 
+  // Solid-angle density with which sample() produces the non-delta direction d_out for
+  // light arriving along d_in: (1 - a) |cos| / pi on the reflected side (for MIS).
+  double diffuse_pdf(const Vec3& d_in, const Vec3& d_out, const Vec3& n) const;
+
   // The delta lobe's own Mueller matrix (without the factor a) for incidence cosine
   // |cos theta|: what one specular reflection does, in the plane-of-incidence frames.
   Mueller specular_mueller(double cos_incidence) const;

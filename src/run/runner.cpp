@@ -21,14 +21,26 @@ Estimate estimate(const SampleSum& s, std::uint64_t n) {
 
 }  // namespace
 
+LocalPart local_part(EstimatorKind k) {
+  switch (k) {
+    case EstimatorKind::local:
+      return LocalPart::whole;
+    case EstimatorKind::complete:
+      return LocalPart::separate;
+    default:
+      return LocalPart::none;
+  }
+}
+
 void trace_histories(const Estimator& estimator, std::uint64_t seed, bool polarized,
-                     std::uint64_t first, std::uint64_t count, HistoryScores& scratch,
-                     std::vector<DetectorTally>& tallies, PathCounters& counters) {
+                     LocalPart local, std::uint64_t first, std::uint64_t count,
+                     HistoryScores& scratch, std::vector<DetectorTally>& tallies,
+                     PathCounters& counters) {
   for (std::uint64_t i = first; i < first + count; ++i) {
     Rng rng(seed, i);
     scratch.clear();
     estimator.trace(rng, scratch, counters);
-    add_history(scratch, tallies, polarized);
+    add_history(scratch, tallies, polarized, local);
   }
 }
 
@@ -38,6 +50,7 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   const std::unique_ptr<Estimator> estimator = make_estimator(sim.estimator, scene, sim.transport);
   const int threads = settings.threads > 0 ? settings.threads : omp_get_num_procs();
   const std::size_t n_det = scene.detectors.size();
+  const LocalPart local = local_part(sim.estimator);
 
   std::vector<DetectorTally> total(n_det);
   PathCounters counters;
@@ -56,7 +69,7 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
       std::fill(chunk_tallies[c].begin(), chunk_tallies[c].end(), DetectorTally{});
       chunk_counters[c] = {};
       const std::uint64_t first = (round_start + c) * kChunk;
-      trace_histories(*estimator, sim.seed, sim.transport.polarized, first,
+      trace_histories(*estimator, sim.seed, sim.transport.polarized, local, first,
                       std::min(kChunk, n - first), scratch[omp_get_thread_num()], chunk_tallies[c],
                       chunk_counters[c]);
     }
@@ -79,9 +92,11 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   r.threads = threads;
   r.settings = sim;
   r.counters = counters;
+  r.has_local_part = local != LocalPart::none;
   for (const DetectorTally& t : total)
     r.detectors.push_back({estimate(t.pol, n), estimate(t.scalar, n), estimate(t.diff, n),
-                           estimate(t.direct, n), estimate(t.indirect, n)});
+                           estimate(t.direct, n), estimate(t.indirect, n), estimate(t.local_pol, n),
+                           estimate(t.local_scalar, n), estimate(t.missed, n)});
   return r;
 }
 

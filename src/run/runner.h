@@ -31,8 +31,10 @@ struct RunSettings {
 RunResult run_simulation(const Scene& scene, const RunSettings& settings);
 
 // Histories [first, first + count) on the calling thread, added to `tallies`.
+LocalPart local_part(EstimatorKind k);
 void trace_histories(const Estimator& estimator, std::uint64_t seed, bool polarized,
-                     std::uint64_t first, std::uint64_t count, HistoryScores& scratch,
-                     std::vector<DetectorTally>& tallies, PathCounters& counters);
+                     LocalPart local, std::uint64_t first, std::uint64_t count,
+                     HistoryScores& scratch, std::vector<DetectorTally>& tallies,
+                     PathCounters& counters);
 
 }  // namespace stokeslux

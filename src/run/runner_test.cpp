@@ -35,7 +35,7 @@ TEST(Runner, RefusesAnEstimatorThatIsNotAvailable) {
   SceneFile f = load_scene_text(kScene, "box");
   RunSettings s;
   s.simulation = f.settings;
-  s.simulation.estimator = EstimatorKind::complete;
+  s.simulation.estimator = EstimatorKind::direct;
   EXPECT_THROW(run_simulation(f.scene, s), std::runtime_error);
 }
 

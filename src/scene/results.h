@@ -16,6 +16,9 @@ struct Estimate {
 
 struct DetectorResult {
   Estimate pol, scalar, diff, direct, indirect;  // lux; diff = pol - scalar on the same paths
+  // The paper's pure local estimate on the same histories (estimators local and complete).
+  Estimate local_pol, local_scalar;
+  Estimate missed;  // E - E_local (polarized, or scalar without polarized transport)
 };
 
 // dE / E_scalar, the relative effect of polarization, with its standard error (first-order
@@ -42,6 +45,12 @@ struct RunResult {
   int threads = 0;
   SimulationSettings settings;
   std::vector<DetectorResult> detectors;  // in the order of Scene::detectors
+  bool has_local_part = false;            // local_pol / local_scalar are filled
+
+  // The estimate contains the pure local estimate as a part worth showing beside it.
+  bool reports_local_part() const {
+    return has_local_part && settings.estimator != EstimatorKind::local;
+  }
   PathCounters counters;
 };
 

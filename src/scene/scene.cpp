@@ -21,6 +21,14 @@ int Scene::pick_light(double u) const {
   return static_cast<int>(lights.size()) - 1;
 }
 
+LightPoint Scene::sample_light_point(double u_light, double u1, double u2) const {
+  LightPoint p;
+  p.light = pick_light(u_light);
+  p.point = lights[p.light].sample_point(u1, u2);
+  p.pdf_area = light_pdf_area(p.light);
+  return p;
+}
+
 Hit Scene::intersect(const Ray& ray, int skip, double t_min) const {
   Hit hit;
   for (std::size_t i = 0; i < primitives.size(); ++i) {

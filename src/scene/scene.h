@@ -13,6 +13,13 @@
 
 namespace stokeslux {
 
+// A point on a light chosen for next-event estimation.
+struct LightPoint {
+  Vec3 point;
+  int light = -1;
+  double pdf_area = 0;  // per square metre, including the choice of the light
+};
+
 struct Scene {
   std::vector<Material> materials;
   std::vector<std::string> material_names;
@@ -23,6 +30,11 @@ struct Scene {
   double total_flux() const;
   // Picks a light with probability proportional to its flux; u uniform in [0, 1).
   int pick_light(double u) const;
+
+  // A light chosen in proportion to flux, then a uniform point on it.
+  LightPoint sample_light_point(double u_light, double u1, double u2) const;
+  // The area density sample_light_point() has at a point of light `i`.
+  double light_pdf_area(int i) const { return lights[i].flux / (total_flux() * lights[i].area()); }
 
   // Nearest hit along the ray beyond t_min, skipping primitive `skip` (the planar
   // primitive the ray leaves, which it cannot hit again; -1 for none).

@@ -35,16 +35,14 @@ const char* polarization_name(PolarizationMode m) {
 std::string estimator_unavailable_reason(EstimatorKind kind) {
   switch (kind) {
     case EstimatorKind::local:
-      return {};
     case EstimatorKind::complete:
-      return "estimator 'complete' (the local estimate plus the paths whose last reflection "
-             "before a detector is specular) is not available yet; 'local' is the paper's pure "
-             "local estimate, which misses those paths";
     case EstimatorKind::backward:
+      return {};
     case EstimatorKind::direct:
       break;
   }
-  return std::string("estimator '") + estimator_name(kind) + "' is not available yet; use 'local'";
+  return std::string("estimator '") + estimator_name(kind) +
+         "' is not available yet; use 'local', 'complete' or 'backward'";
 }
 
 Estimate relative_difference(const DetectorResult& d) {

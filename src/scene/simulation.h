@@ -23,6 +23,9 @@ struct TransportOptions {
   // Russian roulette below this fraction of the source flux: survive with probability
   // weight / (threshold * flux) and carry weight / probability (unbiased).
   double roulette_threshold = 0.1;
+  // ... but only from this many reflections on: weak early reflections (4 % off glass)
+  // often lead to strong sources, and rouletting them would multiply their variance.
+  int roulette_depth = 3;
   int max_bounces = 1000;  // safety stop for lossless scenes; counted as `truncated`
 };
 

@@ -1,6 +1,6 @@
 #pragma once
 // What one history leaves behind: its score at every detector (the polarized and scalar
-// illuminance on the same path, and the direct part).
+// illuminance on the same path, the direct part, and the local-estimate share).
 
 #include <algorithm>
 #include <vector>
@@ -9,9 +9,17 @@ namespace stokeslux {
 
 struct HistoryScores {
   std::vector<double> pol, scalar, direct;  // one entry per detector, lux
+  // The pure local estimate's share of pol and scalar, for estimators that contain it as a
+  // part (complete); the local estimator itself leaves these alone.
+  std::vector<double> local_pol, local_scalar;
 
   explicit HistoryScores(std::size_t detectors)
-      : pol(detectors), scalar(detectors), direct(detectors) {}
+      : pol(detectors),
+        scalar(detectors),
+        direct(detectors),
+        local_pol(detectors),
+        local_scalar(detectors) {}
+  // Estimators overwrite local_* whole when they use them, so only the sums are cleared.
   void clear() {
     std::fill(pol.begin(), pol.end(), 0.0);
     std::fill(scalar.begin(), scalar.end(), 0.0);

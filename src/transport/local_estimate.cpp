@@ -107,7 +107,7 @@ void LocalEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& counte
 
     const double throughput = std::max(pol_on ? Q.L[0] : 0.0, scalar_on ? q : 0.0) / flux;
     if (throughput <= 0) return;
-    if (throughput < options_.roulette_threshold) {
+    if (bounce + 1 >= options_.roulette_depth && throughput < options_.roulette_threshold) {
       const double survive = throughput / options_.roulette_threshold;
       if (rng.uniform() >= survive) return;
       for (double& x : Q.L)

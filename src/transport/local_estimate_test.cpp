@@ -7,45 +7,15 @@
 #include <cmath>
 #include <numbers>
 
-#include "io/scene_file.h"
-#include "run/runner.h"
+#include "transport/test_scenes.h"
 
 namespace stokeslux {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-const char* kPaperRoom = R"(
-materials:
-  wall: {type: mix, specular_fraction: 0.6, ior: 1.5, diffuse_reflectance: 0.5}
-  black: {type: lambert, reflectance: 0}
-surfaces:
-  - {type: box, min: [0, 0, 0], max: [1, 1, 1], material: wall, facing: inward}
-lights:
-  - {type: disc, center: [0.5, 0.5, 0.9999], normal: [0, 0, -1], radius: 0.05, flux: 1000}
-detectors:
-  - {name: P11, position: [0.25, 0.25, 0], normal: [0, 0, 1]}
-  - {name: P21, position: [0.50, 0.25, 0], normal: [0, 0, 1]}
-  - {name: P31, position: [0.75, 0.25, 0], normal: [0, 0, 1]}
-  - {name: P12, position: [0.25, 0.50, 0], normal: [0, 0, 1]}
-  - {name: P22, position: [0.50, 0.50, 0], normal: [0, 0, 1]}
-  - {name: P32, position: [0.75, 0.50, 0], normal: [0, 0, 1]}
-  - {name: P13, position: [0.25, 0.75, 0], normal: [0, 0, 1]}
-  - {name: P23, position: [0.50, 0.75, 0], normal: [0, 0, 1]}
-  - {name: P33, position: [0.75, 0.75, 0], normal: [0, 0, 1]}
-simulation: {histories: 100000, seed: 7}
-)";
-
-SceneFile paper_room(std::vector<Override> o = {}) {
-  return load_scene_text(kPaperRoom, "paper_room", o);
-}
-
-RunResult run(const SceneFile& f, int threads = 2) {
-  RunSettings s;
-  s.simulation = f.settings;
-  s.threads = threads;
-  return run_simulation(f.scene, s);
-}
+using testing::paper_room;
+using testing::run;
 
 // MODEL.md section 6: a Lambertian disc (radius R, luminance L) seen from a point on a
 // parallel plane at distance h and offset d from its axis.
@@ -181,12 +151,12 @@ TEST(LocalEstimate, PolarizationOffTracksOnlyTheScalarWeight) {
 //   stokeslux run examples/paper_room.yaml --histories 100000 --seed 7 --out r.json
 // after checking that the new numbers agree with these within their errors.
 TEST(LocalEstimate, PaperRoomRegressionAtA06) {
-  const double expected_pol[9] = {291.26708031532019, 322.99447914696924, 291.55369397942894,
-                                  322.77603667425683, 359.94377601999003, 323.05620537757238,
-                                  291.23766798720112, 323.02207550533569, 291.51933402960429};
-  const double expected_scalar[9] = {291.26350717117771, 322.99001884388701, 291.55020294660801,
-                                     322.77170565023164, 359.93914846806007, 323.05217253408631,
-                                     291.23370263065215, 323.01769688116786, 291.51568554000363};
+  const double expected_pol[9] = {291.28013835980011, 322.99715429380132, 291.55023271420822,
+                                  322.78559447015454, 359.94786053531885, 323.05621923802198,
+                                  291.24222110156393, 323.0260301175536,  291.52974256832795};
+  const double expected_scalar[9] = {291.2781382140713,  322.99379904278925, 291.54667646874969,
+                                     322.78275731451089, 359.94423020698088, 323.05252902362997,
+                                     291.24061223974132, 323.02293110927371, 291.52689153449631};
   const RunResult r = run(paper_room());
   for (int i = 0; i < 9; ++i) {
     EXPECT_NEAR(r.detectors[i].pol.mean, expected_pol[i], 1e-9 * expected_pol[i]) << i;

@@ -11,8 +11,16 @@
 
 namespace stokeslux {
 
+// Where the pure local estimate's share of a history's score is.
+enum class LocalPart {
+  none,      // not an estimator built on the local estimate (backward)
+  whole,     // the score is the local estimate (local)
+  separate,  // in HistoryScores::local_* (complete)
+};
+
 struct DetectorTally {
   SampleSum pol, scalar, diff, direct, indirect;
+  SampleSum local_pol, local_scalar, missed;  // missed: what the local estimate misses
 
   void merge(const DetectorTally& o) {
     pol.merge(o.pol);
@@ -20,12 +28,17 @@ struct DetectorTally {
     diff.merge(o.diff);
     direct.merge(o.direct);
     indirect.merge(o.indirect);
+    local_pol.merge(o.local_pol);
+    local_scalar.merge(o.local_scalar);
+    missed.merge(o.missed);
   }
 };
 
-inline void add_history(const HistoryScores& h, std::vector<DetectorTally>& tallies,
-                        bool polarized) {
+inline void add_history(const HistoryScores& h, std::vector<DetectorTally>& tallies, bool polarized,
+                        LocalPart local) {
   const std::vector<double>& primary = polarized ? h.pol : h.scalar;
+  const std::vector<double>& lp = local == LocalPart::separate ? h.local_pol : h.pol;
+  const std::vector<double>& ls = local == LocalPart::separate ? h.local_scalar : h.scalar;
   for (std::size_t i = 0; i < tallies.size(); ++i) {
     DetectorTally& t = tallies[i];
     t.pol.add(h.pol[i]);
@@ -33,6 +46,11 @@ inline void add_history(const HistoryScores& h, std::vector<DetectorTally>& tall
     t.diff.add(h.pol[i] - h.scalar[i]);
     t.direct.add(h.direct[i]);
     t.indirect.add(primary[i] - h.direct[i]);
+    if (local != LocalPart::none) {
+      t.local_pol.add(lp[i]);
+      t.local_scalar.add(ls[i]);
+      t.missed.add(primary[i] - (polarized ? lp[i] : ls[i]));
+    }
   }
 }
 

@@ -1,0 +1,41 @@
+#include "transport/backward.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "core/sampling.h"
+
+namespace stokeslux {
+
+void BackwardEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& counters) const {
+  constexpr double kPi = std::numbers::pi;
+  for (std::size_t k = 0; k < scene_.detectors.size(); ++k) {
+    const PointDetector& det = scene_.detectors[k];
+    WalkScore score;
+    // E = integral of L cos over the hemisphere. Next-event estimation: a point on a light.
+    walker_.connect_to_light(
+        det.position, -1, det.normal,
+        [&](const Vec3& d_in, Importance& imp, double& sc) {
+          if (dot(d_in, det.normal) >= 0) return;  // from behind the detector
+          imp = {{1, 0, 0, 0}, make_frame(d_in, det.normal)};
+          sc = 1;
+        },
+        [&](const Vec3& d_in) { return std::fabs(dot(d_in, det.normal)) / kPi; }, rng, score.pol,
+        score.scalar, counters);
+    score.direct = options_.polarized ? score.pol : score.scalar;
+    // The walk: a cosine-weighted direction, weight cos / pdf = pi.
+    WalkState s;
+    s.origin = det.position;
+    s.dir = sample_cosine_hemisphere(det.normal, rng.uniform(), rng.uniform());
+    s.pol = {{kPi, 0, 0, 0}, make_frame(-s.dir, det.normal)};
+    s.scalar = kPi;
+    s.pdf = dot(s.dir, det.normal) / kPi;
+    s.from_detector = true;
+    walker_.walk(s, rng, score, counters);
+    scores.pol[k] += score.pol;
+    scores.scalar[k] += score.scalar;
+    scores.direct[k] += score.direct;
+  }
+}
+
+}  // namespace stokeslux

@@ -1,0 +1,25 @@
+#pragma once
+// The backward (adjoint) estimator: for every detector, one path per history traced from
+// the detector (cosine-weighted over its hemisphere) through diffuse and specular
+// reflections, with next-event estimation and MIS (transport/backward_walk.h). Independent
+// of the forward local estimate: agreement between the two is the check of both.
+
+#include "scene/scene.h"
+#include "transport/backward_walk.h"
+#include "transport/estimator.h"
+
+namespace stokeslux {
+
+class BackwardEstimator : public Estimator {
+ public:
+  BackwardEstimator(const Scene& scene, const TransportOptions& options)
+      : scene_(scene), options_(options), walker_(scene, options) {}
+  void trace(Rng& rng, HistoryScores& scores, PathCounters& counters) const override;
+
+ private:
+  const Scene& scene_;
+  TransportOptions options_;
+  BackwardWalker walker_;
+};
+
+}  // namespace stokeslux

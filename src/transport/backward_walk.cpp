@@ -1,0 +1,74 @@
+#include "transport/backward_walk.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace stokeslux {
+
+void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters& counters) const {
+  const bool pol_on = options_.polarized, scalar_on = options_.scalar;
+  const double start = std::max(pol_on ? s.pol.row[0] : 0.0, scalar_on ? s.scalar : 0.0);
+  if (start <= 0) return;
+  for (int bounce = 0; bounce < options_.max_bounces; ++bounce) {
+    const Hit hit = scene_.intersect({s.origin, s.dir}, s.primitive);
+    if (!hit.found()) {
+      ++counters.leaked;
+      return;
+    }
+    const Primitive& surface = scene_.primitives[hit.primitive];
+    if (surface.light >= 0 && hit.front) {
+      // The walk found a light; next-event estimation could have found it too unless the
+      // last direction came from a delta lobe.
+      const DiscLight& light = scene_.lights[surface.light];
+      const double cos_light = -dot(s.dir, light.normal);
+      const double pdf_light = scene_.light_pdf_area(surface.light) * hit.t * hit.t / cos_light;
+      const double w = s.delta ? 1.0 : mis_weight(s.pdf, pdf_light);
+      const double pol =
+          pol_on ? measure(s.pol, unpolarized(light.radiance(), s.pol.frame)) * w : 0;
+      const double scalar = scalar_on ? s.scalar * light.radiance() * w : 0;
+      score.pol += pol;
+      score.scalar += scalar;
+      if (s.from_detector) score.direct += pol_on ? pol : scalar;
+    }
+    if ((!hit.front && !surface.two_sided) || surface.material < 0) return;
+    ++counters.collisions;
+    const Material& m = scene_.materials[surface.material];
+    const Vec3& n = hit.normal;
+    const Vec3 d_out = -s.dir;  // the light leaves this vertex towards the previous one
+    if (m.has_diffuse()) {
+      connect_to_light(
+          hit.point, hit.primitive, n,
+          [&](const Vec3& d_in, Importance& imp, double& sc) {
+            const Mueller brdf = m.diffuse_brdf(d_in, d_out, n);
+            if (pol_on) imp = interact_adjoint(s.pol, n, d_in, brdf);
+            if (scalar_on) sc = interact_scalar(s.scalar, brdf);
+          },
+          [&](const Vec3& d_in) { return m.diffuse_pdf(s.dir, -d_in, n); }, rng, score.pol,
+          score.scalar, counters);
+    }
+    const MaterialSample smp = m.sample(s.dir, n, rng.uniform(), rng.uniform(), rng.uniform());
+    if (!smp.valid) return;
+    if (pol_on) s.pol = interact_adjoint(s.pol, n, -smp.direction, smp.weight);
+    s.scalar = interact_scalar(s.scalar, smp.weight);
+    s.delta = smp.delta;
+    s.pdf = smp.delta ? 0 : m.diffuse_pdf(s.dir, smp.direction, n);
+    s.origin = hit.point;
+    s.primitive = hit.primitive;
+    s.dir = smp.direction;
+    s.from_detector = false;
+
+    const double throughput =
+        std::max(pol_on ? s.pol.row[0] : 0.0, scalar_on ? s.scalar : 0.0) / start;
+    if (throughput <= 0) return;
+    if (bounce + 1 >= options_.roulette_depth && throughput < options_.roulette_threshold) {
+      const double survive = throughput / options_.roulette_threshold;
+      if (rng.uniform() >= survive) return;
+      for (double& x : s.pol.row)
+        x /= survive;
+      s.scalar /= survive;
+    }
+  }
+  ++counters.truncated;
+}
+
+}  // namespace stokeslux

@@ -1,0 +1,83 @@
+// Independent estimators must agree (issue: the complete estimate). The forward local
+// estimate plus the specular-first backward walks (complete) against the pure backward
+// estimator, on the paper room, polarized and scalar, at all nine points.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "transport/test_scenes.h"
+
+namespace stokeslux {
+namespace {
+
+using testing::paper_room;
+using testing::run;
+
+void expect_agree(const Estimate& a, const Estimate& b, const std::string& what) {
+  const double sigma = std::hypot(a.err, b.err);
+  EXPECT_NEAR(a.mean, b.mean, 4 * sigma) << what;
+  EXPECT_GT(a.err, 0) << what;
+}
+
+void cross_validate(const std::string& a, std::uint64_t histories) {
+  const SceneFile f = paper_room({{"materials.wall.specular_fraction", a}});
+  const RunResult complete = run(f, EstimatorKind::complete, histories);
+  const RunResult backward = run(f, EstimatorKind::backward, histories);
+  for (std::size_t i = 0; i < complete.detectors.size(); ++i) {
+    const std::string what = "a = " + a + ", " + f.scene.detectors[i].name;
+    const DetectorResult &c = complete.detectors[i], &b = backward.detectors[i];
+    expect_agree(c.pol, b.pol, what + " polarized");
+    expect_agree(c.scalar, b.scalar, what + " scalar");
+    if (c.diff.err > 0 || b.diff.err > 0) {
+      EXPECT_NEAR(c.diff.mean, b.diff.mean, 4 * std::hypot(c.diff.err, b.diff.err)) << what;
+    }
+    expect_agree(c.direct, b.direct, what + " direct");
+    // Sanity: the direct light alone is 251-318 lx; walls reflecting half add at most 60 %.
+    EXPECT_GT(c.pol.mean, 250) << what;
+    EXPECT_LT(c.pol.mean, 520) << what;
+  }
+}
+
+TEST(CrossValidation, CompleteAndBackwardAgreeWithoutSpecularPart) {
+  cross_validate("0", 60000);
+}
+TEST(CrossValidation, CompleteAndBackwardAgreeAtA06) {
+  cross_validate("0.6", 150000);
+}
+TEST(CrossValidation, CompleteAndBackwardAgreeInThePureSpecularRoom) {
+  cross_validate("1", 150000);
+}
+
+TEST(CrossValidation, AllThreeAgreeWithoutSpecularPart) {
+  const SceneFile f = paper_room({{"materials.wall.specular_fraction", "0"}});
+  const RunResult local = run(f, EstimatorKind::local, 100000);
+  const RunResult complete = run(f, EstimatorKind::complete, 100000);
+  const RunResult backward = run(f, EstimatorKind::backward, 60000);
+  for (std::size_t i = 0; i < local.detectors.size(); ++i) {
+    // Nothing specular to add: complete is the local estimate, history by history.
+    EXPECT_EQ(complete.detectors[i].pol.mean, local.detectors[i].pol.mean);
+    EXPECT_EQ(complete.detectors[i].local_pol.mean, local.detectors[i].pol.mean);
+    expect_agree(local.detectors[i].pol, backward.detectors[i].pol, f.scene.detectors[i].name);
+    expect_agree(local.detectors[i].scalar, backward.detectors[i].scalar,
+                 f.scene.detectors[i].name);
+  }
+}
+
+TEST(CrossValidation, CompleteFindsTheIndirectLightTheLocalEstimateMissesAtAEquals1) {
+  const SceneFile f = paper_room({{"materials.wall.specular_fraction", "1"}});
+  const RunResult local = run(f, EstimatorKind::local, 100000);
+  const RunResult complete = run(f, EstimatorKind::complete, 100000);
+  for (std::size_t i = 0; i < local.detectors.size(); ++i) {
+    const std::string name = f.scene.detectors[i].name;
+    EXPECT_EQ(local.detectors[i].indirect.mean, 0) << name;  // no diffuse vertex at all
+    const Estimate& ind = complete.detectors[i].indirect;
+    EXPECT_GT(ind.mean, 10 * ind.err) << name;
+    // Fresnel walls (R >= 4 %) reflect at least a few per cent of the direct light back.
+    EXPECT_GT(ind.mean, 0.03 * complete.detectors[i].direct.mean) << name;
+    EXPECT_EQ(complete.detectors[i].local_pol.mean, local.detectors[i].pol.mean) << name;
+  }
+}
+
+}  // namespace
+}  // namespace stokeslux

@@ -1,0 +1,166 @@
+// Scenes whose answer needs specular-to-detector paths, with references derived from the
+// formulas (MODEL.md section 3): one Fresnel plate, and two plates at 45 degrees whose
+// planes of incidence are crossed or parallel.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "optics/interaction.h"
+#include "transport/test_scenes.h"
+
+namespace stokeslux {
+namespace {
+
+using testing::run;
+constexpr double kPi = std::numbers::pi;
+
+// Integrates f(y) over a disc (centre c, unit normal n, radius r) with the midpoint rule
+// in polar coordinates.
+double integrate_disc(const Vec3& c, const Vec3& n, double r,
+                      const std::function<double(const Vec3&)>& f) {
+  Vec3 t, b;
+  orthonormal_basis(n, t, b);
+  const int nr = 300, nphi = 300;
+  double sum = 0;
+  for (int i = 0; i < nr; ++i) {
+    const double rho = r * (i + 0.5) / nr;
+    for (int j = 0; j < nphi; ++j) {
+      const double phi = 2 * kPi * (j + 0.5) / nphi;
+      sum += f(c + rho * (std::cos(phi) * t + std::sin(phi) * b)) * rho;
+    }
+  }
+  return sum * (r / nr) * (2 * kPi / nphi);
+}
+
+void expect_matches(const Estimate& e, double expected, const std::string& what) {
+  EXPECT_NEAR(e.mean, expected, 4 * e.err) << what;
+  EXPECT_NEAR(e.mean, expected, 0.1 * expected) << what;  // absolute sanity bound
+  EXPECT_LT(e.err, 0.05 * expected) << what;
+}
+
+TEST(SpecularPaths, OneFresnelPlateSeenFromBelow) {
+  // A disc light at z = 0.5 shining up at a glass plate at z = 1; detectors on the floor
+  // see only its mirror image, at z = 1.5, through one Fresnel reflection.
+  const char* text = R"(
+materials: {glass: {type: fresnel, ior: 1.5}}
+surfaces: [{type: rect, center: [0, 0, 1], u: [6, 0, 0], v: [0, 6, 0], material: glass}]
+lights: [{type: disc, center: [0, 0, 0.5], normal: [0, 0, 1], radius: 0.2, flux: 1000}]
+detectors:
+  - {name: near, position: [0.5, 0, 0], normal: [0, 0, 1]}
+  - {name: mid, position: [1.0, 0.3, 0], normal: [0, 0, 1]}
+  - {name: brewster, position: [2.25, 0, 0], normal: [0, 0, 1]}
+simulation: {seed: 11}
+)";
+  const SceneFile f = load_scene_text(text, "plate");
+  const double L = f.scene.lights[0].radiance();
+  const RunResult complete = run(f, EstimatorKind::complete, 300000);
+  const RunResult backward = run(f, EstimatorKind::backward, 300000);
+  const RunResult local = run(f, EstimatorKind::local, 100000);
+  for (std::size_t i = 0; i < f.scene.detectors.size(); ++i) {
+    const Vec3 det = f.scene.detectors[i].position;
+    // Unfolded: the source point's image y' = y + (0, 0, 1); all three cosines are 1.5 / D.
+    const double expected = integrate_disc({0, 0, 0.5}, {0, 0, 1}, 0.2, [&](const Vec3& y) {
+      const Vec3 image = y + Vec3{0, 0, 1};
+      const double d = length(det - image), c = 1.5 / d;
+      return L * fresnel_amplitudes(1.5, c).unpolarized() * c * c / (d * d);
+    });
+    const std::string name = f.scene.detectors[i].name;
+    expect_matches(complete.detectors[i].pol, expected, name + " complete");
+    expect_matches(backward.detectors[i].pol, expected, name + " backward");
+    // One reflection of unpolarized light: polarization cannot change the intensity.
+    EXPECT_NEAR(complete.detectors[i].diff.mean, 0, 1e-9 * expected) << name;
+    EXPECT_EQ(local.detectors[i].pol.mean, 0) << name;  // the paper's method sees nothing
+  }
+}
+
+// Two 45-degree glass plates: light from a disc at (0, 0, 2) facing down hits plate 1 at
+// the origin (normal (0, 1, 1)/sqrt 2), goes along +y to plate 2 at (0, 2, 0) and from
+// there to the detector. Plate 2's normal makes the planes of incidence crossed or
+// parallel.
+struct TwoPlates {
+  Vec3 n2, u2, v2, det, det_normal;
+};
+
+double two_plate_reference(const TwoPlates& g, bool polarized, double L) {
+  const Vec3 c1{0, 0, 0}, n1 = normalize(Vec3{0, 1, 1}), c2{0, 2, 0};
+  const Vec3 u1{1, 0, 0}, v1 = normalize(Vec3{0, 1, -1});
+  auto mirror = [](const Vec3& p, const Vec3& c, const Vec3& n) {
+    return p - 2 * dot(p - c, n) * n;
+  };
+  const Vec3 image = mirror(mirror(g.det, c2, g.n2), c1, n1);
+  return integrate_disc({0, 0, 2}, {0, 0, -1}, 0.3, [&](const Vec3& y) {
+    // The unique two-bounce path from y: along the line to the double image.
+    const double D = length(image - y);
+    const Vec3 d0 = (image - y) / D;
+    const Vec3 p1 = y + (dot(c1 - y, n1) / dot(d0, n1)) * d0;
+    if (std::fabs(dot(p1 - c1, u1)) > 0.5 || std::fabs(dot(p1 - c1, v1)) > 0.5) return 0.0;
+    const Vec3 d1 = reflect(d0, n1);
+    const Vec3 p2 = p1 + (dot(c2 - p1, g.n2) / dot(d1, g.n2)) * d1;
+    if (std::fabs(dot(p2 - c2, g.u2)) > 0.5 || std::fabs(dot(p2 - c2, g.v2)) > 0.5) return 0.0;
+    const Vec3 d2 = reflect(d1, g.n2);
+    const double cos_e = -d0.z, cos_det = -dot(d2, g.det_normal);
+    if (cos_e <= 0 || cos_det <= 0) return 0.0;
+    // What the two reflections do to unpolarized light: the optics layer's Mueller chain
+    // (checked against the field oracle in optics/jones_oracle_test.cpp).
+    const Mueller m1 = fresnel_mueller(1.5, -dot(d0, n1)),
+                  m2 = fresnel_mueller(1.5, -dot(d1, g.n2));
+    double t;
+    if (polarized) {
+      const Stokes s1 = interact(unpolarized(1, make_frame(d0, {1, 0, 0})), n1, d1, m1);
+      t = interact(s1, g.n2, d2, m2).L[0];
+    } else {
+      t = m1(0, 0) * m2(0, 0);
+    }
+    return L * t * cos_e * cos_det / (D * D);
+  });
+}
+
+void check_two_plates(const TwoPlates& g, double expected_ratio, const std::string& name) {
+  auto vec = [](const Vec3& v) { return fmt::format("[{}, {}, {}]", v.x, v.y, v.z); };
+  const std::string text = fmt::format(R"(
+materials: {{glass: {{type: fresnel, ior: 1.5}}}}
+surfaces:
+  - {{type: rect, center: [0, 0, 0], u: [0.5, 0, 0], v: {}, material: glass}}
+  - {{type: rect, center: [0, 2, 0], u: {}, v: {}, material: glass}}
+lights: [{{type: disc, center: [0, 0, 2], normal: [0, 0, -1], radius: 0.3, flux: 1000}}]
+detectors: [{{name: det, position: {}, normal: {}}}]
+simulation: {{seed: 12}}
+)",
+                                       vec(0.5 * normalize(Vec3{0, 1, -1})), vec(0.5 * g.u2),
+                                       vec(0.5 * g.v2), vec(g.det), vec(g.det_normal));
+  const SceneFile f = load_scene_text(text, name);
+  const double L = f.scene.lights[0].radiance();
+  const double pol = two_plate_reference(g, true, L), scalar = two_plate_reference(g, false, L);
+  EXPECT_NEAR(pol / scalar, expected_ratio, 0.05 * expected_ratio) << name;
+  for (EstimatorKind k : {EstimatorKind::complete, EstimatorKind::backward}) {
+    const RunResult r = run(f, k, 1500000);
+    const DetectorResult& d = r.detectors[0];
+    const std::string what = name + " " + estimator_name(k);
+    // The reflected part: the detector may also see the light directly.
+    Estimate indirect_scalar{d.scalar.mean - d.direct.mean, d.scalar.err};
+    expect_matches(d.indirect, pol, what + " polarized");
+    expect_matches(indirect_scalar, scalar, what + " scalar");
+  }
+}
+
+TEST(SpecularPaths, TwoPlatesWithCrossedPlanesOfIncidence) {
+  // Rs Rp / ((Rs + Rp) / 2)^2 = 7.790e-4 / 2.524e-3 at exactly 45 degrees.
+  check_two_plates(
+      {normalize(Vec3{1, -1, 0}), {0, 0, 1}, normalize(Vec3{-1, -1, 0}), {2, 2, 0}, {-1, 0, 0}},
+      7.790e-4 / 2.524e-3, "crossed");
+}
+
+TEST(SpecularPaths, TwoPlatesWithParallelPlanesOfIncidence) {
+  // (Rs^2 + Rp^2) / 2 / ((Rs + Rp) / 2)^2 = 4.269e-3 / 2.524e-3.
+  check_two_plates(
+      {normalize(Vec3{0, -1, 1}), {1, 0, 0}, normalize(Vec3{0, 1, 1}), {0, 2, 2}, {0, 0, -1}},
+      4.269e-3 / 2.524e-3, "parallel");
+}
+
+}  // namespace
+}  // namespace stokeslux
