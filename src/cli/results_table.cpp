@@ -19,16 +19,19 @@ std::string results_table(const Scene& scene, const RunResult& r) {
   };
   const bool local = r.reports_local_part();
   const bool both = t.polarized && t.scalar;
-  std::string s =
-      fmt::format("{:<{}}  {:>22}  {:>22}  {:>20}  {:>18}  {:>20}", "detector", width, "E_pol (lx)",
-                  "E_scalar (lx)", "dE (lx)", "dE/E_scalar (%)", "E_direct (lx)");
+  std::string s = fmt::format("{:<{}}  {:>22}  {:>22}  {:>20}  {:>18}  {:>20}  {:>7}  {:>9}",
+                              "detector", width, "E_pol (lx)", "E_scalar (lx)", "dE (lx)",
+                              "dE/E_scalar (%)", "E_direct (lx)", "R (%)", "FOM (1/s)");
   if (local) s += fmt::format("  {:>22}  {:>20}", "local estimate (lx)", "missed by local");
   s += "\n";
   for (std::size_t i = 0; i < r.detectors.size(); ++i) {
     const DetectorResult& d = r.detectors[i];
-    s += fmt::format("{:<{}}  {:>22}  {:>22}  {:>20}  {:>18}  {:>20}", scene.detectors[i].name,
-                     width, cell(t.polarized, d.pol), cell(t.scalar, d.scalar), cell(both, d.diff),
-                     cell(both, relative_difference(d), 100), cell(true, d.direct));
+    const double R = relative_error(d, t.polarized);
+    s += fmt::format("{:<{}}  {:>22}  {:>22}  {:>20}  {:>18}  {:>20}  {:>7.3g}  {:>9.3g}",
+                     scene.detectors[i].name, width, cell(t.polarized, d.pol),
+                     cell(t.scalar, d.scalar), cell(both, d.diff),
+                     cell(both, relative_difference(d), 100), cell(true, d.direct), 100 * R,
+                     figure_of_merit(R, r.seconds));
     if (local)
       s += fmt::format("  {:>22}  {:>20}", cell(true, t.polarized ? d.local_pol : d.local_scalar),
                        cell(true, d.missed));
@@ -36,10 +39,16 @@ std::string results_table(const Scene& scene, const RunResult& r) {
   }
   s += fmt::format(
       "{} histories in {} ({:.3g} histories/s) on {} threads; estimator {}, polarization {}, "
-      "seed {}; {} collisions, {} shadow rays, {} rays left the scene",
+      "seed {}; {} collisions, {} shadow rays, {} detector contributions, {} rays left the scene",
       r.histories, format_duration(r.seconds), r.histories / std::max(r.seconds, 1e-9), r.threads,
       estimator_name(r.settings.estimator), polarization_name(r.settings.polarization),
-      r.settings.seed, r.counters.collisions, r.counters.shadow_rays, r.counters.leaked);
+      r.settings.seed, r.counters.collisions, r.counters.shadow_rays, r.counters.contributions,
+      r.counters.leaked);
+  if (r.stop_reason == StopReason::target_rel_error)
+    s += fmt::format("; stopped at the target relative error {:.3g} %",
+                     100 * r.settings.target_rel_error);
+  if (r.stop_reason == StopReason::time_limit)
+    s += fmt::format("; stopped at the time limit of {}", format_duration(r.settings.time_limit));
   if (r.counters.truncated)
     s += fmt::format("; WARNING: {} histories hit the bounce limit (biased low)",
                      r.counters.truncated);

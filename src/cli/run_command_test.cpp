@@ -45,6 +45,26 @@ TEST(RunCommand, PrintsTheTableAndWritesTheResultsJson) {
   fs::remove(out);
 }
 
+TEST(RunCommand, StopsAtATargetRelativeErrorAndReportsFiguresOfMerit) {
+  const fs::path out = temp_path("target.json");
+  const auto r = run_stokeslux("run " + kExample +
+                               " --set simulation.target_rel_error=0.01 --set "
+                               "simulation.estimator=local --out " +
+                               out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("stopped at the target relative error 1 %"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("FOM (1/s)"), std::string::npos) << r.output;
+  std::ifstream in(out);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["stop_reason"], "target_rel_error");
+  for (const auto& d : j["detectors"]) {
+    EXPECT_LT(d["R"].get<double>(), 0.01);
+    EXPECT_GT(d["FOM"].get<double>(), 0);
+  }
+  fs::remove(out);
+}
+
 TEST(RunCommand, SetOverridesAndSeedChangeTheRun) {
   const auto r = run_stokeslux("run " + kExample +
                                " --histories 5000 --seed 9 --set simulation.polarization=off");
@@ -60,7 +80,7 @@ TEST(RunCommand, BadInputExitsTwoAndLeavesNoOutputFile) {
   } cases[] = {
       {"run /nonexistent.yaml", "/nonexistent.yaml: cannot read"},
       {"run " + kExample + " --set materials.wall.ior=-1", "--set materials.wall.ior=-1"},
-      {"run " + kExample + " --set simulation.estimator=direct", "not available yet"},
+      {"run " + kExample + " --set simulation.estimator=exact", "unknown value 'exact'"},
       {"run " + kExample + " --set nonsense", "expected KEY=VALUE"},
       {"run " + kExample + " --histories 0", "--histories"},
   };

@@ -36,7 +36,10 @@ std::vector<Override> RunOptions::overrides() const {
 }
 
 void RunOptions::apply(SimulationSettings& s) const {
-  if (histories) s.histories = histories;
+  if (histories) {
+    s.histories = histories;
+    s.histories_given = true;
+  }
   if (seed_given) s.seed = seed;
 }
 

@@ -26,9 +26,13 @@ nlohmann::ordered_json results_to_json(const Scene& scene, const RunResult& r,
   j["seed"] = r.settings.seed;
   j["estimator"] = estimator_name(r.settings.estimator);
   j["polarization"] = polarization_name(r.settings.polarization);
+  j["stop_reason"] = stop_reason_name(r.stop_reason);
+  if (r.settings.target_rel_error > 0) j["target_rel_error"] = r.settings.target_rel_error;
+  if (r.settings.time_limit > 0) j["time_limit"] = r.settings.time_limit;
   j["histories_per_second"] = r.seconds > 0 ? static_cast<double>(r.histories) / r.seconds : 0.0;
   j["counters"] = {{"collisions", r.counters.collisions},
                    {"shadow_rays", r.counters.shadow_rays},
+                   {"contributions", r.counters.contributions},
                    {"leaked", r.counters.leaked},
                    {"truncated", r.counters.truncated}};
   nlohmann::ordered_json dets = nlohmann::ordered_json::array();
@@ -50,6 +54,10 @@ nlohmann::ordered_json results_to_json(const Scene& scene, const RunResult& r,
       if (t.scalar) put(o, "E_scalar_local", d.local_scalar);
       put(o, "missed_by_local", d.missed);
     }
+    // MCNP's convention: R of the primary quantity and FOM = 1 / (R^2 T).
+    const double R = relative_error(d, t.polarized);
+    o["R"] = R;
+    o["FOM"] = figure_of_merit(R, r.seconds);
     put(o, "E_direct", d.direct);
     put(o, "E_indirect", d.indirect);
     dets.push_back(o);

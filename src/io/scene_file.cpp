@@ -201,7 +201,7 @@ class SceneBuilder {
       const YAML::Node d = node[i];
       const std::string path = join("detectors", i);
       if (!d.IsMap()) r_.fail(d, path, "expected a map with a position and a normal");
-      r_.check_map(d, path, {"type", "name", "position", "normal"});
+      r_.check_map(d, path, {"type", "name", "position", "normal", "radius"});
       if (d["type"]) r_.choice(d["type"], join(path, "type"), {"point"});
       PointDetector det;
       det.name = d["name"] ? r_.string(d["name"], join(path, "name")) : fmt::format("P{}", i);
@@ -211,17 +211,24 @@ class SceneBuilder {
                 fmt::format("duplicate detector name '{}'", det.name));
       det.position = point(d, path, "position");
       det.normal = r_.direction(r_.require(d, path, "normal"), join(path, "normal"));
+      if (d["radius"]) det.radius = r_.positive(d["radius"], join(path, "radius"));
       scene.detectors.push_back(det);
     }
   }
 
   void simulation(const YAML::Node& s, SimulationSettings& rs) {
     const std::string path = "simulation";
-    r_.check_map(
-        s, path,
-        {"histories", "seed", "polarization", "estimator", "roulette_threshold", "max_bounces"});
-    if (s["histories"])
+    r_.check_map(s, path,
+                 {"histories", "seed", "polarization", "estimator", "roulette_threshold",
+                  "roulette_depth", "max_bounces", "target_rel_error", "time_limit"});
+    if (s["histories"]) {
       rs.histories = r_.integer(s["histories"], join(path, "histories"), 1, std::uint64_t(1) << 53);
+      rs.histories_given = true;
+    }
+    if (s["target_rel_error"])
+      rs.target_rel_error =
+          r_.in_range(s["target_rel_error"], join(path, "target_rel_error"), 1e-9, 1);
+    if (s["time_limit"]) rs.time_limit = r_.positive(s["time_limit"], join(path, "time_limit"));
     if (s["seed"]) rs.seed = r_.integer(s["seed"], join(path, "seed"), 0, std::uint64_t(1) << 53);
     if (s["polarization"])
       rs.set_polarization(static_cast<PolarizationMode>(
@@ -229,8 +236,6 @@ class SceneBuilder {
     if (s["estimator"]) {
       rs.estimator = static_cast<EstimatorKind>(r_.choice(
           s["estimator"], join(path, "estimator"), {"local", "complete", "backward", "direct"}));
-      if (const std::string why = estimator_unavailable_reason(rs.estimator); !why.empty())
-        r_.fail(s["estimator"], join(path, "estimator"), why);
     }
     if (s["roulette_threshold"])
       rs.transport.roulette_threshold =

@@ -33,6 +33,11 @@ simulation:
   seed: 3
   polarization: on
   estimator: local
+  roulette_threshold: 0.2
+  roulette_depth: 2
+  max_bounces: 50
+  target_rel_error: 0.01
+  time_limit: 30
 )";
 
 TEST(SceneFile, ReadsEveryShapeMaterialLightAndDetector) {
@@ -52,6 +57,12 @@ TEST(SceneFile, ReadsEveryShapeMaterialLightAndDetector) {
   EXPECT_EQ(f.settings.seed, 3u);
   EXPECT_TRUE(f.settings.transport.polarized);
   EXPECT_FALSE(f.settings.transport.scalar);
+  EXPECT_EQ(f.settings.transport.roulette_threshold, 0.2);
+  EXPECT_EQ(f.settings.transport.roulette_depth, 2);
+  EXPECT_EQ(f.settings.transport.max_bounces, 50);
+  EXPECT_EQ(f.settings.target_rel_error, 0.01);
+  EXPECT_EQ(f.settings.time_limit, 30);
+  EXPECT_EQ(f.settings.max_histories(), 100000u);  // histories given: the cap
 }
 
 TEST(SceneFile, InwardBoxFacesPointIntoTheBox) {
@@ -142,10 +153,10 @@ TEST(SceneFile, EveryBadInputNamesFileLineAndColumn) {
        {{"simulation.polarization", "maybe"}},
        "--set simulation.polarization=maybe",
        "on, off, both"},
-      {"direct refused",
-       {{"simulation.estimator", "direct"}},
-       "--set simulation.estimator=direct",
-       "not available yet"},
+      {"unknown estimator",
+       {{"simulation.estimator", "exact"}},
+       "--set simulation.estimator=exact",
+       "local, complete, backward, direct"},
       {"out of range index",
        {{"surfaces.9.radius", "1"}},
        "--set surfaces.9.radius=1",

@@ -15,7 +15,12 @@ FresnelAmplitudes fresnel_amplitudes(Complex n, double cos_incidence) {
   const Complex n2_ci = n * n * ci;
   // Both denominators vanish only for n = 1 at grazing incidence, where there is no
   // interface to reflect from: the limit of r is 0 there.
-  auto ratio = [](Complex num, Complex den) { return den == 0.0 ? Complex(0) : num / den; };
+  // num conj(den) / |den|^2: the library's complex division guards against overflow and
+  // infinities that cannot occur here, at several times the cost.
+  auto ratio = [](Complex num, Complex den) {
+    const double d2 = std::norm(den);
+    return d2 == 0 ? Complex(0) : num * std::conj(den) / d2;
+  };
   FresnelAmplitudes a;
   a.rs = ratio(ci - n_cos_t, ci + n_cos_t);
   // r_p multiplied through by n: (n^2 cos t - n cos t_t) / (n^2 cos t + n cos t_t).

@@ -27,6 +27,17 @@ double interact_intensity(const Stokes& in, const Vec3& normal, const Mueller& m
 
 Importance interact_adjoint(const Importance& out, const Vec3& normal, const Vec3& d_in,
                             const Mueller& m) {
+  Importance in;
+  const bool depolarizing = m(0, 1) == 0 && m(0, 2) == 0 && m(0, 3) == 0 && m(1, 0) == 0 &&
+                            m(2, 0) == 0 && m(3, 0) == 0 && m(1, 1) == 0 && m(2, 2) == 0 &&
+                            m(3, 3) == 0;
+  if (depolarizing) {
+    // A depolarizing lobe reads only intensity, whatever the frames: row . R . m has the
+    // single entry row_0 m_00 (R leaves L0 alone). Any axis perpendicular to d_in serves.
+    in.row = {out.row[0] * m(0, 0), 0, 0, 0};
+    in.frame = {d_in, plane_of_incidence_axis(d_in, normal, out.frame.ref)};
+    return in;
+  }
   // The forward step's frames: s from d_in (falling back to the outgoing axis where d_in is
   // along the normal, as the forward step keeps its ray's axis), and the outgoing axis
   // from d_out = out.frame.dir.
@@ -34,14 +45,14 @@ Importance interact_adjoint(const Importance& out, const Vec3& normal, const Vec
   const Vec3 s = plane_of_incidence_axis(d_in, normal, out_axis);
   // Light leaving in the frame (out_axis) reaches the importance's frame by R(phi); the
   // row vector picks up R(phi) then m on its right.
-  const Mueller rm = frame_rotation({out.frame.dir, out_axis}, out.frame.ref) * m;
-  Importance in;
-  for (int j = 0; j < 4; ++j) {
-    double v = 0;
-    for (int i = 0; i < 4; ++i)
-      v += out.row[i] * rm(i, j);
-    in.row[j] = v;
-  }
+  const Mueller r = frame_rotation({out.frame.dir, out_axis}, out.frame.ref);
+  StokesVector rotated{};
+  for (int j = 0; j < 4; ++j)
+    rotated[j] =
+        out.row[0] * r(0, j) + out.row[1] * r(1, j) + out.row[2] * r(2, j) + out.row[3] * r(3, j);
+  for (int j = 0; j < 4; ++j)
+    in.row[j] =
+        rotated[0] * m(0, j) + rotated[1] * m(1, j) + rotated[2] * m(2, j) + rotated[3] * m(3, j);
   in.frame = {d_in, s};
   return in;
 }

@@ -18,16 +18,22 @@ ProgressReporter::ProgressReporter(std::string label, std::FILE* out)
     : label_(std::move(label)), out_(out), tty_(::isatty(::fileno(out)) != 0) {}
 
 void ProgressReporter::operator()(const Progress& p) {
-  const bool done = p.done >= p.total;
-  if (!tty_ && !done && p.elapsed - last_print_ < 5) return;
+  const bool bounded = p.total < (std::uint64_t(1) << 53);
+  if (!tty_ && p.elapsed - last_print_ < 5) return;
   last_print_ = p.elapsed;
-  const double frac = p.total ? double(p.done) / double(p.total) : 1;
+  // The fraction done by whichever stopping rule is nearest.
+  double frac = bounded && p.total ? double(p.done) / double(p.total) : 0;
+  if (p.target_rel_error > 0 && p.rel_error > 0)
+    frac = std::max(frac, std::min(1.0, std::pow(p.target_rel_error / p.rel_error, 2)));
+  if (p.time_limit > 0) frac = std::max(frac, std::min(1.0, p.elapsed / p.time_limit));
   const double left = frac > 0 ? p.elapsed * (1 - frac) / frac : 0;
-  const std::string line =
-      fmt::format("{}{:3.0f}% {}/{} histories, {} elapsed, ~{} left", label_, 100 * frac, p.done,
-                  p.total, format_duration(p.elapsed), format_duration(left));
+  std::string line = fmt::format("{}{:3.0f}% {}", label_, 100 * frac, p.done);
+  if (bounded) line += fmt::format("/{}", p.total);
+  line += fmt::format(" histories, max rel. error {:.3g} %", 100 * p.rel_error);
+  if (p.target_rel_error > 0) line += fmt::format(" (target {:.3g} %)", 100 * p.target_rel_error);
+  line += fmt::format(", {} elapsed, ~{} left", format_duration(p.elapsed), format_duration(left));
   if (tty_) {
-    fmt::print(out_, "\r{:<90}", line);
+    fmt::print(out_, "\r{:<110}", line);
     drawn_ = true;
   } else {
     fmt::print(out_, "{}\n", line);

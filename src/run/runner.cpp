@@ -3,7 +3,9 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <cmath>
 #include <memory>
 
 #include "transport/estimator_factory.h"
@@ -44,6 +46,28 @@ void trace_histories(const Estimator& estimator, std::uint64_t seed, bool polari
   }
 }
 
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The largest relative error of the primary quantity (E_pol, or E_scalar without polarized
+// transport) over the detectors. A detector that has scored nothing at all counts as
+// converged: with no light reaching it there is nothing to wait for.
+double max_relative_error(const std::vector<DetectorTally>& total, std::uint64_t n,
+                          bool polarized) {
+  double worst = 0;
+  for (const DetectorTally& t : total) {
+    const SampleSum& s = polarized ? t.pol : t.scalar;
+    const double mean = s.mean(n), err = s.standard_error(n);
+    if (mean != 0) worst = std::max(worst, std::fabs(err / mean));
+  }
+  return worst;
+}
+
+}  // namespace
+
 RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   const auto start = std::chrono::steady_clock::now();
   const SimulationSettings& sim = settings.simulation;
@@ -51,6 +75,7 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   const int threads = settings.threads > 0 ? settings.threads : omp_get_num_procs();
   const std::size_t n_det = scene.detectors.size();
   const LocalPart local = local_part(sim.estimator);
+  const bool polarized = sim.transport.polarized;
 
   std::vector<DetectorTally> total(n_det);
   PathCounters counters;
@@ -59,44 +84,68 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   std::vector<PathCounters> chunk_counters(kChunksPerRound);
   std::vector<HistoryScores> scratch(threads, HistoryScores(n_det));
 
-  const std::uint64_t n = sim.histories;
-  const std::uint64_t n_chunks = (n + kChunk - 1) / kChunk;
+  const std::uint64_t max_n = sim.max_histories();
+  const std::uint64_t n_chunks = (max_n + kChunk - 1) / kChunk;
+  std::uint64_t done = 0;  // histories merged so far: always a prefix of 0, 1, 2, ...
+  StopReason reason = StopReason::histories;
+  double rel_error = 0;
   for (std::uint64_t round_start = 0; round_start < n_chunks; round_start += kChunksPerRound) {
     const auto in_round =
         static_cast<std::int64_t>(std::min(kChunksPerRound, n_chunks - round_start));
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-    for (std::int64_t c = 0; c < in_round; ++c) {
-      std::fill(chunk_tallies[c].begin(), chunk_tallies[c].end(), DetectorTally{});
-      chunk_counters[c] = {};
-      const std::uint64_t first = (round_start + c) * kChunk;
-      trace_histories(*estimator, sim.seed, sim.transport.polarized, local, first,
-                      std::min(kChunk, n - first), scratch[omp_get_thread_num()], chunk_tallies[c],
-                      chunk_counters[c]);
+    // Threads take chunks in index order and finish every chunk they take, so whatever
+    // the time limit stops, the chunks done form a prefix of the round.
+    std::atomic<std::int64_t> next{0};
+    std::atomic<bool> out_of_time{false};
+#pragma omp parallel num_threads(threads)
+    {
+      HistoryScores& mine = scratch[omp_get_thread_num()];
+      for (;;) {
+        if (sim.time_limit > 0 && seconds_since(start) >= sim.time_limit) out_of_time = true;
+        if (out_of_time) break;
+        const std::int64_t c = next++;
+        if (c >= in_round) break;
+        std::fill(chunk_tallies[c].begin(), chunk_tallies[c].end(), DetectorTally{});
+        chunk_counters[c] = {};
+        const std::uint64_t first = (round_start + c) * kChunk;
+        trace_histories(*estimator, sim.seed, polarized, local, first,
+                        std::min(kChunk, max_n - first), mine, chunk_tallies[c], chunk_counters[c]);
+      }
     }
+    const std::int64_t completed = std::min<std::int64_t>(next, in_round);
     // In chunk order, whatever thread computed each chunk.
-    for (std::int64_t c = 0; c < in_round; ++c) {
+    for (std::int64_t c = 0; c < completed; ++c) {
       for (std::size_t k = 0; k < n_det; ++k)
         total[k].merge(chunk_tallies[c][k]);
       counters.merge(chunk_counters[c]);
     }
-    if (settings.progress) {
-      const double elapsed =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      settings.progress({std::min(n, (round_start + in_round) * kChunk), n, elapsed});
+    done = std::min(max_n, (round_start + completed) * kChunk);
+    rel_error = max_relative_error(total, done, polarized);
+    if (settings.progress)
+      settings.progress(
+          {done, max_n, seconds_since(start), rel_error, sim.target_rel_error, sim.time_limit});
+    if (out_of_time) {
+      reason = StopReason::time_limit;
+      break;
+    }
+    if (sim.target_rel_error > 0 && done > 0 && rel_error < sim.target_rel_error) {
+      reason = StopReason::target_rel_error;
+      break;
     }
   }
 
   RunResult r;
-  r.histories = n;
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.histories = done;
+  r.seconds = seconds_since(start);
   r.threads = threads;
   r.settings = sim;
+  r.stop_reason = reason;
   r.counters = counters;
   r.has_local_part = local != LocalPart::none;
   for (const DetectorTally& t : total)
-    r.detectors.push_back({estimate(t.pol, n), estimate(t.scalar, n), estimate(t.diff, n),
-                           estimate(t.direct, n), estimate(t.indirect, n), estimate(t.local_pol, n),
-                           estimate(t.local_scalar, n), estimate(t.missed, n)});
+    r.detectors.push_back({estimate(t.pol, done), estimate(t.scalar, done), estimate(t.diff, done),
+                           estimate(t.direct, done), estimate(t.indirect, done),
+                           estimate(t.local_pol, done), estimate(t.local_scalar, done),
+                           estimate(t.missed, done)});
   return r;
 }
 

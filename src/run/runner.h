@@ -4,7 +4,9 @@
 //
 // Reproducibility: history i always draws from Rng(seed, i), histories are grouped into
 // fixed chunks whose sums are merged in chunk order, so the numbers do not depend on the
-// number of threads.
+// number of threads. A run stops after `histories`, or, between rounds of chunks, once every
+// detector's relative error is below `target_rel_error` (deterministic too), or when
+// `time_limit` has passed (the histories done then depend on the machine).
 
 #include <cstdint>
 #include <functional>
@@ -18,8 +20,11 @@
 namespace stokeslux {
 
 struct Progress {
-  std::uint64_t done = 0, total = 0;
-  double elapsed = 0;  // seconds
+  std::uint64_t done = 0, total = 0;  // total: the most histories the run may take
+  double elapsed = 0;                 // seconds
+  double rel_error = 0;               // the largest relative error of E_pol over the detectors
+  double target_rel_error = 0;        // 0: none
+  double time_limit = 0;              // seconds, 0: none
 };
 
 struct RunSettings {

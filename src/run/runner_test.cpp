@@ -31,13 +31,5 @@ TEST(Runner, RunsExactlyTheRequestedHistoriesAndReportsProgress) {
   EXPECT_GE(r.threads, 1);
 }
 
-TEST(Runner, RefusesAnEstimatorThatIsNotAvailable) {
-  SceneFile f = load_scene_text(kScene, "box");
-  RunSettings s;
-  s.simulation = f.settings;
-  s.simulation.estimator = EstimatorKind::direct;
-  EXPECT_THROW(run_simulation(f.scene, s), std::runtime_error);
-}
-
 }  // namespace
 }  // namespace stokeslux

@@ -13,6 +13,8 @@ struct PointDetector {
   std::string name;
   Vec3 position;
   Vec3 normal;  // unit
+  // The receiving disc of analog simulation (estimator direct): photons crossing it count.
+  double radius = 0.02;
 };
 
 }  // namespace stokeslux

@@ -25,15 +25,22 @@ struct DetectorResult {
 // propagation; dE's error dominates since dE is paired and small).
 Estimate relative_difference(const DetectorResult& d);
 
+// R = standard error / mean of E_pol (E_scalar without polarized transport); 0 if E = 0.
+double relative_error(const DetectorResult& d, bool polarized);
+// MCNP's figure of merit 1 / (R^2 T) with T the run's wall time; 0 where R = 0.
+double figure_of_merit(double rel_error, double seconds);
+
 struct PathCounters {
   std::uint64_t collisions = 0;
   std::uint64_t shadow_rays = 0;
-  std::uint64_t leaked = 0;     // rays that left the scene without hitting anything
-  std::uint64_t truncated = 0;  // histories stopped by the bounce limit (a bias if not 0)
+  std::uint64_t contributions = 0;  // scores added to a detector (shadow rays that passed, hits)
+  std::uint64_t leaked = 0;         // rays that left the scene without hitting anything
+  std::uint64_t truncated = 0;      // histories stopped by the bounce limit (a bias if not 0)
 
   void merge(const PathCounters& o) {
     collisions += o.collisions;
     shadow_rays += o.shadow_rays;
+    contributions += o.contributions;
     leaked += o.leaked;
     truncated += o.truncated;
   }
@@ -44,6 +51,7 @@ struct RunResult {
   double seconds = 0;
   int threads = 0;
   SimulationSettings settings;
+  StopReason stop_reason = StopReason::histories;
   std::vector<DetectorResult> detectors;  // in the order of Scene::detectors
   bool has_local_part = false;            // local_pol / local_scalar are filled
 

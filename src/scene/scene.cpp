@@ -47,8 +47,7 @@ bool Scene::occluded(const Vec3& from, const Vec3& to, int skip) const {
   const double t_max = dist * (1 - 1e-9);
   for (std::size_t i = 0; i < primitives.size(); ++i) {
     if (static_cast<int>(i) == skip && primitives[i].planar()) continue;
-    Hit hit;
-    if (stokeslux::intersect(primitives[i], ray, 1e-9, t_max, hit)) return true;
+    if (hit_distance(primitives[i], ray, 1e-9, t_max) != kInfinity) return true;
   }
   return false;
 }

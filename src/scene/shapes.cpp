@@ -42,36 +42,22 @@ Primitive make_sphere(const Vec3& center, double radius, bool inward, int materi
   return p;
 }
 
-namespace {
-
-// Records a hit; the caller sets hit.primitive, which the primitive does not know.
-bool accept(const Ray& ray, double t, const Vec3& normal, Hit& hit) {
-  hit.t = t;
-  hit.point = ray.origin + t * ray.dir;
-  hit.normal = normal;
-  hit.front = dot(ray.dir, normal) < 0;
-  return true;
-}
-
-}  // namespace
-
-bool intersect(const Primitive& p, const Ray& ray, double t_min, double t_max, Hit& hit) {
-  t_max = std::min(t_max, hit.t);
+double hit_distance(const Primitive& p, const Ray& ray, double t_min, double t_max) {
   switch (p.kind) {
     case ShapeKind::rect:
     case ShapeKind::disc: {
       const double denom = dot(ray.dir, p.normal);
-      if (denom == 0) return false;
+      if (denom == 0) return kInfinity;
       const double t = dot(p.center - ray.origin, p.normal) / denom;
-      if (!(t > t_min && t < t_max)) return false;
+      if (!(t > t_min && t < t_max)) return kInfinity;
       const Vec3 local = ray.origin + t * ray.dir - p.center;
       if (p.kind == ShapeKind::rect) {
-        if (std::fabs(dot(local, p.u_axis)) > p.half_u) return false;
-        if (std::fabs(dot(local, p.v_axis)) > p.half_v) return false;
+        if (std::fabs(dot(local, p.u_axis)) > p.half_u) return kInfinity;
+        if (std::fabs(dot(local, p.v_axis)) > p.half_v) return kInfinity;
       } else if (length_squared(local) > p.radius * p.radius) {
-        return false;
+        return kInfinity;
       }
-      return accept(ray, t, p.normal, hit);
+      return t;
     }
     case ShapeKind::sphere: {
       // |o + t d - c|^2 = r^2 with |d| = 1; the half-b form with the stable root choice.
@@ -79,19 +65,31 @@ bool intersect(const Primitive& p, const Ray& ray, double t_min, double t_max, H
       const double b = dot(oc, ray.dir);
       const double c = length_squared(oc) - p.radius * p.radius;
       const double disc = b * b - c;
-      if (disc < 0) return false;
+      if (disc < 0) return kInfinity;
       const double sq = std::sqrt(disc);
       const double q = b > 0 ? -b - sq : -b + sq;  // the root of larger magnitude
       double t0 = q, t1 = q != 0 ? c / q : 0;
       if (t0 > t1) std::swap(t0, t1);
       const double t = t0 > t_min ? t0 : t1;
-      if (!(t > t_min && t < t_max)) return false;
-      const Vec3 point = ray.origin + t * ray.dir;
-      const Vec3 outward = (point - p.center) / p.radius;
-      return accept(ray, t, p.inward ? -outward : outward, hit);
+      return t > t_min && t < t_max ? t : kInfinity;
     }
   }
-  return false;
+  return kInfinity;
+}
+
+bool intersect(const Primitive& p, const Ray& ray, double t_min, double t_max, Hit& hit) {
+  const double t = hit_distance(p, ray, t_min, std::min(t_max, hit.t));
+  if (t == kInfinity) return false;
+  hit.t = t;
+  hit.point = ray.origin + t * ray.dir;
+  if (p.kind == ShapeKind::sphere) {
+    const Vec3 outward = (hit.point - p.center) / p.radius;
+    hit.normal = p.inward ? -outward : outward;
+  } else {
+    hit.normal = p.normal;
+  }
+  hit.front = dot(ray.dir, hit.normal) < 0;
+  return true;
 }
 
 }  // namespace stokeslux

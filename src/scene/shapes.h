@@ -29,6 +29,9 @@ Primitive make_rect(const Vec3& center, const Vec3& u, const Vec3& v, int materi
 Primitive make_disc(const Vec3& center, const Vec3& normal, double radius, int material);
 Primitive make_sphere(const Vec3& center, double radius, bool inward, int material);
 
+// The distance to the nearest intersection with t in (t_min, t_max), kInfinity if none.
+double hit_distance(const Primitive& p, const Ray& ray, double t_min, double t_max);
+
 // Nearest intersection with t in (t_min, t_max); updates `hit` and returns true if closer
 // than hit.t.
 bool intersect(const Primitive& p, const Ray& ray, double t_min, double t_max, Hit& hit);

@@ -32,17 +32,16 @@ const char* polarization_name(PolarizationMode m) {
   return "?";
 }
 
-std::string estimator_unavailable_reason(EstimatorKind kind) {
-  switch (kind) {
-    case EstimatorKind::local:
-    case EstimatorKind::complete:
-    case EstimatorKind::backward:
-      return {};
-    case EstimatorKind::direct:
-      break;
+const char* stop_reason_name(StopReason r) {
+  switch (r) {
+    case StopReason::histories:
+      return "histories";
+    case StopReason::target_rel_error:
+      return "target_rel_error";
+    case StopReason::time_limit:
+      return "time_limit";
   }
-  return std::string("estimator '") + estimator_name(kind) +
-         "' is not available yet; use 'local', 'complete' or 'backward'";
+  return "?";
 }
 
 Estimate relative_difference(const DetectorResult& d) {
@@ -50,6 +49,15 @@ Estimate relative_difference(const DetectorResult& d) {
   if (s == 0) return {};
   const double r = d.diff.mean / s;
   return {r, std::hypot(d.diff.err / s, r * d.scalar.err / s)};
+}
+
+double relative_error(const DetectorResult& d, bool polarized) {
+  const Estimate& e = polarized ? d.pol : d.scalar;
+  return e.mean != 0 ? std::fabs(e.err / e.mean) : 0;
+}
+
+double figure_of_merit(double rel_error, double seconds) {
+  return rel_error > 0 && seconds > 0 ? 1 / (rel_error * rel_error * seconds) : 0;
 }
 
 }  // namespace stokeslux

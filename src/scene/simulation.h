@@ -9,12 +9,11 @@ namespace stokeslux {
 
 enum class EstimatorKind { local, complete, backward, direct };
 enum class PolarizationMode { on, off, both };
+enum class StopReason { histories, target_rel_error, time_limit };
 
 const char* estimator_name(EstimatorKind k);
 const char* polarization_name(PolarizationMode m);
-
-// Why `kind` cannot run in this build, or an empty string if it can.
-std::string estimator_unavailable_reason(EstimatorKind kind);
+const char* stop_reason_name(StopReason r);
 
 // What rides along each path and how paths end.
 struct TransportOptions {
@@ -30,11 +29,22 @@ struct TransportOptions {
 };
 
 struct SimulationSettings {
+  // The number of histories; with a target or a time limit, the most the run may take
+  // (unlimited unless given).
   std::uint64_t histories = 1000000;
+  bool histories_given = false;
+  double target_rel_error = 0;  // stop when every detector's relative error is below; 0: off
+  double time_limit = 0;        // seconds of wall time; 0: off
+
   std::uint64_t seed = 1;
   EstimatorKind estimator = EstimatorKind::local;
   PolarizationMode polarization = PolarizationMode::both;
   TransportOptions transport;  // polarized/scalar follow `polarization`
+
+  std::uint64_t max_histories() const {
+    const bool open_ended = target_rel_error > 0 || time_limit > 0;
+    return open_ended && !histories_given ? std::uint64_t(1) << 53 : histories;
+  }
 
   void set_polarization(PolarizationMode m) {
     polarization = m;

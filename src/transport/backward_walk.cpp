@@ -28,6 +28,7 @@ void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters&
       const double scalar = scalar_on ? s.scalar * light.radiance() * w : 0;
       score.pol += pol;
       score.scalar += scalar;
+      ++counters.contributions;
       if (s.from_detector) score.direct += pol_on ? pol : scalar;
     }
     if ((!hit.front && !surface.two_sided) || surface.material < 0) return;

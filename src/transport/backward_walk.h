@@ -77,6 +77,7 @@ void BackwardWalker::connect_to_light(const Vec3& x, int primitive, const Vec3& 
   if (imp.row[0] == 0 && imp_scalar == 0) return;
   ++counters.shadow_rays;
   if (scene_.occluded(x, lp.point, primitive)) return;
+  ++counters.contributions;
   const double cos_x = std::fabs(dot(w, n));
   const double pdf_light = lp.pdf_area * d2 / cos_light;  // solid angle at x
   const double g = cos_x * cos_light / d2 / lp.pdf_area * mis_weight(pdf_light, pdf_of(w));

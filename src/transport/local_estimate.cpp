@@ -15,6 +15,7 @@
 #include <cmath>
 
 #include "optics/interaction.h"
+#include "transport/forward_walk.h"
 
 namespace stokeslux {
 
@@ -38,6 +39,7 @@ void score_detectors(const Scene& scene, const Vec3& p, int prim, Kernel&& kerne
     if (pol == 0 && scalar == 0) continue;
     ++counters.shadow_rays;
     if (scene.occluded(p, det.position, prim)) continue;
+    ++counters.contributions;
     const double g = cos_det / d2;
     scores.pol[k] += pol * g;
     scores.scalar[k] += scalar * g;
@@ -47,77 +49,46 @@ void score_detectors(const Scene& scene, const Vec3& p, int prim, Kernel&& kerne
 }  // namespace
 
 LocalEstimator::LocalEstimator(const Scene& scene, const TransportOptions& options)
-    : scene_(scene), options_(options), light_primitive_(scene.lights.size(), -1) {
-  for (std::size_t i = 0; i < scene.primitives.size(); ++i)
-    if (scene.primitives[i].light >= 0)
-      light_primitive_[scene.primitives[i].light] = static_cast<int>(i);
-}
+    : scene_(scene), options_(options), light_primitive_(light_primitives(scene)) {}
 
 void LocalEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& counters) const {
-  const double flux = scene_.total_flux();
-  const int light_index = scene_.pick_light(scene_.lights.size() > 1 ? rng.uniform() : 0.0);
-  const DiscLight& light = scene_.lights[light_index];
-  const Vec3 p0 = light.sample_point(rng.uniform(), rng.uniform());
-  const Vec3 d0 = light.sample_direction(rng.uniform(), rng.uniform());
-  int prim = light_primitive_[light_index];
-
-  // n = 0: the source's own emission distribution is the kernel (cos / pi per flux).
   const bool pol_on = options_.polarized, scalar_on = options_.scalar;
-  score_detectors(
-      scene_, p0, prim,
-      [&](const Vec3& w, double& pol, double& scalar) {
-        const double e = flux * light.emission_kernel(w);
-        pol = pol_on ? e : 0;
-        scalar = scalar_on ? e : 0;
+  const double flux = scene_.total_flux();
+  forward_walk(
+      scene_, options_, light_primitive_, rng, counters,
+      // n = 0: the source's own emission distribution is the kernel (cos / pi per flux).
+      [&](const Vec3& p0, int prim, const DiscLight& light) {
+        score_detectors(
+            scene_, p0, prim,
+            [&](const Vec3& w, double& pol, double& scalar) {
+              const double e = flux * light.emission_kernel(w);
+              pol = pol_on ? e : 0;
+              scalar = scalar_on ? e : 0;
+            },
+            scores, counters);
+        // Everything scored so far is direct light (the scores arrive cleared).
+        scores.direct = pol_on ? scores.pol : scores.scalar;
       },
-      scores, counters);
-  // Everything scored so far is direct light (the scores arrive cleared).
-  scores.direct = pol_on ? scores.pol : scores.scalar;
-
-  Stokes Q = unpolarized(flux, make_frame(d0, light.u_axis));
-  double q = flux;
-  Ray ray{p0, d0};
-  for (int bounce = 0; bounce < options_.max_bounces; ++bounce) {
-    const Hit hit = scene_.intersect(ray, prim);
-    if (!hit.found()) {
-      ++counters.leaked;
-      return;
-    }
-    const Primitive& surface = scene_.primitives[hit.primitive];
-    // The back of a closed shape and material-less bodies (lights) absorb.
-    if ((!hit.front && !surface.two_sided) || surface.material < 0) return;
-    ++counters.collisions;
-    const Material& m = scene_.materials[surface.material];
-    const Vec3& n = hit.normal;
-    if (m.has_diffuse()) {
-      score_detectors(
-          scene_, hit.point, hit.primitive,
-          [&](const Vec3& w, double& pol, double& scalar) {
-            const Mueller brdf = m.diffuse_brdf(ray.dir, w, n);
-            const double cos_out = std::fabs(dot(w, n));
-            pol = pol_on ? interact_intensity(Q, n, brdf) * cos_out : 0;
-            scalar = scalar_on ? interact_scalar(q, brdf) * cos_out : 0;
-          },
-          scores, counters);
-    }
-    const MaterialSample s = m.sample(ray.dir, n, rng.uniform(), rng.uniform(), rng.uniform());
-    if (!s.valid) return;
-    if (pol_on) Q = interact(Q, n, s.direction, s.weight);
-    q = interact_scalar(q, s.weight);
-
-    const double throughput = std::max(pol_on ? Q.L[0] : 0.0, scalar_on ? q : 0.0) / flux;
-    if (throughput <= 0) return;
-    if (bounce + 1 >= options_.roulette_depth && throughput < options_.roulette_threshold) {
-      const double survive = throughput / options_.roulette_threshold;
-      if (rng.uniform() >= survive) return;
-      for (double& x : Q.L)
-        x /= survive;
-      q /= survive;
-    }
-    ray = {hit.point, s.direction};
-    prim = hit.primitive;
-  }
-  ++counters.truncated;
+      [](const Ray&, double, const Stokes&, double, bool) {},
+      [&](const Hit& hit, const Material& m, const Vec3& d_in, const Stokes& Q, double q) {
+        if (!m.has_diffuse()) return;
+        const Vec3& n = hit.normal;
+        // The Lambertian lobe is the same ideal depolarizer towards every direction on the lit
+        // side, so what leaves towards any detector is computed once per collision.
+        const Mueller brdf = m.diffuse_brdf(d_in, -d_in, n);
+        const double pol_out = pol_on ? interact_intensity(Q, n, brdf) : 0;
+        const double scalar_out = scalar_on ? interact_scalar(q, brdf) : 0;
+        const double side = dot(d_in, n);
+        score_detectors(
+            scene_, hit.point, hit.primitive,
+            [&](const Vec3& w, double& pol, double& scalar) {
+              const double cos_w = dot(w, n);
+              if (cos_w * side >= 0) return;  // behind the surface: no reflection there
+              pol = pol_out * std::fabs(cos_w);
+              scalar = scalar_out * std::fabs(cos_w);
+            },
+            scores, counters);
+      });
 }
 
 }  // namespace stokeslux

@@ -1,0 +1,70 @@
+// Stopping rules: a target relative error and a time limit.
+
+#include <gtest/gtest.h>
+
+#include "io/scene_file.h"
+#include "run/runner.h"
+
+namespace stokeslux {
+namespace {
+
+const char* kRoom = R"(
+materials: {wall: {type: mix, specular_fraction: 0.6, ior: 1.5, diffuse_reflectance: 0.5}}
+surfaces: [{type: box, min: [0, 0, 0], max: [1, 1, 1], material: wall, facing: inward}]
+lights: [{type: disc, center: [0.5, 0.5, 0.9999], normal: [0, 0, -1], radius: 0.05, flux: 1000}]
+detectors:
+  - {position: [0.25, 0.25, 0], normal: [0, 0, 1]}
+  - {position: [0.5, 0.5, 0], normal: [0, 0, 1]}
+  - {position: [0.2, 0.8, 1], normal: [0, 0, -1]}
+)";
+
+RunResult run(const std::vector<Override>& o, int threads = 2) {
+  const SceneFile f = load_scene_text(kRoom, "room", o);
+  RunSettings s;
+  s.simulation = f.settings;
+  s.threads = threads;
+  return run_simulation(f.scene, s);
+}
+
+TEST(Stopping, TargetRelativeErrorStopsWithEveryDetectorBelowIt) {
+  const double target = 0.003;
+  const RunResult r =
+      run({{"simulation.target_rel_error", "0.003"}, {"simulation.estimator", "complete"}});
+  EXPECT_EQ(r.stop_reason, StopReason::target_rel_error);
+  for (const DetectorResult& d : r.detectors)
+    EXPECT_LT(relative_error(d, true), target);
+  // It did not run far past the target: one round of chunks is 65536 histories.
+  const RunResult shorter = run({{"simulation.histories", std::to_string(r.histories - 65536)},
+                                 {"simulation.estimator", "complete"}});
+  double worst = 0;
+  for (const DetectorResult& d : shorter.detectors)
+    worst = std::max(worst, relative_error(d, true));
+  EXPECT_GE(worst, target);
+}
+
+TEST(Stopping, TargetRunsAreReproducibleAcrossThreadCounts) {
+  const std::vector<Override> o = {{"simulation.target_rel_error", "0.002"}};
+  const RunResult one = run(o, 1), two = run(o, 2);
+  EXPECT_EQ(one.histories, two.histories);
+  EXPECT_EQ(one.detectors[1].pol.mean, two.detectors[1].pol.mean);
+}
+
+TEST(Stopping, HistoriesCapATargetThatIsNotReached) {
+  const RunResult r =
+      run({{"simulation.target_rel_error", "1e-6"}, {"simulation.histories", "5000"}});
+  EXPECT_EQ(r.stop_reason, StopReason::histories);
+  EXPECT_EQ(r.histories, 5000u);
+}
+
+TEST(Stopping, TimeLimitStopsAnOpenEndedRun) {
+  const RunResult r = run({{"simulation.time_limit", "0.5"}});
+  EXPECT_EQ(r.stop_reason, StopReason::time_limit);
+  EXPECT_GE(r.seconds, 0.5);
+  EXPECT_LT(r.seconds, 30);  // one chunk past the limit at most; generous for a loaded machine
+  EXPECT_GT(r.histories, 0u);
+  EXPECT_EQ(r.histories % 1024, 0u);  // whole chunks, a prefix of the history sequence
+  EXPECT_GT(r.detectors[0].pol.mean, 0);
+}
+
+}  // namespace
+}  // namespace stokeslux

@@ -1,0 +1,76 @@
+#pragma once
+// The forward photon path shared by the local estimate and analog (direct) simulation:
+// a history starts on a light (chosen in proportion to flux, uniform point, cosine-weighted
+// direction, unpolarized weight Q_0 = total flux) and follows the material's sampling from
+// collision to collision, the Stokes weight through the interaction step and the scalar
+// weight on the same path, with Russian roulette. The estimators differ only in what they
+// score, given to the walk as callbacks (templates: no indirect call per collision):
+//   on_emission(p0, primitive, light)           once, at the emission point
+//   on_segment(ray, t_end, Q, q, first)         for every flight, t_end = kInfinity if it
+//                                               left the scene; first: straight from the light
+//   on_collision(hit, material, d_in, Q, q)     at every collision, before sampling
+
+#include <algorithm>
+#include <vector>
+
+#include "core/rng.h"
+#include "optics/interaction.h"
+#include "scene/results.h"
+#include "scene/scene.h"
+
+namespace stokeslux {
+
+// The body primitive of each light, -1 if it has none.
+std::vector<int> light_primitives(const Scene& scene);
+
+template <class OnEmission, class OnSegment, class OnCollision>
+void forward_walk(const Scene& scene, const TransportOptions& options,
+                  const std::vector<int>& light_primitive, Rng& rng, PathCounters& counters,
+                  OnEmission&& on_emission, OnSegment&& on_segment, OnCollision&& on_collision) {
+  const double flux = scene.total_flux();
+  const int light_index = scene.pick_light(scene.lights.size() > 1 ? rng.uniform() : 0.0);
+  const DiscLight& light = scene.lights[light_index];
+  const Vec3 p0 = light.sample_point(rng.uniform(), rng.uniform());
+  const Vec3 d0 = light.sample_direction(rng.uniform(), rng.uniform());
+  int prim = light_primitive[light_index];
+  on_emission(p0, prim, light);
+
+  const bool pol_on = options.polarized, scalar_on = options.scalar;
+  Stokes Q = unpolarized(flux, make_frame(d0, light.u_axis));
+  double q = flux;
+  Ray ray{p0, d0};
+  for (int bounce = 0; bounce < options.max_bounces; ++bounce) {
+    const Hit hit = scene.intersect(ray, prim);
+    on_segment(ray, hit.found() ? hit.t : kInfinity, Q, q, bounce == 0);
+    if (!hit.found()) {
+      ++counters.leaked;
+      return;
+    }
+    const Primitive& surface = scene.primitives[hit.primitive];
+    // The back of a closed shape and material-less bodies (lights) absorb.
+    if ((!hit.front && !surface.two_sided) || surface.material < 0) return;
+    ++counters.collisions;
+    const Material& m = scene.materials[surface.material];
+    const Vec3& n = hit.normal;
+    on_collision(hit, m, ray.dir, Q, q);
+    const MaterialSample s = m.sample(ray.dir, n, rng.uniform(), rng.uniform(), rng.uniform());
+    if (!s.valid) return;
+    if (pol_on) Q = interact(Q, n, s.direction, s.weight);
+    q = interact_scalar(q, s.weight);
+
+    const double throughput = std::max(pol_on ? Q.L[0] : 0.0, scalar_on ? q : 0.0) / flux;
+    if (throughput <= 0) return;
+    if (bounce + 1 >= options.roulette_depth && throughput < options.roulette_threshold) {
+      const double survive = throughput / options.roulette_threshold;
+      if (rng.uniform() >= survive) return;
+      for (double& x : Q.L)
+        x /= survive;
+      q /= survive;
+    }
+    ray = {hit.point, s.direction};
+    prim = hit.primitive;
+  }
+  ++counters.truncated;
+}
+
+}  // namespace stokeslux
