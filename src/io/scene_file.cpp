@@ -8,13 +8,17 @@
 
 #include <fmt/format.h>
 
+#include "core/rotation.h"
+#include "io/photometric_file.h"
+
 namespace stokeslux {
 
 namespace {
 
 class SceneBuilder {
  public:
-  explicit SceneBuilder(const YamlReader& r) : r_(r) {}
+  SceneBuilder(const YamlReader& r, std::filesystem::path base_dir)
+      : r_(r), base_dir_(std::move(base_dir)) {}
 
   SceneFile build(const YAML::Node& root) {
     SceneFile out;
@@ -127,10 +131,7 @@ class SceneBuilder {
         case 1: {
           r_.check_map(s, path, {"type", "center", "u", "v", "material"});
           const Vec3 c = point(s, path, "center"), u = point(s, path, "u"), v = point(s, path, "v");
-          if (length(u) == 0) r_.fail(s["u"], join(path, "u"), "half-extent must not be zero");
-          if (length(v) == 0) r_.fail(s["v"], join(path, "v"), "half-extent must not be zero");
-          if (std::fabs(dot(u, v)) > 1e-9 * length(u) * length(v))
-            r_.fail(s["v"], join(path, "v"), "u and v must be perpendicular");
+          check_rect_axes(s, path, u, v);
           scene.primitives.push_back(make_rect(c, u, v, material_ref(s, path), true));
           break;
         }
@@ -178,19 +179,89 @@ class SceneBuilder {
       const YAML::Node l = node[i];
       const std::string path = join("lights", i);
       if (!l.IsMap()) r_.fail(l, path, "expected a map with a 'type'");
-      r_.choice(r_.require(l, path, "type"), join(path, "type"), {"disc"});
-      r_.check_map(l, path, {"type", "center", "normal", "radius", "flux", "material"});
-      const Vec3 c = point(l, path, "center");
-      const Vec3 n = r_.direction(r_.require(l, path, "normal"), join(path, "normal"));
-      const double radius = r_.positive(r_.require(l, path, "radius"), join(path, "radius"));
-      const double flux = r_.positive(r_.require(l, path, "flux"), join(path, "flux"));
-      // The light's body is a disc that absorbs unless it is given a material.
-      const int material = l["material"] ? material_ref(l, path) : -1;
-      Primitive body = make_disc(c, n, radius, material);
-      body.light = static_cast<int>(scene.lights.size());
-      scene.primitives.push_back(body);
-      scene.lights.push_back(DiscLight::make(c, n, radius, flux));
+      const int type = r_.choice(r_.require(l, path, "type"), join(path, "type"),
+                                 {"disc", "rect", "point", "luminaire"});
+      auto flux = [&] { return r_.positive(r_.require(l, path, "flux"), join(path, "flux")); };
+      const int index = static_cast<int>(scene.lights.size());
+      Light light;
+      switch (type) {
+        case 0: {
+          r_.check_map(l, path,
+                       {"type", "center", "normal", "radius", "flux", "material", "polarization"});
+          const Vec3 c = point(l, path, "center");
+          const Vec3 n = r_.direction(r_.require(l, path, "normal"), join(path, "normal"));
+          const double radius = r_.positive(r_.require(l, path, "radius"), join(path, "radius"));
+          light = Light::disc(c, n, radius, flux());
+          // The light's body absorbs unless it is given a material.
+          Primitive body = make_disc(c, n, radius, l["material"] ? material_ref(l, path) : -1);
+          body.light = index;
+          scene.primitives.push_back(body);
+          break;
+        }
+        case 1: {
+          r_.check_map(l, path, {"type", "center", "u", "v", "flux", "material", "polarization"});
+          const Vec3 c = point(l, path, "center"), u = point(l, path, "u"), v = point(l, path, "v");
+          check_rect_axes(l, path, u, v);
+          light = Light::rect(c, u, v, flux());
+          Primitive body = make_rect(c, u, v, l["material"] ? material_ref(l, path) : -1, true);
+          body.light = index;
+          scene.primitives.push_back(body);
+          break;
+        }
+        case 2:
+          r_.check_map(l, path, {"type", "position", "flux", "polarization"});
+          light = Light::point(point(l, path, "position"), flux());
+          break;
+        default: {
+          r_.check_map(l, path, {"type", "file", "position", "rotate", "flux", "polarization"});
+          const YAML::Node file = r_.require(l, path, "file");
+          const std::string rel = r_.string(file, join(path, "file"));
+          const std::string full = (base_dir_ / rel).string();
+          std::shared_ptr<const Photometry> p;
+          try {
+            p = read_photometric_file(full);
+          } catch (const InputError& e) {
+            r_.fail(file, join(path, "file"), e.what());
+          }
+          if (!(p->flux() > 0)) r_.fail(file, join(path, "file"), "the luminaire emits no light");
+          const Rotation rot =
+              l["rotate"] ? Rotation::from_degrees(r_.vec3(l["rotate"], join(path, "rotate")))
+                          : Rotation{};
+          const Vec3 x = rot * Vec3{1, 0, 0}, y = rot * Vec3{0, 1, 0};
+          light =
+              Light::luminaire(point(l, path, "position"), x, y, p, l["flux"] ? flux() : p->flux());
+          break;
+        }
+      }
+      if (l["polarization"]) polarization(l["polarization"], join(path, "polarization"), light);
+      scene.lights.push_back(light);
     }
+  }
+
+  // {stokes: [1, s1, s2, s3], axis: [x, y, z]}: a normalized Stokes vector in the frame whose
+  // reference axis is the projection of `axis` onto the plane perpendicular to each ray.
+  void polarization(const YAML::Node& node, const std::string& path, Light& light) {
+    r_.check_map(node, path, {"stokes", "axis"});
+    const YAML::Node s = r_.require(node, path, "stokes");
+    if (!s.IsSequence() || s.size() != 4)
+      r_.fail(s, join(path, "stokes"), "expected [L0, L1, L2, L3]");
+    StokesVector v;
+    for (int k = 0; k < 4; ++k)
+      v[k] = r_.number(s[k], join(path, "stokes"));
+    if (v[0] <= 0) r_.fail(s, join(path, "stokes"), "L0 must be positive");
+    if (std::sqrt(v[1] * v[1] + v[2] * v[2] + v[3] * v[3]) > v[0] * (1 + 1e-9))
+      r_.fail(s, join(path, "stokes"), "not physical: the polarized part exceeds L0");
+    for (int k = 3; k >= 0; --k)
+      v[k] /= v[0];
+    light.polarization = v;
+    light.polarization_axis = r_.direction(r_.require(node, path, "axis"), join(path, "axis"));
+  }
+
+  void check_rect_axes(const YAML::Node& s, const std::string& path, const Vec3& u, const Vec3& v) {
+    if (length(u) == 0) r_.fail(s["u"], join(path, "u"), "half-extent must not be zero");
+    if (length(v) == 0) r_.fail(s["v"], join(path, "v"), "half-extent must not be zero");
+    if (std::fabs(dot(u, v)) > 1e-9 * length(u) * length(v))
+      r_.fail(s["v"], join(path, "v"), "u and v must be perpendicular");
   }
 
   void detectors(const YAML::Node& node, Scene& scene) {
@@ -249,6 +320,7 @@ class SceneBuilder {
   }
 
   const YamlReader& r_;
+  std::filesystem::path base_dir_;  // relative file names start here
   std::map<std::string, int> names_;
 };
 
@@ -267,7 +339,7 @@ SceneFile load(const std::string& text, const std::string& name,
   for (const Override& o : overrides)
     apply_override(root, o);
   try {
-    return SceneBuilder(reader).build(root);
+    return SceneBuilder(reader, std::filesystem::path(name).parent_path()).build(root);
   } catch (const YAML::Exception& e) {
     // A structural surprise the checks above did not foresee still names the place.
     throw InputError(fmt::format("{}:{}:{}: {}", name, e.mark.line + 1, e.mark.column + 1, e.msg));

@@ -1,4 +1,4 @@
-add_library(stokeslux_scene STATIC shapes.cpp scene.cpp simulation.cpp)
+add_library(stokeslux_scene STATIC shapes.cpp scene.cpp simulation.cpp lights.cpp photometry.cpp)
 target_link_libraries(stokeslux_scene PUBLIC stokeslux_optics)
 
 stokeslux_layer_tests(scene_tests SOURCES shapes_test.cpp scene_test.cpp LIBS stokeslux_scene)

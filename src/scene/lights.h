@@ -1,49 +1,65 @@
 #pragma once
-// Light sources. A disc light is a Lambertian emitter of given flux on its front side,
-// unpolarized (MODEL.md section 6): radiance L = flux / (pi * area), emitted intensity per
-// unit flux cos(theta) / pi, the n = 0 kernel of the local estimate (eq. 19-20).
+// Light sources (MODEL.md section 6 and beyond). Every light has a flux (lumens) and an
+// optional polarization state (a normalized Stokes vector in the frame whose reference
+// axis is the projection of a world vector `polarization_axis` onto the plane
+// perpendicular to the ray: e.g. a luminaire behind a polarizing film).
+//   disc, rect   Lambertian emitters on their front side: radiance flux / (pi area), a body
+//                that rays can hit (it absorbs unless the light has a material)
+//   point        isotropic point source: intensity flux / (4 pi)
+//   luminaire    a point source with the goniometric distribution of a photometric file
+//                (scene/photometry.h), placed and aimed by a rotation
 
+#include <memory>
 #include <numbers>
 
 #include "core/sampling.h"
-#include "core/vec3.h"
+#include "core/stokes.h"
+#include "scene/photometry.h"
 
 namespace stokeslux {
 
-struct DiscLight {
-  Vec3 center;
-  Vec3 normal;  // unit; light leaves on this side
-  double radius = 0;
-  double flux = 0;      // lumens
-  Vec3 u_axis, v_axis;  // unit, in the disc's plane
+enum class LightKind { disc, rect, point, luminaire };
 
-  static DiscLight make(const Vec3& center, const Vec3& normal, double radius, double flux) {
-    DiscLight l;
-    l.center = center;
-    l.normal = normalize(normal);
-    l.radius = radius;
-    l.flux = flux;
-    orthonormal_basis(l.normal, l.u_axis, l.v_axis);
-    return l;
-  }
+struct Light {
+  LightKind kind = LightKind::disc;
+  Vec3 center;                            // position of point-like lights
+  Vec3 normal{0, 0, 1};                   // area lights: the emitting side
+  Vec3 u_axis{1, 0, 0}, v_axis{0, 1, 0};  // unit; luminaire: local x and y in world
+  double radius = 0;                      // disc
+  double half_u = 0, half_v = 0;          // rect
+  double flux = 0;
+  std::shared_ptr<const Photometry> photometry;  // luminaire, scaled to `flux`
+  StokesVector polarization{1, 0, 0, 0};         // L0 = 1
+  Vec3 polarization_axis{1, 0, 0};
 
-  double area() const { return std::numbers::pi * radius * radius; }
+  static Light disc(const Vec3& center, const Vec3& normal, double radius, double flux);
+  static Light rect(const Vec3& center, const Vec3& u, const Vec3& v, double flux);
+  static Light point(const Vec3& position, double flux);
+  // rotation: the luminaire's local x, y, z axes in world coordinates (columns).
+  static Light luminaire(const Vec3& position, const Vec3& local_x, const Vec3& local_y,
+                         std::shared_ptr<const Photometry> p, double flux);
+
+  bool has_area() const { return kind == LightKind::disc || kind == LightKind::rect; }
+  double area() const;
   double radiance() const { return flux / (std::numbers::pi * area()); }
 
-  // Uniform point on the disc.
-  Vec3 sample_point(double u1, double u2) const {
-    double x, y;
-    sample_unit_disc(u1, u2, x, y);
-    return center + radius * (x * u_axis + y * v_axis);
+  // A uniform point on an area light; the position of a point-like one.
+  Vec3 sample_point(double u1, double u2) const;
+  // An emission direction and the weight (emitted flux per history / flux) it carries:
+  // 1 except for luminaires, whose sampling table is coarser than their interpolation.
+  Vec3 sample_direction(double u1, double u2, double& weight) const;
+  // Emitted intensity per unit flux towards unit direction w (from the sampled point for
+  // area lights): cos / pi, 1 / (4 pi), or I(w) / flux.
+  double emission_kernel(const Vec3& w) const;
+  // The light's Stokes vector for emitted intensity (or radiance) `amount` along w.
+  Stokes emitted(const Vec3& w, double amount) const {
+    Stokes s{polarization, make_frame(w, polarization_axis)};
+    for (double& x : s.L)
+      x *= amount;
+    return s;
   }
-  // Lambertian emission direction (pdf cos / pi about the normal).
-  Vec3 sample_direction(double u1, double u2) const {
-    return sample_cosine_hemisphere(normal, u1, u2);
-  }
-  // Emitted intensity per unit flux towards unit direction w: cos / pi on the front side.
-  double emission_kernel(const Vec3& w) const {
-    const double c = dot(w, normal);
-    return c > 0 ? c / std::numbers::pi : 0;
+  bool polarized() const {
+    return polarization[1] != 0 || polarization[2] != 0 || polarization[3] != 0;
   }
 };
 

@@ -6,7 +6,7 @@ namespace stokeslux {
 
 double Scene::total_flux() const {
   double sum = 0;
-  for (const DiscLight& l : lights)
+  for (const Light& l : lights)
     sum += l.flux;
   return sum;
 }
@@ -24,8 +24,10 @@ int Scene::pick_light(double u) const {
 LightPoint Scene::sample_light_point(double u_light, double u1, double u2) const {
   LightPoint p;
   p.light = pick_light(u_light);
-  p.point = lights[p.light].sample_point(u1, u2);
-  p.pdf_area = light_pdf_area(p.light);
+  const Light& l = lights[p.light];
+  p.point = l.sample_point(u1, u2);
+  p.delta = !l.has_area();
+  p.pdf_area = p.delta ? light_choice(p.light) : light_pdf_area(p.light);
   return p;
 }
 

@@ -17,14 +17,16 @@ namespace stokeslux {
 struct LightPoint {
   Vec3 point;
   int light = -1;
-  double pdf_area = 0;  // per square metre, including the choice of the light
+  double pdf_area = 0;  // per square metre, including the choice of the light; for a
+                        // point-like light (delta) the probability of choosing it
+  bool delta = false;   // a point-like light: no area, nothing to hit
 };
 
 struct Scene {
   std::vector<Material> materials;
   std::vector<std::string> material_names;
   std::vector<Primitive> primitives;
-  std::vector<DiscLight> lights;
+  std::vector<Light> lights;
   std::vector<PointDetector> detectors;
 
   double total_flux() const;
@@ -34,7 +36,8 @@ struct Scene {
   // A light chosen in proportion to flux, then a uniform point on it.
   LightPoint sample_light_point(double u_light, double u1, double u2) const;
   // The area density sample_light_point() has at a point of light `i`.
-  double light_pdf_area(int i) const { return lights[i].flux / (total_flux() * lights[i].area()); }
+  double light_pdf_area(int i) const { return light_choice(i) / lights[i].area(); }
+  double light_choice(int i) const { return lights[i].flux / total_flux(); }
 
   // Nearest hit along the ray beyond t_min, skipping primitive `skip` (the planar
   // primitive the ray leaves, which it cannot hit again; -1 for none).

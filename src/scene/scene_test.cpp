@@ -31,8 +31,8 @@ TEST(Scene, OcclusionStopsShortOfTheTarget) {
 
 TEST(Scene, LightsArePickedInProportionToFlux) {
   Scene s;
-  s.lights.push_back(DiscLight::make({0, 0, 0}, {0, 0, 1}, 0.1, 100));
-  s.lights.push_back(DiscLight::make({0, 0, 0}, {0, 0, 1}, 0.1, 300));
+  s.lights.push_back(Light::disc({0, 0, 0}, {0, 0, 1}, 0.1, 100));
+  s.lights.push_back(Light::disc({0, 0, 0}, {0, 0, 1}, 0.1, 300));
   EXPECT_EQ(s.total_flux(), 400);
   EXPECT_EQ(s.pick_light(0.2), 0);
   EXPECT_EQ(s.pick_light(0.3), 1);
@@ -40,7 +40,7 @@ TEST(Scene, LightsArePickedInProportionToFlux) {
 }
 
 TEST(DiscLight, RadianceAndEmission) {
-  const DiscLight l = DiscLight::make({0.5, 0.5, 0.9999}, {0, 0, -1}, 0.05, 1000);
+  const Light l = Light::disc({0.5, 0.5, 0.9999}, {0, 0, -1}, 0.05, 1000);
   EXPECT_NEAR(l.radiance(), 40528.47, 0.01);  // MODEL.md section 6
   EXPECT_NEAR(l.emission_kernel({0, 0, -1}), 1 / std::numbers::pi, 1e-15);
   EXPECT_EQ(l.emission_kernel({0, 0, 1}), 0);

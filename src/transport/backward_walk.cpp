@@ -19,12 +19,11 @@ void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters&
     if (surface.light >= 0 && hit.front) {
       // The walk found a light; next-event estimation could have found it too unless the
       // last direction came from a delta lobe.
-      const DiscLight& light = scene_.lights[surface.light];
+      const Light& light = scene_.lights[surface.light];
       const double cos_light = -dot(s.dir, light.normal);
       const double pdf_light = scene_.light_pdf_area(surface.light) * hit.t * hit.t / cos_light;
       const double w = s.delta ? 1.0 : mis_weight(s.pdf, pdf_light);
-      const double pol =
-          pol_on ? measure(s.pol, unpolarized(light.radiance(), s.pol.frame)) * w : 0;
+      const double pol = pol_on ? measure(s.pol, light.emitted(-s.dir, light.radiance())) * w : 0;
       const double scalar = scalar_on ? s.scalar * light.radiance() * w : 0;
       score.pol += pol;
       score.scalar += scalar;

@@ -64,13 +64,18 @@ void BackwardWalker::connect_to_light(const Vec3& x, int primitive, const Vec3& 
                                       double& scalar, PathCounters& counters) const {
   const LightPoint lp = scene_.sample_light_point(scene_.lights.size() > 1 ? rng.uniform() : 0.0,
                                                   rng.uniform(), rng.uniform());
-  const DiscLight& light = scene_.lights[lp.light];
+  const Light& light = scene_.lights[lp.light];
   Vec3 w = x - lp.point;  // the light's direction of travel
   const double d2 = length_squared(w);
   if (d2 == 0) return;
   w = w / std::sqrt(d2);
-  const double cos_light = dot(w, light.normal);
+  // Point-like lights: intensity I(w) arrives as illuminance I / d^2 at normal incidence,
+  // and only this strategy can find them (no MIS partner). Area lights: radiance, the
+  // light's cosine, and MIS against the walk hitting the light itself.
+  const double cos_light = lp.delta ? 1.0 : dot(w, light.normal);
   if (cos_light <= 0) return;
+  const double emitted = lp.delta ? light.flux * light.emission_kernel(w) : light.radiance();
+  if (emitted <= 0) return;
   Importance imp;
   double imp_scalar = 0;
   response(w, imp, imp_scalar);
@@ -79,11 +84,10 @@ void BackwardWalker::connect_to_light(const Vec3& x, int primitive, const Vec3& 
   if (scene_.occluded(x, lp.point, primitive)) return;
   ++counters.contributions;
   const double cos_x = std::fabs(dot(w, n));
-  const double pdf_light = lp.pdf_area * d2 / cos_light;  // solid angle at x
-  const double g = cos_x * cos_light / d2 / lp.pdf_area * mis_weight(pdf_light, pdf_of(w));
-  const Stokes radiance = unpolarized(light.radiance(), make_frame(w, light.u_axis));
-  pol += measure(imp, radiance) * g;
-  scalar += imp_scalar * light.radiance() * g;
+  const double mis = lp.delta ? 1.0 : mis_weight(lp.pdf_area * d2 / cos_light, pdf_of(w));
+  const double g = cos_x * cos_light / d2 / lp.pdf_area * mis;
+  pol += measure(imp, light.emitted(w, emitted)) * g;
+  scalar += imp_scalar * emitted * g;
 }
 
 }  // namespace stokeslux

@@ -12,7 +12,7 @@ DirectEstimator::DirectEstimator(const Scene& scene, const TransportOptions& opt
 void DirectEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& counters) const {
   const bool pol_on = options_.polarized, scalar_on = options_.scalar;
   forward_walk(
-      scene_, options_, light_primitive_, rng, counters, [](const Vec3&, int, const DiscLight&) {},
+      scene_, options_, light_primitive_, rng, counters, [](const Vec3&, int, const Light&) {},
       [&](const Ray& ray, double t_end, const Stokes& Q, double q, bool first) {
         for (std::size_t k = 0; k < scene_.detectors.size(); ++k) {
           const PointDetector& det = scene_.detectors[k];

@@ -29,15 +29,17 @@ void forward_walk(const Scene& scene, const TransportOptions& options,
                   OnEmission&& on_emission, OnSegment&& on_segment, OnCollision&& on_collision) {
   const double flux = scene.total_flux();
   const int light_index = scene.pick_light(scene.lights.size() > 1 ? rng.uniform() : 0.0);
-  const DiscLight& light = scene.lights[light_index];
+  const Light& light = scene.lights[light_index];
   const Vec3 p0 = light.sample_point(rng.uniform(), rng.uniform());
-  const Vec3 d0 = light.sample_direction(rng.uniform(), rng.uniform());
+  double emission_weight;
+  const Vec3 d0 = light.sample_direction(rng.uniform(), rng.uniform(), emission_weight);
   int prim = light_primitive[light_index];
   on_emission(p0, prim, light);
 
   const bool pol_on = options.polarized, scalar_on = options.scalar;
-  Stokes Q = unpolarized(flux, make_frame(d0, light.u_axis));
-  double q = flux;
+  Stokes Q = light.emitted(d0, flux * emission_weight);
+  double q = flux * emission_weight;
+  if (q <= 0) return;
   Ray ray{p0, d0};
   for (int bounce = 0; bounce < options.max_bounces; ++bounce) {
     const Hit hit = scene.intersect(ray, prim);

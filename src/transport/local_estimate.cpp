@@ -57,7 +57,7 @@ void LocalEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& counte
   forward_walk(
       scene_, options_, light_primitive_, rng, counters,
       // n = 0: the source's own emission distribution is the kernel (cos / pi per flux).
-      [&](const Vec3& p0, int prim, const DiscLight& light) {
+      [&](const Vec3& p0, int prim, const Light& light) {
         score_detectors(
             scene_, p0, prim,
             [&](const Vec3& w, double& pol, double& scalar) {

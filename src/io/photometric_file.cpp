@@ -1,0 +1,271 @@
+#include "io/photometric_file.h"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "io/yaml_reader.h"
+
+namespace stokeslux {
+
+namespace {
+
+// More angles than any goniophotometer measures: a file claiming more is broken.
+constexpr long kMaxAngles = 100000;
+
+std::vector<std::string> read_lines(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(fmt::format("{}: cannot read the photometric file", path));
+  std::ifstream in(path, std::ios::binary);
+  std::vector<std::string> lines;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(line);
+  }
+  return lines;
+}
+
+bool parse_double(std::string_view s, double& v) {
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front())))
+    s.remove_prefix(1);
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back())))
+    s.remove_suffix(1);
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  return ec == std::errc() && p == s.data() + s.size();
+}
+
+// Whitespace- or comma-separated numbers from line `first` on, each with its line.
+class NumberStream {
+ public:
+  NumberStream(const std::string& path, const std::vector<std::string>& lines, std::size_t first)
+      : path_(path), lines_(lines), line_(first) {}
+
+  double next(const char* what) {
+    for (;;) {
+      if (line_ >= lines_.size())
+        throw InputError(
+            fmt::format("{}:{}: truncated file: expected {}", path_, lines_.size(), what));
+      const std::string& l = lines_[line_];
+      while (pos_ < l.size() &&
+             (std::isspace(static_cast<unsigned char>(l[pos_])) || l[pos_] == ','))
+        ++pos_;
+      if (pos_ >= l.size()) {
+        ++line_;
+        pos_ = 0;
+        continue;
+      }
+      std::size_t end = pos_;
+      while (end < l.size() && !std::isspace(static_cast<unsigned char>(l[end])) && l[end] != ',')
+        ++end;
+      const std::string token = l.substr(pos_, end - pos_);
+      pos_ = end;
+      double v;
+      if (!parse_double(token, v) || !std::isfinite(v))
+        fail(fmt::format("expected {} (a finite number), got '{}'", what, token));
+      return v;
+    }
+  }
+  long count(const char* what, long lo, long hi) {
+    const double v = next(what);
+    if (v != std::floor(v) || v < lo || v > hi)
+      fail(fmt::format("{} must be a whole number in [{}, {}], got {}", what, lo, hi, v));
+    return static_cast<long>(v);
+  }
+  [[noreturn]] void fail(const std::string& msg) const {
+    throw InputError(fmt::format("{}:{}: {}", path_, line_ + 1, msg));
+  }
+
+ private:
+  const std::string& path_;
+  const std::vector<std::string>& lines_;
+  std::size_t line_, pos_ = 0;
+};
+
+void check_ascending(const std::vector<double>& a, double lo, double hi, const char* what,
+                     const NumberStream& in) {
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i] < lo || a[i] > hi)
+      in.fail(fmt::format("{} {} is outside [{}, {}]", what, a[i], lo, hi));
+    if (i && a[i] <= a[i - 1])
+      in.fail(fmt::format("{} must increase, but {} follows {}", what, a[i], a[i - 1]));
+  }
+}
+
+// Expands C planes given over a symmetric range to the full circle by mirroring.
+void mirror_planes(std::vector<double>& c, std::vector<std::vector<double>>& cd, double axis) {
+  // Reflect every plane about `axis` (degrees) and merge, dropping duplicates.
+  std::vector<std::pair<double, std::vector<double>>> all;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    all.push_back({c[i], cd[i]});
+    double m = std::fmod(2 * axis - c[i] + 720, 360);
+    all.push_back({m, cd[i]});
+  }
+  std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  c.clear();
+  cd.clear();
+  for (const auto& [angle, row] : all) {
+    const double a = angle >= 360 - 1e-9 ? angle - 360 : angle;
+    if (!c.empty() && std::fabs(a - c.back()) < 1e-9) continue;
+    c.push_back(a);
+    cd.push_back(row);
+  }
+}
+
+}  // namespace
+
+std::shared_ptr<const Photometry> read_ies(const std::string& path) {
+  const std::vector<std::string> lines = read_lines(path);
+  std::size_t i = 0;
+  while (i < lines.size() && lines[i].rfind("TILT", 0) != 0)
+    ++i;
+  if (i == lines.size())
+    throw InputError(
+        fmt::format("{}:{}: not an IES LM-63 file: no TILT= line", path, lines.size()));
+  const std::string tilt =
+      lines[i].substr(lines[i].find('=') == std::string::npos ? 4 : lines[i].find('=') + 1);
+  NumberStream in(path, lines, i + 1);
+  if (tilt.rfind("INCLUDE", 0) == 0) {
+    // Lamp-to-luminaire geometry, then the tilt table: read and ignored (the file is used as
+    // measured).
+    in.next("the lamp-to-luminaire geometry");
+    const long n = in.count("the number of tilt angles", 0, kMaxAngles);
+    for (long k = 0; k < 2 * n; ++k)
+      in.next("a tilt angle or factor");
+  } else if (tilt.find("NONE") == std::string::npos) {
+    in.fail("TILT=<file> (tilt data in another file) is not supported; use TILT=NONE or INCLUDE");
+  }
+  in.next("the number of lamps");
+  in.next("the lumens per lamp");
+  const double multiplier = in.next("the candela multiplier");
+  const long nv = in.count("the number of vertical angles", 1, kMaxAngles);
+  const long nh = in.count("the number of horizontal angles", 1, kMaxAngles);
+  const long type = in.count("the photometric type", 1, 3);
+  if (type != 1)
+    in.fail(fmt::format("photometric type {} (B or A) is not supported; only type C",
+                        type == 2 ? "B" : "A"));
+  in.count("the units type", 1, 2);
+  for (const char* what : {"the width", "the length", "the height"})
+    in.next(what);
+  const double ballast = in.next("the ballast factor");
+  in.next("the ballast-lamp photometric factor");
+  in.next("the input watts");
+  if (multiplier <= 0 || ballast <= 0)
+    in.fail("the candela multiplier and ballast factor must be positive");
+  std::vector<double> gamma(nv), c(nh);
+  for (double& g : gamma)
+    g = in.next("a vertical angle");
+  check_ascending(gamma, 0, 180, "vertical angle", in);
+  for (double& h : c)
+    h = in.next("a horizontal angle");
+  check_ascending(c, 0, 360, "horizontal angle", in);
+  std::vector<std::vector<double>> cd(nh, std::vector<double>(nv));
+  for (auto& row : cd)
+    for (double& v : row) {
+      v = in.next("a candela value");
+      if (v < 0) in.fail(fmt::format("candela values must not be negative, got {}", v));
+      v *= multiplier * ballast;
+    }
+  // Horizontal symmetry of type C files: 0 only, 0-90, 0-180 (or 90-270), 0-360.
+  if (nh > 1) {
+    const double first = c.front(), last = c.back();
+    if (first == 0 && last == 90) {
+      mirror_planes(c, cd, 90);
+      mirror_planes(c, cd, 0);
+    } else if ((first == 0 && last == 180) || (first == 90 && last == 270)) {
+      mirror_planes(c, cd, first == 0 ? 0 : 90);
+    } else if (!(first == 0 && last == 360) && !(first == 0 && last > 180)) {
+      in.fail(fmt::format(
+          "horizontal angles {}..{} are not a type C range (0, 0-90, 0-180, 90-270, 0-360)", first,
+          last));
+    }
+    if (c.back() == 360 && c.front() == 0) {  // 360 repeats 0
+      c.pop_back();
+      cd.pop_back();
+    }
+  }
+  return std::make_shared<Photometry>(c, gamma, cd);
+}
+
+std::shared_ptr<const Photometry> read_eulumdat(const std::string& path) {
+  const std::vector<std::string> lines = read_lines(path);
+  auto field = [&](std::size_t index, const char* what) {
+    if (index >= lines.size())
+      throw InputError(fmt::format("{}:{}: truncated file: expected {}", path, lines.size(), what));
+    double v;
+    if (!parse_double(lines[index], v) || !std::isfinite(v))
+      throw InputError(fmt::format("{}:{}: expected {} (a finite number), got '{}'", path,
+                                   index + 1, what, lines[index]));
+    return v;
+  };
+  auto count = [&](std::size_t index, const char* what, long lo, long hi) {
+    const double v = field(index, what);
+    if (v != std::floor(v) || v < lo || v > hi)
+      throw InputError(fmt::format("{}:{}: {} must be a whole number in [{}, {}], got {}", path,
+                                   index + 1, what, lo, hi, v));
+    return static_cast<long>(v);
+  };
+  // Line numbers below are EULUMDAT's field numbers minus one.
+  const long isym = count(2, "the symmetry indicator Isym", 0, 4);
+  const long mc = count(3, "the number of C planes Mc", 1, kMaxAngles);
+  const long ng = count(5, "the number of intensities per C plane Ng", 1, kMaxAngles);
+  const double conversion = field(23, "the conversion factor for luminous intensities");
+  const long sets = count(25, "the number of standard sets of lamps", 1, 20);
+  double lamp_flux = 0;
+  for (long k = 0; k < sets; ++k)
+    lamp_flux += field(26 + 2 * sets + k, "the total flux of a lamp set");
+  std::size_t at = 26 + 6 * sets + 10;  // after the lamp sets and 10 direct ratios
+  std::vector<double> c_all(mc), gamma(ng);
+  for (long k = 0; k < mc; ++k)
+    c_all[k] = field(at++, "a C angle");
+  for (long k = 0; k < ng; ++k)
+    gamma[k] = field(at++, "a gamma angle");
+  // The planes stored: all (0), one (1), C0-C180 (2), C90-C270 (3), C0-C90 (4).
+  std::vector<double> c;
+  for (double a : c_all) {
+    const bool keep = isym == 0 || (isym == 1 && a == c_all.front()) ||
+                      (isym == 2 && a >= 0 && a <= 180) || (isym == 3 && a >= 90 && a <= 270) ||
+                      (isym == 4 && a >= 0 && a <= 90);
+    if (keep) c.push_back(a);
+  }
+  if (isym == 1) c = {0};
+  std::vector<std::vector<double>> cd(c.size(), std::vector<double>(ng));
+  for (auto& row : cd)
+    for (double& v : row) {
+      const std::size_t line = at;
+      v = field(at++, "a luminous intensity (cd/klm)");
+      if (v < 0)
+        throw InputError(fmt::format("{}:{}: luminous intensities must not be negative, got {}",
+                                     path, line + 1, v));
+      v *= conversion * lamp_flux / 1000;
+    }
+  NumberStream check(path, lines, 0);
+  check_ascending(gamma, 0, 180, "gamma angle", check);
+  if (isym == 2) mirror_planes(c, cd, 0);
+  if (isym == 3) mirror_planes(c, cd, 90);
+  if (isym == 4) {
+    mirror_planes(c, cd, 90);
+    mirror_planes(c, cd, 0);
+  }
+  return std::make_shared<Photometry>(c, gamma, cd);
+}
+
+std::shared_ptr<const Photometry> read_photometric_file(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char ch) { return std::tolower(ch); });
+  if (ext == ".ies") return read_ies(path);
+  if (ext == ".ldt") return read_eulumdat(path);
+  throw InputError(
+      fmt::format("{}: unknown photometric file type '{}' (expected .ies or .ldt)", path, ext));
+}
+
+}  // namespace stokeslux

@@ -1,0 +1,42 @@
+#pragma once
+// A goniometric intensity table in the C-gamma system (photometric type C): gamma = 0 is
+// the nadir of the luminaire (its local -z), C = 0 along local +x, C = 90 along local +y.
+// Intensities are interpolated bilinearly in (C, gamma); emission is sampled from a
+// 1-degree piecewise-constant table of the interpolated intensity, and the distribution is
+// normalized by the flux that table integrates to, so the sampled and the scored
+// distributions are the same.
+
+#include <string>
+#include <vector>
+
+#include "core/vec3.h"
+
+namespace stokeslux {
+
+class Photometry {
+ public:
+  // c_angles ascending in [0, 360), gamma_angles ascending in [0, 180] (degrees);
+  // candela[i][j] at c_angles[i], gamma_angles[j]. Full C range: symmetric files are
+  // expanded by their readers. Outside the gamma range the intensity is 0.
+  Photometry(std::vector<double> c_angles, std::vector<double> gamma_angles,
+             std::vector<std::vector<double>> candela);
+
+  // Intensity (cd) in the luminaire's local direction d (unit).
+  double intensity(const Vec3& local_dir) const;
+  // The flux the table emits (lm).
+  double flux() const { return flux_; }
+  // A local direction drawn with density proportional to the tabulated intensity, and
+  // intensity(d) / (flux() * pdf(d)), the weight that corrects for the table's 1-degree steps.
+  Vec3 sample(double u1, double u2, double& weight) const;
+
+ private:
+  double intensity(double c_deg, double gamma_deg) const;
+
+  std::vector<double> c_, gamma_;
+  std::vector<std::vector<double>> cd_;
+  std::vector<double> cell_cdf_;    // over kCells gamma x C cells of 1 degree
+  std::vector<double> cell_value_;  // interpolated intensity at each cell centre
+  double flux_ = 0;
+};
+
+}  // namespace stokeslux

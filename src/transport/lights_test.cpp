@@ -1,0 +1,239 @@
+// Lights beyond the paper's disc: point sources, rectangles, luminaires from IES and
+// EULUMDAT files, and polarized emission.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "optics/interaction.h"
+#include "transport/test_scenes.h"
+
+namespace stokeslux {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run;
+constexpr double kPi = std::numbers::pi;
+
+// An IES LM-63-2002 file of a rotationally symmetric luminaire: I(gamma) at 0, 5, ..., 180.
+std::string ies_text(const std::function<double(double)>& intensity) {
+  std::string s =
+      "IESNA:LM-63-2002\n[TEST] stokeslux test luminaire\n[MANUFAC] none\nTILT=NONE\n"
+      "1 1000 1.0 37 1 1 2 0.1 0.1 0.05\n1.0 1.0 20\n";
+  for (int g = 0; g <= 180; g += 5)
+    s += fmt::format("{} ", g);
+  s += "\n0\n";
+  for (int g = 0; g <= 180; g += 5)
+    s += fmt::format("{:.9g} ", intensity(g));
+  return s + "\n";
+}
+
+// The same luminaire as EULUMDAT: symmetric about the vertical axis (Isym 1), cd/klm with
+// a 1000 lm lamp set.
+std::string ldt_text(const std::function<double(double)>& intensity) {
+  std::vector<std::string> l = {
+      "stokeslux", "1",   "1",   "24", "15",  "37",  "5",    "report", "test", "1", "test.ldt",
+      "2026",      "100", "100", "50", "100", "100", "0",    "0",      "0",    "0", "100",
+      "100",       "1.0", "0",   "1",  "1",   "LED", "1000", "3000",   "80",   "20"};
+  for (int k = 0; k < 10; ++k)
+    l.push_back("0.5");
+  for (int c = 0; c < 360; c += 15)
+    l.push_back(std::to_string(c));
+  for (int g = 0; g <= 180; g += 5)
+    l.push_back(std::to_string(g));
+  for (int g = 0; g <= 180; g += 5)
+    l.push_back(fmt::format("{:.9g}", intensity(g)));
+  std::string s;
+  for (const std::string& x : l)
+    s += x + "\n";
+  return s;
+}
+
+fs::path write_temp(const std::string& name, const std::string& text) {
+  const fs::path p = fs::temp_directory_path() / ("stokeslux_lights_test_" + name);
+  std::ofstream(p) << text;
+  return p;
+}
+
+double cosine_law(double g) {
+  return g < 90 ? 300 * std::cos(g * kPi / 180) : 0;
+}
+double isotropic(double) {
+  return 80;
+}
+
+std::string open_scene(const std::string& light, const std::string& extra = "") {
+  return "lights: [" + light + "]\n" + extra +
+         "detectors:\n"
+         "  - {name: below, position: [0, 0, 0], normal: [0, 0, 1]}\n"
+         "  - {name: off, position: [1.2, 0.4, 0], normal: [0, 0, 1]}\n"
+         "  - {name: tilted, position: [0.5, -0.3, 0.2], normal: [0.3, 0.2, 1]}\n"
+         "  - {name: wall, position: [1.5, 0, 1], normal: [-1, 0, 0]}\n";
+}
+
+// E = I(theta) cos(theta') / d^2 for a luminaire at (0, 0, 2) aimed down.
+void check_luminaire(const std::function<double(double)>& intensity, const std::string& file,
+                     double tolerance) {
+  const std::string text = open_scene(
+      fmt::format("{{type: luminaire, file: {}, position: [0, 0, 2], rotate: [0, 0, 30]}}", file));
+  const SceneFile f = load_scene_text(text, "open.yaml");
+  for (EstimatorKind k : {EstimatorKind::local, EstimatorKind::backward}) {
+    const RunResult r = run(f, k, 2000);
+    for (std::size_t i = 0; i < f.scene.detectors.size(); ++i) {
+      const PointDetector& det = f.scene.detectors[i];
+      const Vec3 w = det.position - Vec3{0, 0, 2};
+      const double d = length(w);
+      const double gamma = std::acos(-w.z / d) * 180 / kPi;
+      const double cos_det = std::max(0.0, -dot(w / d, det.normal));
+      const double expected = intensity(gamma) * cos_det / (d * d);
+      EXPECT_NEAR(r.detectors[i].pol.mean, expected,
+                  4 * r.detectors[i].pol.err + tolerance * expected)
+          << file << " " << det.name << " " << estimator_name(k);
+    }
+  }
+}
+
+TEST(Luminaire, IsotropicIesFileGivesTheInverseSquareLaw) {
+  const fs::path p = write_temp("iso.ies", ies_text(isotropic));
+  check_luminaire(isotropic, p.string(), 1e-9);
+  // Its flux: 4 pi I.
+  const SceneFile f = load_scene_text(
+      open_scene(fmt::format("{{type: luminaire, file: {}, position: [0, 0, 2]}}", p.string())),
+      "o.yaml");
+  EXPECT_NEAR(f.scene.lights[0].flux, 4 * kPi * 80, 1e-6 * 4 * kPi * 80);
+}
+
+TEST(Luminaire, CosineIesFileGivesICosTheta) {
+  // Linear interpolation between 5-degree steps of a cosine is good to about 0.1 %.
+  check_luminaire(cosine_law, write_temp("cos.ies", ies_text(cosine_law)).string(), 2e-3);
+}
+
+TEST(Luminaire, EulumdatAndIesOfTheSameLuminaireGiveTheSameIlluminance) {
+  const fs::path ies = write_temp("same.ies", ies_text(cosine_law));
+  const fs::path ldt = write_temp("same.ldt", ldt_text(cosine_law));
+  const SceneFile a = load_scene_text(
+      open_scene(fmt::format("{{type: luminaire, file: {}, position: [0, 0, 2]}}", ies.string())),
+      "a.yaml");
+  const SceneFile b = load_scene_text(
+      open_scene(fmt::format("{{type: luminaire, file: {}, position: [0, 0, 2]}}", ldt.string())),
+      "b.yaml");
+  EXPECT_NEAR(a.scene.lights[0].flux, b.scene.lights[0].flux, 1e-9 * a.scene.lights[0].flux);
+  EXPECT_NEAR(a.scene.lights[0].flux, kPi * 300, 0.002 * kPi * 300);  // integral of I0 cos
+  const RunResult ra = run(a, EstimatorKind::local, 1000), rb = run(b, EstimatorKind::local, 1000);
+  for (std::size_t i = 0; i < ra.detectors.size(); ++i)
+    EXPECT_NEAR(ra.detectors[i].pol.mean, rb.detectors[i].pol.mean,
+                1e-9 * (1 + ra.detectors[i].pol.mean));
+}
+
+TEST(Luminaire, SampledEmissionAgreesWithTheTabulatedKernel) {
+  // Forward photons drawn from the intensity table (local) against the table evaluated
+  // towards the floor (backward, next-event estimation) via a diffuse floor: the ceiling
+  // detector sees only reflected light.
+  const fs::path p = write_temp("kernel.ies", ies_text(cosine_law));
+  const std::string text = fmt::format(R"(
+materials: {{paint: {{type: lambert, reflectance: 0.6}}}}
+surfaces: [{{type: rect, center: [0, 0, 0], u: [3, 0, 0], v: [0, 3, 0], material: paint}}]
+lights: [{{type: luminaire, file: {}, position: [0.3, 0, 2], rotate: [20, 0, 0], flux: 2000}}]
+detectors:
+  - {{name: ceiling, position: [0, 0, 3], normal: [0, 0, -1]}}
+  - {{name: side, position: [-1, 1, 3], normal: [0, 0, -1]}}
+simulation: {{seed: 5}}
+)",
+                                       p.string());
+  const SceneFile f = load_scene_text(text, "floor.yaml");
+  EXPECT_EQ(f.scene.lights[0].flux, 2000);
+  const RunResult local = run(f, EstimatorKind::local, 400000);
+  const RunResult backward = run(f, EstimatorKind::backward, 200000);
+  for (std::size_t i = 0; i < local.detectors.size(); ++i) {
+    const Estimate &a = local.detectors[i].pol, &b = backward.detectors[i].pol;
+    EXPECT_GT(a.mean, 0);
+    EXPECT_NEAR(a.mean, b.mean, 4 * std::hypot(a.err, b.err)) << f.scene.detectors[i].name;
+    EXPECT_LT(a.err, 0.02 * a.mean);
+  }
+}
+
+TEST(PointLight, InverseSquareLaw) {
+  const SceneFile f =
+      load_scene_text(open_scene("{type: point, position: [0, 0, 2], flux: 1000}"), "p.yaml");
+  const RunResult r = run(f, EstimatorKind::backward, 1000);
+  for (std::size_t i = 0; i < f.scene.detectors.size(); ++i) {
+    const PointDetector& det = f.scene.detectors[i];
+    const Vec3 w = det.position - Vec3{0, 0, 2};
+    const double d = length(w);
+    const double expected = 1000 / (4 * kPi) * std::max(0.0, -dot(w / d, det.normal)) / (d * d);
+    EXPECT_NEAR(r.detectors[i].pol.mean, expected, 1e-9 * (1 + expected)) << det.name;
+  }
+}
+
+TEST(RectLight, ForwardAndBackwardAgreeInABox) {
+  const std::string text = R"(
+materials: {paint: {type: mix, specular_fraction: 0.3, ior: 1.5, diffuse_reflectance: 0.6}}
+surfaces: [{type: box, min: [0, 0, 0], max: [2, 1.5, 1], material: paint, facing: inward}]
+lights: [{type: rect, center: [1, 0.75, 0.999], u: [0.2, 0, 0], v: [0, -0.1, 0], flux: 500}]
+detectors:
+  - {position: [0.5, 0.5, 0], normal: [0, 0, 1]}
+  - {position: [1.5, 1.0, 0], normal: [0, 0, 1]}
+  - {position: [0, 0.7, 0.5], normal: [1, 0, 0]}
+simulation: {seed: 9}
+)";
+  const SceneFile f = load_scene_text(text, "box.yaml");
+  EXPECT_EQ(f.scene.lights[0].normal.z, -1);  // u x v faces down
+  const RunResult c = run(f, EstimatorKind::complete, 200000);
+  const RunResult b = run(f, EstimatorKind::backward, 200000);
+  for (std::size_t i = 0; i < c.detectors.size(); ++i) {
+    EXPECT_NEAR(c.detectors[i].pol.mean, b.detectors[i].pol.mean,
+                4 * std::hypot(c.detectors[i].pol.err, b.detectors[i].pol.err));
+    EXPECT_NEAR(c.detectors[i].direct.mean, b.detectors[i].direct.mean,
+                4 * std::hypot(c.detectors[i].direct.err, b.detectors[i].direct.err));
+  }
+}
+
+TEST(PolarizedLight, SPolarizedLightReflectsWithRsNotTheUnpolarizedReflectance) {
+  // The one-plate scene of specular_paths_test with light polarized along y, which is
+  // perpendicular to the planes of incidence of detectors on the x axis (s-polarized).
+  const char* text = R"(
+materials: {glass: {type: fresnel, ior: 1.5}}
+surfaces: [{type: rect, center: [0, 0, 1], u: [6, 0, 0], v: [0, 6, 0], material: glass}]
+lights:
+  - {type: disc, center: [0, 0, 0.5], normal: [0, 0, 1], radius: 0.2, flux: 1000,
+     polarization: {stokes: [1, 1, 0, 0], axis: [0, 1, 0]}}
+detectors: [{name: d, position: [1.5, 0, 0], normal: [0, 0, 1]}]
+simulation: {seed: 13}
+)";
+  const SceneFile f = load_scene_text(text, "plate");
+  const Light& light = f.scene.lights[0];
+  EXPECT_TRUE(light.polarized());
+  const Vec3 det = f.scene.detectors[0].position;
+  // Reference: integrate over the disc with each ray's own frames.
+  double pol = 0, scalar = 0;
+  const int n = 200;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const double rho = 0.2 * std::sqrt((i + 0.5) / n), phi = 2 * kPi * (j + 0.5) / n;
+      const Vec3 y{rho * std::cos(phi), rho * std::sin(phi), 0.5};
+      const Vec3 image = y + Vec3{0, 0, 1};
+      const double D = length(det - image), c = 1.5 / D;
+      const Vec3 d1 = (det - image) / D;  // after the reflection
+      const Vec3 d0{d1.x, d1.y, -d1.z};   // before it
+      const Mueller m = fresnel_mueller(1.5, c);
+      const double t = interact(light.emitted(d0, 1), {0, 0, 1}, d1, m).L[0];
+      const double g = light.radiance() * c * c / (D * D) * light.area() / (n * n);
+      pol += t * g;
+      scalar += m(0, 0) * g;
+    }
+  const RunResult r = run(f, EstimatorKind::complete, 300000);
+  const DetectorResult& d = r.detectors[0];
+  EXPECT_NEAR(d.pol.mean, pol, 4 * d.pol.err);
+  EXPECT_NEAR(d.scalar.mean, scalar, 4 * d.scalar.err);
+  // At about 40 degrees s-light reflects 1.7 times the unpolarized average.
+  EXPECT_GT(pol / scalar, 1.5);
+  EXPECT_GT(d.diff.mean, 10 * d.diff.err);
+}
+
+}  // namespace
+}  // namespace stokeslux
