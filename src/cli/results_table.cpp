@@ -24,7 +24,12 @@ std::string results_table(const Scene& scene, const RunResult& r) {
                               "dE/E_scalar (%)", "E_direct (lx)", "R (%)", "FOM (1/s)");
   if (local) s += fmt::format("  {:>22}  {:>20}", "local estimate (lx)", "missed by local");
   s += "\n";
+  std::vector<bool> in_grid(r.detectors.size(), false);
+  for (const DetectorGrid& g : scene.grids)
+    for (std::size_t k = g.first; k < g.first + static_cast<std::size_t>(g.nx) * g.ny; ++k)
+      in_grid[k] = true;
   for (std::size_t i = 0; i < r.detectors.size(); ++i) {
+    if (in_grid[i]) continue;  // grids are summarized below; their points are in the JSON
     const DetectorResult& d = r.detectors[i];
     const double R = relative_error(d, t.polarized);
     s += fmt::format("{:<{}}  {:>22}  {:>22}  {:>20}  {:>18}  {:>20}  {:>7.3g}  {:>9.3g}",
@@ -36,6 +41,19 @@ std::string results_table(const Scene& scene, const RunResult& r) {
       s += fmt::format("  {:>22}  {:>20}", cell(true, t.polarized ? d.local_pol : d.local_scalar),
                        cell(true, d.missed));
     s += "\n";
+  }
+  for (std::size_t g = 0; g < r.grids.size(); ++g) {
+    const GridResult& m = r.grids[g];
+    auto line = [&](const char* what, const GridMetrics& x) {
+      return fmt::format(
+          "  {}: E_avg {} lx, E_min {} lx, E_max {} lx, U0 {}\n", what,
+          format_with_error(x.avg.mean, x.avg.err), format_with_error(x.min.mean, x.min.err),
+          format_with_error(x.max.mean, x.max.err), format_with_error(x.u0.mean, x.u0.err));
+    };
+    s += fmt::format("grid {} ({} x {} points):\n", scene.grids[g].name, scene.grids[g].nx,
+                     scene.grids[g].ny);
+    if (t.polarized) s += line("with polarization   ", m.pol);
+    if (t.scalar) s += line("without polarization", m.scalar);
   }
   s += fmt::format(
       "{} histories in {} ({:.3g} histories/s) on {} threads; estimator {}, polarization {}, "

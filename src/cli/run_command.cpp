@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
+
+#include "cli/python_tool.h"
 #include "cli/results_table.h"
 #include "cli/run_options.h"
 #include "cli/usage_error.h"
@@ -35,6 +38,14 @@ int run(const RunArgs& a) {
       throw UsageError(e.what());
     }
     fmt::print("results written to {}\n", a.out);
+    if (!file.scene.grids.empty()) {
+      // Pictures of each grid beside the JSON: OUT_GRID_E_pol.png and so on.
+      const std::string prefix =
+          (std::filesystem::path(a.out).parent_path() / std::filesystem::path(a.out).stem())
+              .string();
+      if (!run_python_tool("plot_grid.py", {a.out, prefix})) return 1;
+      fmt::print("grid pictures written to {}_*.png\n", prefix);
+    }
   }
   return 0;
 }

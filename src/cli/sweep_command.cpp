@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "cli/python_tool.h"
 #include "cli/run_options.h"
 #include "cli/usage_error.h"
 #include "io/output_file.h"
@@ -23,20 +24,6 @@ struct SweepArgs {
   std::string out;
   RunOptions options;
 };
-
-// The Python with matplotlib: Debian's own interpreter first (a pyenv or venv python on
-// PATH usually lacks python3-matplotlib), unless STOKESLUX_PYTHON names one.
-std::string python() {
-  if (const char* p = std::getenv("STOKESLUX_PYTHON")) return p;
-  return fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-}
-
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s)
-    q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
 
 Override parse_param(const std::string& text, std::vector<std::string>& values) {
   Override key;
@@ -95,14 +82,9 @@ int sweep(const SweepArgs& a) {
   } catch (const fs::filesystem_error& e) {
     throw UsageError(fmt::format("--out {}: {}", out_dir, e.what()));
   }
-  const std::string cmd = fmt::format("{} {} {} {}", shell_quote(python()),
-                                      shell_quote(STOKESLUX_TOOLS_DIR "/plot_sweep.py"),
-                                      shell_quote((fs::path(out_dir) / "sweep.csv").string()),
-                                      shell_quote((fs::path(out_dir) / "sweep.png").string()));
-  if (std::system(cmd.c_str()) != 0) {
-    fmt::print(stderr, "stokeslux: error: the plot could not be drawn ({})\n", cmd);
+  if (!run_python_tool("plot_sweep.py", {(fs::path(out_dir) / "sweep.csv").string(),
+                                         (fs::path(out_dir) / "sweep.png").string()}))
     return 1;
-  }
   fmt::print("table.md, sweep.csv, sweep.json and sweep.png written to {}\n", out_dir);
   return 0;
 }

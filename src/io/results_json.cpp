@@ -63,6 +63,28 @@ nlohmann::ordered_json results_to_json(const Scene& scene, const RunResult& r,
     dets.push_back(o);
   }
   j["detectors"] = dets;
+  nlohmann::ordered_json grids = nlohmann::ordered_json::array();
+  for (std::size_t g = 0; g < r.grids.size(); ++g) {
+    const DetectorGrid& grid = scene.grids[g];
+    nlohmann::ordered_json o;
+    o["name"] = grid.name;
+    o["nx"] = grid.nx;
+    o["ny"] = grid.ny;
+    o["corner"] = vec(grid.corner);
+    o["u"] = vec(grid.u);
+    o["v"] = vec(grid.v);
+    o["first_detector"] = grid.first;
+    auto metrics = [&](const GridMetrics& m, const std::string& suffix) {
+      put(o, "E_avg_" + suffix, m.avg);
+      put(o, "E_min_" + suffix, m.min);
+      put(o, "E_max_" + suffix, m.max);
+      put(o, "U0_" + suffix, m.u0);
+    };
+    if (t.polarized) metrics(r.grids[g].pol, "pol");
+    if (t.scalar) metrics(r.grids[g].scalar, "scalar");
+    grids.push_back(o);
+  }
+  j["grids"] = grids;
   return j;
 }
 

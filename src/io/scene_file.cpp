@@ -272,8 +272,11 @@ class SceneBuilder {
       const YAML::Node d = node[i];
       const std::string path = join("detectors", i);
       if (!d.IsMap()) r_.fail(d, path, "expected a map with a position and a normal");
+      if (d["type"] && r_.choice(d["type"], join(path, "type"), {"point", "grid"}) == 1) {
+        grid(d, path, scene, seen);
+        continue;
+      }
       r_.check_map(d, path, {"type", "name", "position", "normal", "radius"});
-      if (d["type"]) r_.choice(d["type"], join(path, "type"), {"point"});
       PointDetector det;
       det.name = d["name"] ? r_.string(d["name"], join(path, "name")) : fmt::format("P{}", i);
       if (det.name.empty()) r_.fail(d["name"], join(path, "name"), "must not be empty");
@@ -285,6 +288,38 @@ class SceneBuilder {
       if (d["radius"]) det.radius = r_.positive(d["radius"], join(path, "radius"));
       scene.detectors.push_back(det);
     }
+  }
+
+  void grid(const YAML::Node& d, const std::string& path, Scene& scene,
+            std::map<std::string, int>& seen) {
+    r_.check_map(d, path, {"type", "name", "corner", "u", "v", "nx", "ny", "radius"});
+    DetectorGrid g;
+    g.name = r_.string(r_.require(d, path, "name"), join(path, "name"));
+    if (g.name.empty() || g.name.find('/') != std::string::npos)
+      r_.fail(d["name"], join(path, "name"), "must be a non-empty name without '/'");
+    if (!seen.emplace(g.name, 1).second)
+      r_.fail(d["name"], join(path, "name"), fmt::format("duplicate detector name '{}'", g.name));
+    g.corner = point(d, path, "corner");
+    g.u = point(d, path, "u");
+    g.v = point(d, path, "v");
+    if (length(cross(g.u, g.v)) == 0)
+      r_.fail(d["v"], join(path, "v"), "u and v must be non-zero and not parallel");
+    // At most a million points: beyond that a grid is a mistake, not a calculation.
+    g.nx = static_cast<int>(r_.integer(r_.require(d, path, "nx"), join(path, "nx"), 1, 1000));
+    g.ny = static_cast<int>(r_.integer(r_.require(d, path, "ny"), join(path, "ny"), 1, 1000));
+    const double radius = d["radius"] ? r_.positive(d["radius"], join(path, "radius")) : 0.02;
+    const Vec3 normal = normalize(cross(g.u, g.v));
+    g.first = scene.detectors.size();
+    for (int i = 0; i < g.nx; ++i)
+      for (int j = 0; j < g.ny; ++j) {
+        PointDetector p;
+        p.name = fmt::format("{}/{}/{}", g.name, i, j);
+        p.position = g.corner + ((i + 0.5) / g.nx) * g.u + ((j + 0.5) / g.ny) * g.v;
+        p.normal = normal;
+        p.radius = radius;
+        scene.detectors.push_back(p);
+      }
+    scene.grids.push_back(g);
   }
 
   void simulation(const YAML::Node& s, SimulationSettings& rs) {

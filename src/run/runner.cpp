@@ -15,10 +15,28 @@ namespace stokeslux {
 namespace {
 
 constexpr std::uint64_t kChunk = 1024;         // histories per chunk
-constexpr std::uint64_t kChunksPerRound = 64;  // chunks between progress reports
+constexpr std::uint64_t kChunksPerRound = 64;  // chunks between progress reports and checks
 
 Estimate estimate(const SampleSum& s, std::uint64_t n) {
   return {s.mean(n), s.standard_error(n)};
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The largest relative error of the primary quantity (E_pol, or E_scalar without polarized
+// transport) over the detectors. A detector that has scored nothing at all counts as
+// converged: with no light reaching it there is nothing to wait for.
+double max_relative_error(const std::vector<DetectorTally>& total, std::size_t n_det,
+                          std::uint64_t n, bool polarized) {
+  double worst = 0;
+  for (std::size_t k = 0; k < n_det; ++k) {
+    const SampleSum& s = polarized ? total[k].pol : total[k].scalar;
+    const double mean = s.mean(n), err = s.standard_error(n);
+    if (mean != 0) worst = std::max(worst, std::fabs(err / mean));
+  }
+  return worst;
 }
 
 }  // namespace
@@ -37,36 +55,32 @@ LocalPart local_part(EstimatorKind k) {
 void trace_histories(const Estimator& estimator, std::uint64_t seed, bool polarized,
                      LocalPart local, std::uint64_t first, std::uint64_t count,
                      HistoryScores& scratch, std::vector<DetectorTally>& tallies,
-                     PathCounters& counters) {
+                     PathCounters& counters, const std::vector<DetectorGrid>& grids) {
   for (std::uint64_t i = first; i < first + count; ++i) {
     Rng rng(seed, i);
     scratch.clear();
     estimator.trace(rng, scratch, counters);
-    add_history(scratch, tallies, polarized, local);
+    add_history(scratch, tallies, polarized, local, grids);
   }
 }
 
-namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-// The largest relative error of the primary quantity (E_pol, or E_scalar without polarized
-// transport) over the detectors. A detector that has scored nothing at all counts as
-// converged: with no light reaching it there is nothing to wait for.
-double max_relative_error(const std::vector<DetectorTally>& total, std::uint64_t n,
-                          bool polarized) {
-  double worst = 0;
-  for (const DetectorTally& t : total) {
-    const SampleSum& s = polarized ? t.pol : t.scalar;
-    const double mean = s.mean(n), err = s.standard_error(n);
-    if (mean != 0) worst = std::max(worst, std::fabs(err / mean));
+GridMetrics grid_metrics(const DetectorGrid& g, const std::vector<DetectorResult>& points,
+                         const Estimate& average, bool polarized) {
+  GridMetrics m;
+  m.avg = average;
+  const std::size_t n = static_cast<std::size_t>(g.nx) * g.ny;
+  for (std::size_t k = g.first; k < g.first + n; ++k) {
+    const Estimate& e = polarized ? points[k].pol : points[k].scalar;
+    if (k == g.first || e.mean < m.min.mean) m.min = e;
+    if (k == g.first || e.mean > m.max.mean) m.max = e;
   }
-  return worst;
+  if (m.avg.mean > 0) {
+    const double u0 = m.min.mean / m.avg.mean;
+    const double rel_min = m.min.mean > 0 ? m.min.err / m.min.mean : 0;
+    m.u0 = {u0, u0 * std::hypot(rel_min, m.avg.err / m.avg.mean)};
+  }
+  return m;
 }
-
-}  // namespace
 
 RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   const auto start = std::chrono::steady_clock::now();
@@ -74,13 +88,14 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   const std::unique_ptr<Estimator> estimator = make_estimator(sim.estimator, scene, sim.transport);
   const int threads = settings.threads > 0 ? settings.threads : omp_get_num_procs();
   const std::size_t n_det = scene.detectors.size();
+  const std::size_t n_tally = n_det + scene.grids.size();  // grid averages after the points
   const LocalPart local = local_part(sim.estimator);
   const bool polarized = sim.transport.polarized;
 
-  std::vector<DetectorTally> total(n_det);
+  std::vector<DetectorTally> total(n_tally);
   PathCounters counters;
   std::vector<std::vector<DetectorTally>> chunk_tallies(kChunksPerRound,
-                                                        std::vector<DetectorTally>(n_det));
+                                                        std::vector<DetectorTally>(n_tally));
   std::vector<PathCounters> chunk_counters(kChunksPerRound);
   std::vector<HistoryScores> scratch(threads, HistoryScores(n_det));
 
@@ -108,18 +123,19 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
         chunk_counters[c] = {};
         const std::uint64_t first = (round_start + c) * kChunk;
         trace_histories(*estimator, sim.seed, polarized, local, first,
-                        std::min(kChunk, max_n - first), mine, chunk_tallies[c], chunk_counters[c]);
+                        std::min(kChunk, max_n - first), mine, chunk_tallies[c], chunk_counters[c],
+                        scene.grids);
       }
     }
     const std::int64_t completed = std::min<std::int64_t>(next, in_round);
     // In chunk order, whatever thread computed each chunk.
     for (std::int64_t c = 0; c < completed; ++c) {
-      for (std::size_t k = 0; k < n_det; ++k)
+      for (std::size_t k = 0; k < n_tally; ++k)
         total[k].merge(chunk_tallies[c][k]);
       counters.merge(chunk_counters[c]);
     }
     done = std::min(max_n, (round_start + completed) * kChunk);
-    rel_error = max_relative_error(total, done, polarized);
+    rel_error = max_relative_error(total, n_det, done, polarized);
     if (settings.progress)
       settings.progress(
           {done, max_n, seconds_since(start), rel_error, sim.target_rel_error, sim.time_limit});
@@ -141,11 +157,18 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   r.stop_reason = reason;
   r.counters = counters;
   r.has_local_part = local != LocalPart::none;
-  for (const DetectorTally& t : total)
+  for (std::size_t k = 0; k < n_det; ++k) {
+    const DetectorTally& t = total[k];
     r.detectors.push_back({estimate(t.pol, done), estimate(t.scalar, done), estimate(t.diff, done),
                            estimate(t.direct, done), estimate(t.indirect, done),
                            estimate(t.local_pol, done), estimate(t.local_scalar, done),
                            estimate(t.missed, done)});
+  }
+  for (std::size_t g = 0; g < scene.grids.size(); ++g) {
+    const DetectorTally& t = total[n_det + g];
+    r.grids.push_back({grid_metrics(scene.grids[g], r.detectors, estimate(t.pol, done), true),
+                       grid_metrics(scene.grids[g], r.detectors, estimate(t.scalar, done), false)});
+  }
   return r;
 }
 

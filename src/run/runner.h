@@ -35,11 +35,15 @@ struct RunSettings {
 
 RunResult run_simulation(const Scene& scene, const RunSettings& settings);
 
+// A grid's metrics from its points' results and its per-history average.
+GridMetrics grid_metrics(const DetectorGrid& g, const std::vector<DetectorResult>& points,
+                         const Estimate& average, bool polarized);
+
 // Histories [first, first + count) on the calling thread, added to `tallies`.
 LocalPart local_part(EstimatorKind k);
 void trace_histories(const Estimator& estimator, std::uint64_t seed, bool polarized,
                      LocalPart local, std::uint64_t first, std::uint64_t count,
                      HistoryScores& scratch, std::vector<DetectorTally>& tallies,
-                     PathCounters& counters);
+                     PathCounters& counters, const std::vector<DetectorGrid>& grids = {});
 
 }  // namespace stokeslux

@@ -17,4 +17,14 @@ struct PointDetector {
   double radius = 0.02;
 };
 
+// A calculation grid (EN 12464-1 style): nx * ny points at the cell centres of the
+// rectangle corner + [0, 1] u + [0, 1] v, all with normal u x v. Its points are ordinary
+// detectors, named NAME/i/j, stored consecutively from `first`.
+struct DetectorGrid {
+  std::string name;
+  Vec3 corner, u, v;
+  int nx = 0, ny = 0;
+  std::size_t first = 0;  // index of point (0, 0) in Scene::detectors; (i, j) is first + i * ny + j
+};
+
 }  // namespace stokeslux

@@ -46,6 +46,19 @@ struct PathCounters {
   }
 };
 
+// The lighting metrics of a grid (EN 12464-1): average, minimum, maximum and uniformity
+// U0 = E_min / E_avg. The average's error comes from the per-history grid average (it
+// accounts for the correlation between points); E_min and E_max are the points with the
+// smallest and largest mean, with those points' errors (the minimum of noisy estimates is
+// biased low by a fraction of them); U0's error is propagated from both.
+struct GridMetrics {
+  Estimate avg, min, max, u0;
+};
+
+struct GridResult {
+  GridMetrics pol, scalar;
+};
+
 struct RunResult {
   std::uint64_t histories = 0;
   double seconds = 0;
@@ -53,6 +66,7 @@ struct RunResult {
   SimulationSettings settings;
   StopReason stop_reason = StopReason::histories;
   std::vector<DetectorResult> detectors;  // in the order of Scene::detectors
+  std::vector<GridResult> grids;          // in the order of Scene::grids
   bool has_local_part = false;            // local_pol / local_scalar are filled
 
   // The estimate contains the pure local estimate as a part worth showing beside it.

@@ -27,7 +27,8 @@ struct Scene {
   std::vector<std::string> material_names;
   std::vector<Primitive> primitives;
   std::vector<Light> lights;
-  std::vector<PointDetector> detectors;
+  std::vector<PointDetector> detectors;  // grid points included
+  std::vector<DetectorGrid> grids;
 
   double total_flux() const;
   // Picks a light with probability proportional to its flux; u uniform in [0, 1).

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/stats.h"
+#include "scene/detectors.h"
 #include "transport/history.h"
 
 namespace stokeslux {
@@ -34,12 +35,25 @@ struct DetectorTally {
   }
 };
 
-inline void add_history(const HistoryScores& h, std::vector<DetectorTally>& tallies, bool polarized,
-                        LocalPart local) {
+// tallies holds one entry per detector and then one per grid, whose pol and scalar sums
+// take the history's average over the grid's points.
+inline void add_history(const HistoryScores& h, std::vector<DetectorTally>& tallies,
+                        bool polarized, LocalPart local, const std::vector<DetectorGrid>& grids) {
   const std::vector<double>& primary = polarized ? h.pol : h.scalar;
   const std::vector<double>& lp = local == LocalPart::separate ? h.local_pol : h.pol;
   const std::vector<double>& ls = local == LocalPart::separate ? h.local_scalar : h.scalar;
-  for (std::size_t i = 0; i < tallies.size(); ++i) {
+  const std::size_t n_det = h.pol.size();
+  for (std::size_t g = 0; g < grids.size(); ++g) {
+    const std::size_t n = static_cast<std::size_t>(grids[g].nx) * grids[g].ny;
+    double pol = 0, scalar = 0;
+    for (std::size_t k = grids[g].first; k < grids[g].first + n; ++k) {
+      pol += h.pol[k];
+      scalar += h.scalar[k];
+    }
+    tallies[n_det + g].pol.add(pol / n);
+    tallies[n_det + g].scalar.add(scalar / n);
+  }
+  for (std::size_t i = 0; i < n_det; ++i) {
     DetectorTally& t = tallies[i];
     t.pol.add(h.pol[i]);
     t.scalar.add(h.scalar[i]);

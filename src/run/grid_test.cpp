@@ -1,0 +1,71 @@
+// Calculation grids: their points and their EN 12464-1 metrics.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "io/scene_file.h"
+#include "run/runner.h"
+
+namespace stokeslux {
+namespace {
+
+const char* kRoom = R"(
+materials: {wall: {type: mix, specular_fraction: 0.3, ior: 1.5, diffuse_reflectance: 0.6}}
+surfaces: [{type: box, min: [0, 0, 0], max: [2, 1, 1], material: wall, facing: inward}]
+lights: [{type: disc, center: [0.6, 0.5, 0.999], normal: [0, 0, -1], radius: 0.1, flux: 1000}]
+detectors:
+  - {name: centre, position: [1, 0.5, 0], normal: [0, 0, 1]}
+  - {type: grid, name: work, corner: [0.1, 0.1, 0.4], u: [1.8, 0, 0], v: [0, 0.8, 0], nx: 6, ny: 4}
+  - {type: grid, name: wall, corner: [2, 0.1, 0.1], u: [0, 0.8, 0], v: [0, 0, 0.8], nx: 3, ny: 3}
+simulation: {histories: 30000, seed: 4}
+)";
+
+TEST(Grid, PointsAtCellCentresWithTheNormalOfUCrossV) {
+  const SceneFile f = load_scene_text(kRoom, "room.yaml");
+  ASSERT_EQ(f.scene.detectors.size(), 1u + 24 + 9);
+  ASSERT_EQ(f.scene.grids.size(), 2u);
+  const DetectorGrid& g = f.scene.grids[0];
+  EXPECT_EQ(g.first, 1u);
+  const PointDetector& p = f.scene.detectors[g.first + 2 * g.ny + 1];  // (i, j) = (2, 1)
+  EXPECT_EQ(p.name, "work/2/1");
+  EXPECT_NEAR(p.position.x, 0.1 + 2.5 / 6 * 1.8, 1e-12);
+  EXPECT_NEAR(p.position.y, 0.1 + 1.5 / 4 * 0.8, 1e-12);
+  EXPECT_NEAR(p.normal.z, 1, 1e-15);
+  const PointDetector& w = f.scene.detectors[f.scene.grids[1].first];
+  EXPECT_NEAR(w.normal.x, 1, 1e-15);  // u x v = y x z = x: facing out of the room!
+}
+
+TEST(Grid, MetricsEqualThoseComputedFromItsPoints) {
+  const SceneFile f = load_scene_text(
+      kRoom, "room.yaml", {{"detectors.2.u", "[0, 0, 0.8]"}, {"detectors.2.v", "[0, 0.8, 0]"}});
+  RunSettings s;
+  s.simulation = f.settings;
+  const RunResult r = run_simulation(f.scene, s);
+  ASSERT_EQ(r.grids.size(), 2u);
+  for (std::size_t g = 0; g < r.grids.size(); ++g) {
+    const DetectorGrid& grid = f.scene.grids[g];
+    for (bool pol : {true, false}) {
+      const GridMetrics& m = pol ? r.grids[g].pol : r.grids[g].scalar;
+      double sum = 0, lo = 1e300, hi = -1e300;
+      for (int k = 0; k < grid.nx * grid.ny; ++k) {
+        const DetectorResult& d = r.detectors[grid.first + k];
+        const double e = pol ? d.pol.mean : d.scalar.mean;
+        sum += e;
+        lo = std::min(lo, e);
+        hi = std::max(hi, e);
+      }
+      const double avg = sum / (grid.nx * grid.ny);
+      EXPECT_NEAR(m.avg.mean, avg, 1e-9 * avg) << grid.name;
+      EXPECT_EQ(m.min.mean, lo) << grid.name;
+      EXPECT_EQ(m.max.mean, hi) << grid.name;
+      EXPECT_NEAR(m.u0.mean, lo / avg, 1e-9) << grid.name;
+      EXPECT_GT(m.avg.err, 0);
+      EXPECT_GT(m.u0.err, 0);
+      EXPECT_GT(lo, 0);  // every point is lit (the wall grid now faces into the room)
+    }
+  }
+}
+
+}  // namespace
+}  // namespace stokeslux
