@@ -29,7 +29,8 @@ bool run_python_tool(const std::string& script, const std::vector<std::string>& 
       env ? env : (std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3");
   std::string cmd = fmt::format("{} {}", shell_quote(python),
                                 shell_quote(fmt::format("{}/{}", STOKESLUX_TOOLS_DIR, script)));
-  for (const std::string& a : args) cmd.append(" ").append(shell_quote(a));
+  for (const std::string& a : args)
+    cmd.append(" ").append(shell_quote(a));
   if (std::system(cmd.c_str()) == 0) return true;
   fmt::print(stderr, "stokeslux: error: {} failed ({})\n", script, cmd);
   return false;

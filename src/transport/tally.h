@@ -37,8 +37,8 @@ struct DetectorTally {
 
 // tallies holds one entry per detector and then one per grid, whose pol and scalar sums
 // take the history's average over the grid's points.
-inline void add_history(const HistoryScores& h, std::vector<DetectorTally>& tallies,
-                        bool polarized, LocalPart local, const std::vector<DetectorGrid>& grids) {
+inline void add_history(const HistoryScores& h, std::vector<DetectorTally>& tallies, bool polarized,
+                        LocalPart local, const std::vector<DetectorGrid>& grids) {
   const std::vector<double>& primary = polarized ? h.pol : h.scalar;
   const std::vector<double>& lp = local == LocalPart::separate ? h.local_pol : h.pol;
   const std::vector<double>& ls = local == LocalPart::separate ? h.local_scalar : h.scalar;
