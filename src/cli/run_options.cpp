@@ -53,7 +53,10 @@ RunSettings RunOptions::run_settings(const SimulationSettings& s) const {
 
 SceneFile load_scene_or_usage_error(const std::string& path, const std::vector<Override>& o) {
   try {
-    return load_scene_file(path, o);
+    SceneFile f = load_scene_file(path, o);
+    for (const std::string& w : f.warnings)
+      fmt::print(stderr, "stokeslux: warning: {}\n", w);
+    return f;
   } catch (const InputError& e) {
     throw UsageError(e.what());
   }

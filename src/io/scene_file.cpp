@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "core/rotation.h"
+#include "io/obj_file.h"
 #include "io/photometric_file.h"
 
 namespace stokeslux {
@@ -30,6 +31,8 @@ class SceneBuilder {
     lights(r_.require(root, "", "lights"), out.scene);
     detectors(r_.require(root, "", "detectors"), out.scene);
     if (root["simulation"]) simulation(root["simulation"], out.settings);
+    out.warnings = warnings_;
+    out.scene.build();
     return out;
   }
 
@@ -86,15 +89,18 @@ class SceneBuilder {
   }
 
   int material_ref(const YAML::Node& s, const std::string& path) {
-    const YAML::Node n = r_.require(s, path, "material");
-    const std::string name = r_.string(n, join(path, "material"));
+    return material_ref_at(r_.require(s, path, "material"), join(path, "material"));
+  }
+
+  int material_ref_at(const YAML::Node& n, const std::string& key_path) {
+    const std::string name = r_.string(n, key_path);
     const auto it = names_.find(name);
     if (it == names_.end()) {
       std::string known;
       for (const auto& [k, v] : names_)
         known += (known.empty() ? "" : ", ") + k;
       r_.fail(
-          n, join(path, "material"),
+          n, key_path,
           fmt::format("unknown material '{}' (defined: {})", name, known.empty() ? "none" : known));
     }
     return it->second;
@@ -116,7 +122,11 @@ class SceneBuilder {
       const std::string path = join("surfaces", i);
       if (!s.IsMap()) r_.fail(s, path, "expected a map with a 'type'");
       const int type = r_.choice(r_.require(s, path, "type"), join(path, "type"),
-                                 {"box", "rect", "disc", "sphere"});
+                                 {"box", "rect", "disc", "sphere", "mesh"});
+      if (type == 4) {
+        mesh(s, path, scene);
+        continue;
+      }
       switch (type) {
         case 0: {
           r_.check_map(s, path, {"type", "min", "max", "material", "facing"});
@@ -153,6 +163,69 @@ class SceneBuilder {
         }
       }
     }
+  }
+
+  // {type: mesh, file, material | materials: {NAME: material} + default_material, transform}
+  void mesh(const YAML::Node& s, const std::string& path, Scene& scene) {
+    r_.check_map(s, path,
+                 {"type", "file", "material", "materials", "default_material", "transform"});
+    const YAML::Node file = r_.require(s, path, "file");
+    const std::string full = (base_dir_ / r_.string(file, join(path, "file"))).string();
+    if (s["material"] && (s["materials"] || s["default_material"]))
+      r_.fail(s["material"], join(path, "material"),
+              "give either one material or a materials map with a default_material");
+    const int single = s["material"] ? material_ref(s, path) : -2;
+    const int fallback = s["default_material"] ? material_ref_at(s["default_material"],
+                                                                 join(path, "default_material"))
+                                               : -2;
+    std::map<std::string, int> map;
+    if (s["materials"]) {
+      const YAML::Node m = s["materials"];
+      if (!m.IsMap())
+        r_.fail(m, join(path, "materials"),
+                "expected a map from OBJ groups or usemtl names to materials");
+      for (const auto& kv : m)
+        map[kv.first.as<std::string>()] =
+            material_ref_at(kv.second, join(join(path, "materials"), kv.first.as<std::string>()));
+    }
+    if (single == -2 && map.empty() && fallback == -2)
+      r_.fail(s, path, "missing key 'material' (or 'materials' with 'default_material')");
+    MeshTransform t;
+    if (s["transform"]) {
+      const YAML::Node tr = s["transform"];
+      const std::string tp = join(path, "transform");
+      r_.check_map(tr, tp, {"scale", "rotate", "translate"});
+      if (tr["scale"]) {
+        if (tr["scale"].IsSequence()) {
+          t.scale = r_.vec3(tr["scale"], join(tp, "scale"));
+          if (t.scale.x <= 0 || t.scale.y <= 0 || t.scale.z <= 0)
+            r_.fail(tr["scale"], join(tp, "scale"), "scale factors must be positive");
+        } else {
+          const double k = r_.positive(tr["scale"], join(tp, "scale"));
+          t.scale = {k, k, k};
+        }
+      }
+      if (tr["rotate"])
+        t.rotate = Rotation::from_degrees(r_.vec3(tr["rotate"], join(tp, "rotate")));
+      if (tr["translate"]) t.translate = r_.vec3(tr["translate"], join(tp, "translate"));
+    }
+    TriangleMesh mesh;
+    try {
+      mesh = read_obj(full, t, [&](const std::string& usemtl, const std::string& group) {
+        if (single != -2) return single;
+        if (auto it = map.find(usemtl); !usemtl.empty() && it != map.end()) return it->second;
+        if (auto it = map.find(group); it != map.end()) return it->second;
+        return fallback;
+      });
+    } catch (const InputError& e) {
+      r_.fail(file, join(path, "file"), e.what());
+    }
+    if (const std::size_t open = mesh.open_edges())
+      warnings_.push_back(
+          fmt::format("{}: {} open edges: the surface is not closed, light may "
+                      "leave the scene (the run counts the rays that do)",
+                      full, open));
+    scene.meshes.push_back(std::move(mesh));
   }
 
   // Six one-sided rectangles whose normals face into (inward) or out of the box.
@@ -356,6 +429,7 @@ class SceneBuilder {
 
   const YamlReader& r_;
   std::filesystem::path base_dir_;  // relative file names start here
+  std::vector<std::string> warnings_;
   std::map<std::string, int> names_;
 };
 

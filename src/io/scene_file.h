@@ -14,7 +14,8 @@ namespace stokeslux {
 struct SceneFile {
   std::string path;
   Scene scene;
-  SimulationSettings settings;  // the simulation block, defaults where it is silent
+  SimulationSettings settings;        // the simulation block, defaults where it is silent
+  std::vector<std::string> warnings;  // e.g. meshes with open edges
 };
 
 // Reads and checks the scene file after applying the overrides in order. Throws InputError

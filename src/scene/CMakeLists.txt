@@ -1,4 +1,6 @@
-add_library(stokeslux_scene STATIC shapes.cpp scene.cpp simulation.cpp lights.cpp photometry.cpp)
-target_link_libraries(stokeslux_scene PUBLIC stokeslux_optics)
+add_library(stokeslux_scene STATIC shapes.cpp scene.cpp simulation.cpp lights.cpp photometry.cpp
+                                  mesh.cpp mesh_accelerator.cpp)
+find_package(embree 3 REQUIRED)
+target_link_libraries(stokeslux_scene PUBLIC stokeslux_optics PRIVATE embree)
 
 stokeslux_layer_tests(scene_tests SOURCES shapes_test.cpp scene_test.cpp LIBS stokeslux_scene)

@@ -17,9 +17,13 @@ inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 struct Hit {
   double t = kInfinity;
   Vec3 point;
-  Vec3 normal;  // unit geometric normal of the primitive's front side
-  int primitive = -1;
-  bool front = true;  // the ray arrived on the front side (dot(dir, normal) < 0)
+  Vec3 normal;         // unit geometric normal of the primitive's front side
+  int primitive = -1;  // analytic primitive, or Scene::primitives.size() + global triangle
+  bool front = true;   // the ray arrived on the front side (dot(dir, normal) < 0)
+  // What was hit, filled by Scene::intersect for analytic primitives and triangles alike.
+  int material = -1;  // -1: absorbs (material-less light bodies)
+  int light = -1;     // the light whose body this is
+  bool two_sided = true;
 
   bool found() const { return primitive >= 0; }
 };

@@ -31,12 +31,46 @@ LightPoint Scene::sample_light_point(double u_light, double u1, double u2) const
   return p;
 }
 
+void Scene::build() {
+  accelerator = meshes.empty() ? nullptr : std::make_shared<const MeshAccelerator>(meshes);
+}
+
 Hit Scene::intersect(const Ray& ray, int skip, double t_min) const {
   Hit hit;
   for (std::size_t i = 0; i < primitives.size(); ++i) {
     if (static_cast<int>(i) == skip && primitives[i].planar()) continue;
     if (stokeslux::intersect(primitives[i], ray, t_min, kInfinity, hit))
       hit.primitive = static_cast<int>(i);
+  }
+  if (hit.found()) {
+    const Primitive& p = primitives[hit.primitive];
+    hit.material = p.material;
+    hit.light = p.light;
+    hit.two_sided = p.two_sided;
+  }
+  if (accelerator) {
+    const long n_prims = static_cast<long>(primitives.size());
+    double t;
+    int mesh;
+    unsigned tri;
+    if (accelerator->intersect(ray, t_min, hit.t, skip >= n_prims ? skip - n_prims : -1, t, mesh,
+                               tri)) {
+      // Embree found the triangle in single precision; the distance to its plane is
+      // recomputed in double so that the hit point lies on it.
+      const TriangleMesh& m = meshes[mesh];
+      const Vec3& n = m.normals[tri];
+      const double denom = dot(ray.dir, n);
+      const double exact =
+          denom != 0 ? dot(m.vertices[m.triangles[tri][0]] - ray.origin, n) / denom : t;
+      hit.t = exact > t_min ? exact : t;
+      hit.point = ray.origin + hit.t * ray.dir;
+      hit.normal = n;
+      hit.front = denom < 0;
+      hit.primitive = static_cast<int>(n_prims + accelerator->global_index(mesh, tri));
+      hit.material = m.materials[tri];
+      hit.light = -1;
+      hit.two_sided = true;
+    }
   }
   return hit;
 }
@@ -50,6 +84,11 @@ bool Scene::occluded(const Vec3& from, const Vec3& to, int skip) const {
   for (std::size_t i = 0; i < primitives.size(); ++i) {
     if (static_cast<int>(i) == skip && primitives[i].planar()) continue;
     if (hit_distance(primitives[i], ray, 1e-9, t_max) != kInfinity) return true;
+  }
+  if (accelerator) {
+    // Single precision: stop 10 micrometres short of the end point lying on a triangle.
+    const long n_prims = static_cast<long>(primitives.size());
+    return accelerator->occluded(ray, 1e-9, t_max - 1e-5, skip >= n_prims ? skip - n_prims : -1);
   }
   return false;
 }

@@ -1,14 +1,18 @@
 #pragma once
 // The scene the transport layer sees: materials, primitives (surfaces and the bodies of
-// lights), lights and detectors, all resolved to indices, plus ray queries. Linear search
-// over analytic primitives: rooms of a few dozen primitives need no acceleration structure.
+// lights), triangle meshes, lights and detectors, all resolved to indices, plus ray
+// queries. Analytic primitives are searched linearly and exactly (rooms have a few dozen);
+// triangles go through Embree (scene/mesh_accelerator.h).
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "optics/material.h"
 #include "scene/detectors.h"
 #include "scene/lights.h"
+#include "scene/mesh.h"
+#include "scene/mesh_accelerator.h"
 #include "scene/shapes.h"
 
 namespace stokeslux {
@@ -26,6 +30,11 @@ struct Scene {
   std::vector<Material> materials;
   std::vector<std::string> material_names;
   std::vector<Primitive> primitives;
+  std::vector<TriangleMesh> meshes;
+  std::shared_ptr<const MeshAccelerator> accelerator;  // built by build() when there are meshes
+
+  // Prepares the ray queries: call once the geometry is complete.
+  void build();
   std::vector<Light> lights;
   std::vector<PointDetector> detectors;  // grid points included
   std::vector<DetectorGrid> grids;
@@ -41,7 +50,7 @@ struct Scene {
   double light_choice(int i) const { return lights[i].flux / total_flux(); }
 
   // Nearest hit along the ray beyond t_min, skipping primitive `skip` (the planar
-  // primitive the ray leaves, which it cannot hit again; -1 for none).
+  // primitive or triangle the ray leaves, which it cannot hit again; -1 for none).
   Hit intersect(const Ray& ray, int skip, double t_min = 1e-9) const;
   // True if anything blocks the open segment from `from` (on primitive `skip`) to `to`.
   // Stops at the first blocker.

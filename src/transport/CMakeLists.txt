@@ -3,5 +3,6 @@ add_library(stokeslux_transport STATIC estimator_factory.cpp local_estimate.cpp 
 target_link_libraries(stokeslux_transport PUBLIC stokeslux_scene)
 
 stokeslux_layer_tests(transport_tests SOURCES local_estimate_test.cpp cross_validation_test.cpp
-                      specular_paths_test.cpp direct_test.cpp lights_test.cpp LIBS stokeslux_transport
+                      specular_paths_test.cpp direct_test.cpp lights_test.cpp mesh_test.cpp
+                      LIBS stokeslux_transport
                       stokeslux_run)

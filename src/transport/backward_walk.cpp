@@ -15,13 +15,12 @@ void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters&
       ++counters.leaked;
       return;
     }
-    const Primitive& surface = scene_.primitives[hit.primitive];
-    if (surface.light >= 0 && hit.front) {
+    if (hit.light >= 0 && hit.front) {
       // The walk found a light; next-event estimation could have found it too unless the
       // last direction came from a delta lobe.
-      const Light& light = scene_.lights[surface.light];
+      const Light& light = scene_.lights[hit.light];
       const double cos_light = -dot(s.dir, light.normal);
-      const double pdf_light = scene_.light_pdf_area(surface.light) * hit.t * hit.t / cos_light;
+      const double pdf_light = scene_.light_pdf_area(hit.light) * hit.t * hit.t / cos_light;
       const double w = s.delta ? 1.0 : mis_weight(s.pdf, pdf_light);
       const double pol = pol_on ? measure(s.pol, light.emitted(-s.dir, light.radiance())) * w : 0;
       const double scalar = scalar_on ? s.scalar * light.radiance() * w : 0;
@@ -30,9 +29,9 @@ void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters&
       ++counters.contributions;
       if (s.from_detector) score.direct += pol_on ? pol : scalar;
     }
-    if ((!hit.front && !surface.two_sided) || surface.material < 0) return;
+    if ((!hit.front && !hit.two_sided) || hit.material < 0) return;
     ++counters.collisions;
-    const Material& m = scene_.materials[surface.material];
+    const Material& m = scene_.materials[hit.material];
     const Vec3& n = hit.normal;
     const Vec3 d_out = -s.dir;  // the light leaves this vertex towards the previous one
     if (m.has_diffuse()) {

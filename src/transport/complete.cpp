@@ -16,9 +16,8 @@ void CompleteEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& cou
     const Vec3 dir = sample_cosine_hemisphere(det.normal, rng.uniform(), rng.uniform());
     const Hit hit = scene_.intersect({det.position, dir}, -1);
     if (!hit.found()) continue;
-    const Primitive& surface = scene_.primitives[hit.primitive];
-    if ((!hit.front && !surface.two_sided) || surface.material < 0) continue;
-    const Material& m = scene_.materials[surface.material];
+    if ((!hit.front && !hit.two_sided) || hit.material < 0) continue;
+    const Material& m = scene_.materials[hit.material];
     if (!m.has_delta()) continue;
     ++counters.collisions;
     // Forced delta lobe: its share a of eq. 21 times its own matrix; cos / pdf = pi.

@@ -48,11 +48,10 @@ void forward_walk(const Scene& scene, const TransportOptions& options,
       ++counters.leaked;
       return;
     }
-    const Primitive& surface = scene.primitives[hit.primitive];
     // The back of a closed shape and material-less bodies (lights) absorb.
-    if ((!hit.front && !surface.two_sided) || surface.material < 0) return;
+    if ((!hit.front && !hit.two_sided) || hit.material < 0) return;
     ++counters.collisions;
-    const Material& m = scene.materials[surface.material];
+    const Material& m = scene.materials[hit.material];
     const Vec3& n = hit.normal;
     on_collision(hit, m, ray.dir, Q, q);
     const MaterialSample s = m.sample(ray.dir, n, rng.uniform(), rng.uniform(), rng.uniform());

@@ -1,0 +1,116 @@
+#include "io/obj_file.h"
+
+#include <tiny_obj_loader.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "io/yaml_reader.h"
+
+namespace stokeslux {
+
+namespace {
+
+// tinyobjloader reports no line numbers for face indices: a first pass over the text
+// finds faces that refer to vertices that do not exist (yet), with their lines.
+void check_face_indices(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  long vertices = 0;
+  for (long number = 1; std::getline(in, line); ++number) {
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (key == "v") {
+      ++vertices;
+    } else if (key == "f") {
+      std::string corner;
+      int corners = 0;
+      while (words >> corner) {
+        ++corners;
+        long index = 0;
+        try {
+          index = std::stol(corner.substr(0, corner.find('/')));
+        } catch (const std::exception&) {
+          throw InputError(fmt::format("{}:{}: malformed face corner '{}'", path, number, corner));
+        }
+        const long resolved = index < 0 ? vertices + index + 1 : index;
+        if (index == 0 || resolved < 1 || resolved > vertices)
+          throw InputError(fmt::format("{}:{}: face index {} is out of range ({} vertices so far)",
+                                       path, number, index, vertices));
+      }
+      if (corners < 3)
+        throw InputError(
+            fmt::format("{}:{}: a face needs at least 3 corners, got {}", path, number, corners));
+    }
+  }
+}
+
+}  // namespace
+
+TriangleMesh read_obj(
+    const std::string& path, const MeshTransform& transform,
+    const std::function<int(const std::string&, const std::string&)>& material_of) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(fmt::format("{}: cannot read the mesh file", path));
+  check_face_indices(path);
+  tinyobj::ObjReaderConfig config;
+  config.triangulate = true;
+  config.vertex_color = false;
+  config.mtl_search_path = std::filesystem::path(path).parent_path().string();
+  tinyobj::ObjReader reader;
+  if (!reader.ParseFromFile(path, config))
+    throw InputError(fmt::format("{}: cannot parse the OBJ file: {}", path, reader.Error()));
+  const tinyobj::attrib_t& attrib = reader.GetAttrib();
+  TriangleMesh mesh;
+  mesh.name = path;
+  for (std::size_t i = 0; i + 2 < attrib.vertices.size(); i += 3) {
+    const Vec3 p{attrib.vertices[i] * transform.scale.x, attrib.vertices[i + 1] * transform.scale.y,
+                 attrib.vertices[i + 2] * transform.scale.z};
+    const Vec3 q = transform.rotate * p + transform.translate;
+    if (!is_finite(q)) throw InputError(fmt::format("{}: a vertex is not finite", path));
+    mesh.vertices.push_back(q);
+  }
+  const auto& materials = reader.GetMaterials();
+  for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+    std::size_t at = 0;
+    for (std::size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
+      const int n = shape.mesh.num_face_vertices[f];
+      if (n != 3)
+        throw InputError(
+            fmt::format("{}: face {} of '{}' did not triangulate", path, f, shape.name));
+      const int mtl = shape.mesh.material_ids.empty() ? -1 : shape.mesh.material_ids[f];
+      const std::string usemtl =
+          mtl >= 0 && mtl < static_cast<int>(materials.size()) ? materials[mtl].name : "";
+      const int material = material_of(usemtl, shape.name);
+      if (material == -2)
+        throw InputError(
+            fmt::format("{}: no material for faces of group '{}'{}: map it in "
+                        "`materials` or give `default_material`",
+                        path, shape.name, usemtl.empty() ? "" : " (usemtl " + usemtl + ")"));
+      std::array<unsigned, 3> tri{};
+      for (int k = 0; k < 3; ++k) {
+        const int v = shape.mesh.indices[at + k].vertex_index;
+        if (v < 0 || v >= static_cast<int>(mesh.vertices.size()))
+          throw InputError(
+              fmt::format("{}: face index out of range in group '{}'", path, shape.name));
+        tri[k] = static_cast<unsigned>(v);
+      }
+      at += 3;
+      const Vec3 a = mesh.vertices[tri[0]], b = mesh.vertices[tri[1]], c = mesh.vertices[tri[2]];
+      const Vec3 normal = cross(b - a, c - a);
+      if (length_squared(normal) == 0) continue;  // degenerate: covers no area
+      mesh.triangles.push_back(tri);
+      mesh.materials.push_back(material);
+      mesh.normals.push_back(normalize(normal));
+    }
+  }
+  if (mesh.triangles.empty()) throw InputError(fmt::format("{}: the mesh has no faces", path));
+  return mesh;
+}
+
+}  // namespace stokeslux

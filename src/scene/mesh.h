@@ -1,0 +1,25 @@
+#pragma once
+// Triangle meshes (from OBJ files, io/obj_file.h), with a material per triangle. Triangles
+// reflect on both sides; their normal follows the winding (b - a) x (c - a).
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "core/vec3.h"
+
+namespace stokeslux {
+
+struct TriangleMesh {
+  std::string name;  // the file it came from, for messages
+  std::vector<Vec3> vertices;
+  std::vector<std::array<unsigned, 3>> triangles;
+  std::vector<int> materials;  // per triangle, index into Scene::materials
+  std::vector<Vec3> normals;   // per triangle, unit
+
+  // Edges used by exactly one triangle: a closed room has none; a room with open edges
+  // leaks light (the run counts the rays that leave the scene).
+  std::size_t open_edges() const;
+};
+
+}  // namespace stokeslux

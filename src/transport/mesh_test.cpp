@@ -1,0 +1,132 @@
+// Triangle meshes through Embree against the analytic shapes.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <fmt/format.h>
+
+#include "transport/test_scenes.h"
+
+namespace stokeslux {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run;
+
+// The unit cube as 12 triangles, wound so that normals face inward; `skip` leaves out the
+// last `skip` triangles (an open box).
+std::string cube_obj(int skip = 0) {
+  std::string s = "# unit cube\n";
+  for (int i = 0; i < 8; ++i)
+    s += fmt::format("v {} {} {}\n", i & 1, (i >> 1) & 1, (i >> 2) & 1);
+  const int quads[6][4] = {{1, 3, 4, 2}, {5, 6, 8, 7}, {1, 2, 6, 5},
+                           {3, 7, 8, 4}, {1, 5, 7, 3}, {2, 4, 8, 6}};
+  s += "g room\n";
+  int written = 0;
+  for (const auto& q : quads)
+    for (const auto& tri :
+         {std::array<int, 3>{q[0], q[1], q[2]}, std::array<int, 3>{q[0], q[2], q[3]}})
+      if (written++ < 12 - skip) s += fmt::format("f {} {} {}\n", tri[0], tri[1], tri[2]);
+  return s;
+}
+
+fs::path write_obj(const std::string& name, const std::string& text) {
+  const fs::path p = fs::temp_directory_path() / ("stokeslux_mesh_test_" + name);
+  std::ofstream(p) << text;
+  return p;
+}
+
+std::string mesh_room(const fs::path& obj) {
+  std::string s = testing::kPaperRoom;
+  const std::string box =
+      "  - {type: box, min: [0, 0, 0], max: [1, 1, 1], material: wall, facing: inward}";
+  s.replace(s.find(box), box.size(),
+            fmt::format("  - {{type: mesh, file: {}, material: wall}}", obj.string()));
+  return s;
+}
+
+TEST(Mesh, TriangleBoxGivesThePaperRoomResultsOfTheAnalyticBox) {
+  const fs::path obj = write_obj("cube.obj", cube_obj());
+  for (const char* a : {"0.6", "1"}) {
+    const SceneFile analytic = testing::paper_room({{"materials.wall.specular_fraction", a}});
+    const SceneFile mesh =
+        load_scene_text(mesh_room(obj), "mesh_room.yaml",
+                        {{"materials.wall.specular_fraction", a}, {"simulation.seed", "8"}});
+    ASSERT_EQ(mesh.scene.meshes.size(), 1u);
+    EXPECT_EQ(mesh.scene.meshes[0].triangles.size(), 12u);
+    EXPECT_EQ(mesh.scene.meshes[0].open_edges(), 0u);
+    EXPECT_TRUE(mesh.warnings.empty());
+    const RunResult ra = run(analytic, EstimatorKind::complete, 60000);
+    const RunResult rm = run(mesh, EstimatorKind::complete, 60000);
+    // A ray that starts exactly on an edge can slip out in single precision: rare.
+    EXPECT_LT(rm.counters.leaked, 10u);
+    for (std::size_t i = 0; i < ra.detectors.size(); ++i) {
+      const Estimate &x = ra.detectors[i].pol, &y = rm.detectors[i].pol;
+      EXPECT_NEAR(x.mean, y.mean, 4 * std::hypot(x.err, y.err)) << a << " " << i;
+      const Estimate &dx = ra.detectors[i].diff, &dy = rm.detectors[i].diff;
+      EXPECT_NEAR(dx.mean, dy.mean, 4 * std::hypot(dx.err, dy.err)) << a << " " << i;
+    }
+  }
+}
+
+TEST(Mesh, AnOpenBoxIsReportedAndLeaks) {
+  const fs::path obj = write_obj("open.obj", cube_obj(2));  // no ceiling... one face gone
+  const SceneFile f = load_scene_text(mesh_room(obj), "open_room.yaml");
+  ASSERT_EQ(f.warnings.size(), 1u);
+  EXPECT_NE(f.warnings[0].find("4 open edges"), std::string::npos) << f.warnings[0];
+  const RunResult r = run(f, EstimatorKind::local, 20000);
+  EXPECT_GT(r.counters.leaked, 100u);
+}
+
+TEST(Mesh, TransformAndMaterialMap) {
+  const fs::path obj = write_obj("cube2.obj", cube_obj());
+  const std::string text = fmt::format(R"(
+materials: {{a: {{type: lambert, reflectance: 0.5}}, b: {{type: lambert, reflectance: 0.2}}}}
+surfaces:
+  - {{type: mesh, file: {}, materials: {{room: b}}, default_material: a,
+     transform: {{scale: [2, 1, 1], rotate: [0, 0, 90], translate: [1, 0, 0]}}}}
+lights: [{{type: point, position: [0.5, 1, 0.5], flux: 100}}]
+detectors: [{{position: [0.5, 1, 0], normal: [0, 0, 1]}}]
+)",
+                                       obj.string());
+  const SceneFile f = load_scene_text(text, "t.yaml");
+  const TriangleMesh& m = f.scene.meshes[0];
+  EXPECT_EQ(m.materials[0], 1);  // group "room" -> b
+  // x in [0, 2] scaled, turned 90 degrees about z (x -> y), moved by +1 in x.
+  double xmin = 1e9, ymax = -1e9;
+  for (const Vec3& v : m.vertices) {
+    xmin = std::min(xmin, v.x);
+    ymax = std::max(ymax, v.y);
+  }
+  EXPECT_NEAR(xmin, 0, 1e-12);
+  EXPECT_NEAR(ymax, 2, 1e-12);
+}
+
+TEST(Mesh, BadObjFilesNameFileAndLine) {
+  const struct {
+    const char* name;
+    std::string text, message;
+  } cases[] = {
+      {"range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n", ":4: face index 7 is out of range"},
+      {"zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", ":4: face index 0"},
+      {"corner.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n", ":4: malformed face corner 'x'"},
+      {"short.obj", "v 0 0 0\nv 1 0 0\nf 1 2\n", ":3: a face needs at least 3 corners"},
+      {"empty.obj", "v 0 0 0\n", "the mesh has no faces"},
+  };
+  for (const auto& c : cases) {
+    const fs::path obj = write_obj(c.name, c.text);
+    try {
+      load_scene_text(mesh_room(obj), "scene.yaml");
+      ADD_FAILURE() << c.name;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
+      EXPECT_EQ(std::string(e.what()).rfind("scene.yaml:", 0), 0u) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace stokeslux
