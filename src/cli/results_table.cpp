@@ -56,12 +56,12 @@ std::string results_table(const Scene& scene, const RunResult& r) {
     if (t.scalar) s += line("without polarization", m.scalar);
   }
   s += fmt::format(
-      "{} histories in {} ({:.3g} histories/s) on {} threads; estimator {}, polarization {}, "
+      "{} histories in {} ({:.3g} histories/s) on {} thread{}; estimator {}, polarization {}, "
       "seed {}; {} collisions, {} shadow rays, {} detector contributions, {} rays left the scene",
       r.histories, format_duration(r.seconds), r.histories / std::max(r.seconds, 1e-9), r.threads,
-      estimator_name(r.settings.estimator), polarization_name(r.settings.polarization),
-      r.settings.seed, r.counters.collisions, r.counters.shadow_rays, r.counters.contributions,
-      r.counters.leaked);
+      r.threads == 1 ? "" : "s", estimator_name(r.settings.estimator),
+      polarization_name(r.settings.polarization), r.settings.seed, r.counters.collisions,
+      r.counters.shadow_rays, r.counters.contributions, r.counters.leaked);
   if (r.stop_reason == StopReason::target_rel_error)
     s += fmt::format("; stopped at the target relative error {:.3g} %",
                      100 * r.settings.target_rel_error);

@@ -65,6 +65,28 @@ TEST(RunCommand, StopsAtATargetRelativeErrorAndReportsFiguresOfMerit) {
   fs::remove(out);
 }
 
+TEST(RunCommand, OfficeExampleWritesGridPictures) {
+  const fs::path out = temp_path("office.json");
+  const std::string office = std::string(STOKESLUX_SOURCE_DIR) + "/examples/office/office.yaml";
+  const auto r = run_stokeslux("run " + office + " --histories 3000 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("grid workplane (18 x 14 points)"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;  // a closed mesh
+  const std::string stem = (out.parent_path() / out.stem()).string();
+  for (const char* picture :
+       {"_workplane_E_pol.png", "_workplane_E_scalar.png", "_workplane_rel_diff.png"}) {
+    EXPECT_TRUE(fs::exists(stem + picture)) << picture;
+    EXPECT_GT(fs::file_size(stem + picture), 20000u) << picture;
+    fs::remove(stem + picture);
+  }
+  std::ifstream in(out);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["grids"].size(), 1u);
+  EXPECT_GT(j["grids"][0]["U0_pol"].get<double>(), 0.2);
+  EXPECT_EQ(j["detectors"].size(), 18u * 14 + 2);
+  fs::remove(out);
+}
+
 TEST(RunCommand, SetOverridesAndSeedChangeTheRun) {
   const auto r = run_stokeslux("run " + kExample +
                                " --histories 5000 --seed 9 --set simulation.polarization=off");

@@ -17,8 +17,9 @@ struct TriangleMesh {
   std::vector<int> materials;  // per triangle, index into Scene::materials
   std::vector<Vec3> normals;   // per triangle, unit
 
-  // Edges used by exactly one triangle: a closed room has none; a room with open edges
-  // leaks light (the run counts the rays that leave the scene).
+  // Edges used by exactly one triangle (vertices welded by position): a closed room has
+  // none; a room with open edges may leak light (the run counts the rays that leave the
+  // scene). Edges that meet another face's edge in the middle (T-junctions) count as open.
   std::size_t open_edges() const;
 };
 
