@@ -25,7 +25,8 @@ std::size_t TriangleMesh::open_edges() const {
       ++uses[{std::min(a, b), std::max(a, b)}];
     }
   std::size_t open = 0;
-  for (const auto& [edge, n] : uses) open += n == 1;
+  for (const auto& [edge, n] : uses)
+    open += n == 1;
   return open;
 }
 
