@@ -33,6 +33,41 @@ LightPoint Scene::sample_light_point(double u_light, double u1, double u2) const
 
 void Scene::build() {
   accelerator = meshes.empty() ? nullptr : std::make_shared<const MeshAccelerator>(meshes);
+  mirrors.clear();
+  bool point_like = false;
+  for (const Light& l : lights) point_like = point_like || !l.has_area();
+  if (!point_like) return;
+  auto specular = [&](int m) { return m >= 0 && materials[m].has_delta(); };
+  for (std::size_t i = 0; i < primitives.size(); ++i) {
+    const Primitive& p = primitives[i];
+    if (p.planar() && specular(p.material))
+      mirrors.push_back({static_cast<int>(i), p.material, p.center, p.normal, {}, {}, {}, false});
+  }
+  long global = 0;
+  for (const TriangleMesh& m : meshes)
+    for (std::size_t t = 0; t < m.triangles.size(); ++t, ++global)
+      if (specular(m.materials[t])) {
+        const auto& tri = m.triangles[t];
+        mirrors.push_back({static_cast<int>(primitives.size() + global), m.materials[t],
+                           m.vertices[tri[0]], m.normals[t], m.vertices[tri[0]],
+                           m.vertices[tri[1]], m.vertices[tri[2]], true});
+      }
+}
+
+double Scene::mirror_distance(const MirrorFacet& f, const Ray& ray, double t_max) const {
+  if (!f.triangle) return hit_distance(primitives[f.primitive], ray, 1e-9, t_max);
+  // Moller-Trumbore in double precision.
+  const Vec3 e1 = f.b - f.a, e2 = f.c - f.a, p = cross(ray.dir, e2);
+  const double det = dot(e1, p);
+  if (det == 0) return kInfinity;
+  const Vec3 s = ray.origin - f.a;
+  const double u = dot(s, p) / det;
+  if (u < 0 || u > 1) return kInfinity;
+  const Vec3 q = cross(s, e1);
+  const double v = dot(ray.dir, q) / det;
+  if (v < 0 || u + v > 1) return kInfinity;
+  const double t = dot(e2, q) / det;
+  return t > 1e-9 && t < t_max ? t : kInfinity;
 }
 
 Hit Scene::intersect(const Ray& ray, int skip, double t_min) const {

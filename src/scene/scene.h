@@ -17,6 +17,17 @@
 
 namespace stokeslux {
 
+// A planar surface piece with a delta (specular) lobe: an analytic rect or disc, or a mesh
+// triangle. Point-like lights seen in it are reached by mirror images
+// (transport/backward_walk.h), since no path can hit a point.
+struct MirrorFacet {
+  int primitive = -1;  // as in Hit::primitive
+  int material = -1;
+  Vec3 point, normal;  // a point of the plane and its unit normal
+  Vec3 a, b, c;        // a triangle's corners (mesh facets)
+  bool triangle = false;
+};
+
 // A point on a light chosen for next-event estimation.
 struct LightPoint {
   Vec3 point;
@@ -32,6 +43,10 @@ struct Scene {
   std::vector<Primitive> primitives;
   std::vector<TriangleMesh> meshes;
   std::shared_ptr<const MeshAccelerator> accelerator;  // built by build() when there are meshes
+  std::vector<MirrorFacet> mirrors;  // built by build() when some light is point-like
+
+  // Distance along `ray` to facet f within (0, t_max), kInfinity if the ray misses it.
+  double mirror_distance(const MirrorFacet& f, const Ray& ray, double t_max) const;
 
   // Prepares the ray queries: call once the geometry is complete.
   void build();

@@ -13,16 +13,14 @@ void BackwardEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& cou
     const PointDetector& det = scene_.detectors[k];
     WalkScore score;
     // E = integral of L cos over the hemisphere. Next-event estimation: a point on a light.
-    walker_.connect_to_light(
-        det.position, -1, det.normal,
-        [&](const Vec3& d_in, Importance& imp, double& sc) {
-          if (dot(d_in, det.normal) >= 0) return;  // from behind the detector
-          imp = {{1, 0, 0, 0}, make_frame(d_in, det.normal)};
-          sc = 1;
-        },
+    walker_.connect_to_sampled_light(
+        det.position, -1, det.normal, detector_response(det.normal),
         [&](const Vec3& d_in) { return std::fabs(dot(d_in, det.normal)) / kPi; }, rng, score.pol,
         score.scalar, counters);
     score.direct = options_.polarized ? score.pol : score.scalar;
+    // Point-like lights seen in specular facets (not direct light).
+    walker_.connect_via_mirrors(det.position, -1, det.normal, detector_response(det.normal),
+                                score.pol, score.scalar, counters);
     // The walk: a cosine-weighted direction, weight cos / pdf = pi.
     WalkState s;
     s.origin = det.position;

@@ -42,16 +42,39 @@ class BackwardWalker {
   // Next-event estimation from point x (on `primitive`, normal n) whose importance for
   // light arriving along d_in is given by `response` (d_in -> the arriving importance
   // before the cosine, and the scalar twin). `pdf_of` gives the solid-angle density with
-  // which the walk itself would sample the reversed direction, for the MIS weight.
+  // which the walk itself would sample the reversed direction, for the MIS weight. Point-like
+  // lights are also connected through every planar specular facet by their mirror images
+  // (one reflection), the only way to find that light from this side.
   template <class Response, class Pdf>
   void connect_to_light(const Vec3& x, int primitive, const Vec3& n, Response&& response,
                         Pdf&& pdf_of, Rng& rng, double& pol, double& scalar,
                         PathCounters& counters) const;
 
+  // The two parts of connect_to_light() on their own: a sampled point of a light (direct
+  // light, when x is a detector), and the mirror-image connections (the complete estimator
+  // needs those alone at the detector, where it does no next-event estimation of its own).
+  template <class Response, class Pdf>
+  void connect_to_sampled_light(const Vec3& x, int primitive, const Vec3& n, Response&& response,
+                                Pdf&& pdf_of, Rng& rng, double& pol, double& scalar,
+                                PathCounters& counters) const;
+  template <class Response>
+  void connect_via_mirrors(const Vec3& x, int primitive, const Vec3& n, Response&& response,
+                           double& pol, double& scalar, PathCounters& counters) const;
+
  private:
   const Scene& scene_;
   TransportOptions options_;
 };
+
+// A detector's response to light arriving along d_in: it reads intensity, from the side
+// its normal faces.
+inline auto detector_response(const Vec3& normal) {
+  return [normal](const Vec3& d_in, Importance& imp, double& scalar) {
+    if (dot(d_in, normal) >= 0) return;  // from behind the detector
+    imp = {{1, 0, 0, 0}, make_frame(d_in, normal)};
+    scalar = 1;
+  };
+}
 
 // The power heuristic weight of a strategy with density a against one with density b.
 inline double mis_weight(double a, double b) {
@@ -62,6 +85,16 @@ template <class Response, class Pdf>
 void BackwardWalker::connect_to_light(const Vec3& x, int primitive, const Vec3& n,
                                       Response&& response, Pdf&& pdf_of, Rng& rng, double& pol,
                                       double& scalar, PathCounters& counters) const {
+  connect_to_sampled_light(x, primitive, n, response, pdf_of, rng, pol, scalar, counters);
+  if (!scene_.mirrors.empty())
+    connect_via_mirrors(x, primitive, n, response, pol, scalar, counters);
+}
+
+template <class Response, class Pdf>
+void BackwardWalker::connect_to_sampled_light(const Vec3& x, int primitive, const Vec3& n,
+                                              Response&& response, Pdf&& pdf_of, Rng& rng,
+                                              double& pol, double& scalar,
+                                              PathCounters& counters) const {
   const LightPoint lp = scene_.sample_light_point(scene_.lights.size() > 1 ? rng.uniform() : 0.0,
                                                   rng.uniform(), rng.uniform());
   const Light& light = scene_.lights[lp.light];
@@ -88,6 +121,46 @@ void BackwardWalker::connect_to_light(const Vec3& x, int primitive, const Vec3& 
   const double g = cos_x * cos_light / d2 / lp.pdf_area * mis;
   pol += measure(imp, light.emitted(w, emitted)) * g;
   scalar += imp_scalar * emitted * g;
+}
+
+template <class Response>
+void BackwardWalker::connect_via_mirrors(const Vec3& x, int primitive, const Vec3& n,
+                                         Response&& response, double& pol, double& scalar,
+                                         PathCounters& counters) const {
+  for (std::size_t li = 0; li < scene_.lights.size(); ++li) {
+    const Light& light = scene_.lights[li];
+    if (light.has_area()) continue;
+    const Vec3& L = light.center;
+    for (const MirrorFacet& f : scene_.mirrors) {
+      if (f.primitive == primitive) continue;
+      const double side_x = dot(x - f.point, f.normal), side_l = dot(L - f.point, f.normal);
+      if (side_x * side_l <= 0) continue;  // a reflection needs both on the same side
+      const Vec3 image = L - 2 * side_l * f.normal;
+      const Vec3 to_image = image - x;
+      const double D = length(to_image);
+      const Ray ray{x, to_image / D};
+      const double t = scene_.mirror_distance(f, ray, D);
+      if (t == kInfinity) continue;
+      const Vec3 m = x + t * ray.dir;
+      const Vec3 w1 = -ray.dir;               // the reflected light's direction, towards x
+      const Vec3 w0 = reflect(w1, f.normal);  // the light's direction before the mirror
+      const double intensity = light.flux * light.emission_kernel(w0);
+      if (intensity <= 0) continue;
+      Importance imp;
+      double imp_scalar = 0;
+      response(w1, imp, imp_scalar);
+      if (imp.row[0] == 0 && imp_scalar == 0) continue;
+      counters.shadow_rays += 2;
+      if (scene_.occluded(x, m, primitive) || scene_.occluded(m, L, f.primitive)) continue;
+      ++counters.contributions;
+      const Material& mat = scene_.materials[f.material];
+      const Mueller lobe = mat.specular_fraction * mat.specular_mueller(dot(w0, f.normal));
+      const double g = std::fabs(dot(w1, n)) / (D * D);
+      if (options_.polarized)
+        pol += measure(interact_adjoint(imp, f.normal, w0, lobe), light.emitted(w0, intensity)) * g;
+      if (options_.scalar) scalar += interact_scalar(imp_scalar, lobe) * intensity * g;
+    }
+  }
 }
 
 }  // namespace stokeslux

@@ -13,6 +13,14 @@ void CompleteEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& cou
   scores.local_scalar = scores.scalar;
   for (std::size_t k = 0; k < scene_.detectors.size(); ++k) {
     const PointDetector& det = scene_.detectors[k];
+    if (!scene_.mirrors.empty()) {
+      // Point-like lights seen in a planar specular facet: no walk can hit them.
+      WalkScore image;
+      walker_.connect_via_mirrors(det.position, -1, det.normal, detector_response(det.normal),
+                                  image.pol, image.scalar, counters);
+      scores.pol[k] += image.pol;
+      scores.scalar[k] += image.scalar;
+    }
     const Vec3 dir = sample_cosine_hemisphere(det.normal, rng.uniform(), rng.uniform());
     const Hit hit = scene_.intersect({det.position, dir}, -1);
     if (!hit.found()) continue;

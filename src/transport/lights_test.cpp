@@ -170,6 +170,59 @@ TEST(PointLight, InverseSquareLaw) {
   }
 }
 
+TEST(PointLight, SeenInAGlassPlateByItsMirrorImage) {
+  // Paths from the detector cannot hit a point; complete and backward connect to its image.
+  const char* text = R"(
+materials: {glass: {type: fresnel, ior: 1.5}, satin: {type: mix, specular_fraction: 0.4, ior: 1.5, diffuse_reflectance: 0.5}}
+surfaces: [{type: rect, center: [0, 0, 1], u: [6, 0, 0], v: [0, 6, 0], material: glass}]
+lights: [{type: point, position: [0, 0, 0.5], flux: 1000}]
+detectors:
+  - {name: near, position: [0.5, 0, 0], normal: [0, 0, 1]}
+  - {name: far, position: [2.25, 0.3, 0], normal: [0, 0, 1]}
+)";
+  for (const char* polarization : {"[1, 0, 0, 0]", "[1, 1, 0, 0]"}) {
+    const SceneFile f = load_scene_text(
+        text, "plate.yaml",
+        {{"lights.0.polarization", fmt::format("{{stokes: {}, axis: [0, 1, 0]}}", polarization)}});
+    const Light& light = f.scene.lights[0];
+    for (EstimatorKind k : {EstimatorKind::complete, EstimatorKind::backward}) {
+      const RunResult r = run(f, k, 2000);
+      for (std::size_t i = 0; i < f.scene.detectors.size(); ++i) {
+        const Vec3 det = f.scene.detectors[i].position;
+        const Vec3 image{0, 0, 1.5};
+        const double D = length(det - image), c = 1.5 / D;
+        const Vec3 d1 = (det - image) / D, d0{d1.x, d1.y, -d1.z};
+        const Mueller m = fresnel_mueller(1.5, c);
+        const double I = 1000 / (4 * kPi);
+        const double pol = interact(light.emitted(d0, I), {0, 0, 1}, d1, m).L[0] * c / (D * D);
+        const double scalar = m(0, 0) * I * c / (D * D);
+        // The light also shines on the detectors directly; the reflected part is the rest.
+        const DetectorResult& e = r.detectors[i];
+        EXPECT_NEAR(e.pol.mean - e.direct.mean, pol, 1e-9 * e.pol.mean) << estimator_name(k) << i;
+        EXPECT_NEAR(e.scalar.mean - e.direct.mean, scalar, 1e-9 * e.pol.mean)
+            << estimator_name(k) << i;
+      }
+    }
+  }
+  // With a partly diffuse plate the light also comes back diffusely; complete, backward
+  // and analog simulation must still agree.
+  const SceneFile f = load_scene_text(text, "plate.yaml",
+                                      {{"surfaces.0.material", "satin"},
+                                       {"detectors.0.radius", "0.1"},
+                                       {"detectors.1.radius", "0.1"}});
+  const RunResult c = run(f, EstimatorKind::complete, 100000);
+  const RunResult b = run(f, EstimatorKind::backward, 100000);
+  const RunResult d = run(f, EstimatorKind::direct, 2000000);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_NEAR(c.detectors[i].pol.mean, b.detectors[i].pol.mean,
+                4 * std::hypot(c.detectors[i].pol.err, b.detectors[i].pol.err));
+    // Analog simulation averages over its 0.1 m disc: allow 1 % for that.
+    EXPECT_NEAR(d.detectors[i].pol.mean, c.detectors[i].pol.mean,
+                4 * std::hypot(d.detectors[i].pol.err, c.detectors[i].pol.err) +
+                    0.01 * c.detectors[i].pol.mean);
+  }
+}
+
 TEST(RectLight, ForwardAndBackwardAgreeInABox) {
   const std::string text = R"(
 materials: {paint: {type: mix, specular_fraction: 0.3, ior: 1.5, diffuse_reflectance: 0.6}}
