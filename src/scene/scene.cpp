@@ -35,7 +35,8 @@ void Scene::build() {
   accelerator = meshes.empty() ? nullptr : std::make_shared<const MeshAccelerator>(meshes);
   mirrors.clear();
   bool point_like = false;
-  for (const Light& l : lights) point_like = point_like || !l.has_area();
+  for (const Light& l : lights)
+    point_like = point_like || !l.has_area();
   if (!point_like) return;
   auto specular = [&](int m) { return m >= 0 && materials[m].has_delta(); };
   for (std::size_t i = 0; i < primitives.size(); ++i) {
@@ -49,8 +50,8 @@ void Scene::build() {
       if (specular(m.materials[t])) {
         const auto& tri = m.triangles[t];
         mirrors.push_back({static_cast<int>(primitives.size() + global), m.materials[t],
-                           m.vertices[tri[0]], m.normals[t], m.vertices[tri[0]],
-                           m.vertices[tri[1]], m.vertices[tri[2]], true});
+                           m.vertices[tri[0]], m.normals[t], m.vertices[tri[0]], m.vertices[tri[1]],
+                           m.vertices[tri[2]], true});
       }
 }
 
