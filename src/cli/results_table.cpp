@@ -23,6 +23,8 @@ std::string results_table(const Scene& scene, const RunResult& r) {
                               "detector", width, "E_pol (lx)", "E_scalar (lx)", "dE (lx)",
                               "dE/E_scalar (%)", "E_direct (lx)", "R (%)", "FOM (1/s)");
   if (local) s += fmt::format("  {:>22}  {:>20}", "local estimate (lx)", "missed by local");
+  const bool mirror = t.mirror_model;
+  if (mirror) s += fmt::format("  {:>22}  {:>22}", "E_mirror (lx)", "E_scalar - E_mirror");
   s += "\n";
   std::vector<bool> in_grid(r.detectors.size(), false);
   for (const DetectorGrid& g : scene.grids)
@@ -40,6 +42,7 @@ std::string results_table(const Scene& scene, const RunResult& r) {
     if (local)
       s += fmt::format("  {:>22}  {:>20}", cell(true, t.polarized ? d.local_pol : d.local_scalar),
                        cell(true, d.missed));
+    if (mirror) s += fmt::format("  {:>22}  {:>22}", cell(true, d.mirror), cell(true, d.angular));
     s += "\n";
   }
   for (std::size_t g = 0; g < r.grids.size(); ++g) {

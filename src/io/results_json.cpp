@@ -29,6 +29,7 @@ nlohmann::ordered_json results_to_json(const Scene& scene, const RunResult& r,
   j["stop_reason"] = stop_reason_name(r.stop_reason);
   if (r.settings.target_rel_error > 0) j["target_rel_error"] = r.settings.target_rel_error;
   if (r.settings.time_limit > 0) j["time_limit"] = r.settings.time_limit;
+  if (t.mirror_model) j["mirror_reflectance"] = r.settings.compare_mirror;
   j["histories_per_second"] = r.seconds > 0 ? static_cast<double>(r.histories) / r.seconds : 0.0;
   j["counters"] = {{"collisions", r.counters.collisions},
                    {"shadow_rays", r.counters.shadow_rays},
@@ -58,6 +59,10 @@ nlohmann::ordered_json results_to_json(const Scene& scene, const RunResult& r,
     const double R = relative_error(d, t.polarized);
     o["R"] = R;
     o["FOM"] = figure_of_merit(R, r.seconds);
+    if (t.mirror_model) {
+      put(o, "E_mirror", d.mirror);
+      put(o, "dE_angular", d.angular);  // E_scalar - E_mirror on the same paths
+    }
     put(o, "E_direct", d.direct);
     put(o, "E_indirect", d.indirect);
     dets.push_back(o);

@@ -32,6 +32,12 @@ class SceneBuilder {
     detectors(r_.require(root, "", "detectors"), out.scene);
     if (root["simulation"]) simulation(root["simulation"], out.settings);
     out.warnings = warnings_;
+    if (out.settings.transport.mirror_model) {
+      if (!out.settings.transport.scalar)
+        r_.fail(root["simulation"], "simulation.compare_mirror",
+                "the mirror model is scalar: it needs polarization 'both' or 'off'");
+      out.scene.set_mirror_model(out.settings.compare_mirror);
+    }
     out.scene.build();
     return out;
   }
@@ -397,9 +403,10 @@ class SceneBuilder {
 
   void simulation(const YAML::Node& s, SimulationSettings& rs) {
     const std::string path = "simulation";
-    r_.check_map(s, path,
-                 {"histories", "seed", "polarization", "estimator", "roulette_threshold",
-                  "roulette_depth", "max_bounces", "target_rel_error", "time_limit"});
+    r_.check_map(
+        s, path,
+        {"histories", "seed", "polarization", "estimator", "roulette_threshold", "roulette_depth",
+         "max_bounces", "target_rel_error", "time_limit", "compare_mirror"});
     if (s["histories"]) {
       rs.histories = r_.integer(s["histories"], join(path, "histories"), 1, std::uint64_t(1) << 53);
       rs.histories_given = true;
@@ -408,6 +415,10 @@ class SceneBuilder {
       rs.target_rel_error =
           r_.in_range(s["target_rel_error"], join(path, "target_rel_error"), 1e-9, 1);
     if (s["time_limit"]) rs.time_limit = r_.positive(s["time_limit"], join(path, "time_limit"));
+    if (s["compare_mirror"]) {
+      rs.compare_mirror = r_.in_range(s["compare_mirror"], join(path, "compare_mirror"), 0, 1);
+      rs.transport.mirror_model = rs.compare_mirror > 0;
+    }
     if (s["seed"]) rs.seed = r_.integer(s["seed"], join(path, "seed"), 0, std::uint64_t(1) << 53);
     if (s["polarization"])
       rs.set_polarization(static_cast<PolarizationMode>(

@@ -31,6 +31,8 @@ std::string pm(const Estimate& e) {
 
 std::string sweep_markdown(const Scene& scene, const Sweep& sweep) {
   const bool local_part = !sweep.points.empty() && sweep.points[0].result.reports_local_part();
+  const bool mirror =
+      !sweep.points.empty() && sweep.points[0].result.settings.transport.mirror_model;
   std::string s = fmt::format(
       "# Sweep of `{}` in `{}`\n\n"
       "Illuminance in lux, ± one standard error. dE = E_pol - E_scalar on the same paths.\n",
@@ -39,10 +41,18 @@ std::string sweep_markdown(const Scene& scene, const Sweep& sweep) {
     s += "E_pol and E_scalar are the complete estimate; \"local\" is the paper's pure local\n"
          "estimate on the same histories, which misses every path whose last reflection\n"
          "before the detector is specular (\"missed\", in % of the complete E_pol).\n";
+  if (mirror)
+    s += fmt::format(
+        "E_mirror is the polarization-blind mirror model on the same paths: every Fresnel lobe\n"
+        "replaced by a constant reflectance {} at every angle; E_scalar - E_mirror (in % of\n"
+        "E_mirror) is the effect of Fresnel's angular dependence.\n",
+        sweep.points[0].result.settings.compare_mirror);
   s += fmt::format("\n| {} | detector | E_pol | E_scalar | dE | dE / E_scalar (%) |", sweep.key);
-  s += local_part ? " E_pol local | E_scalar local | missed (%) |" : "";
+  if (local_part) s += " E_pol local | E_scalar local | missed (%) |";
+  if (mirror) s += " E_mirror | E_scalar - E_mirror (%) |";
   s += " E_direct |\n|";
-  for (int i = 0; i < (local_part ? 10 : 7); ++i)
+  const int columns = 7 + (local_part ? 3 : 0) + (mirror ? 2 : 0);
+  for (int i = 0; i < columns; ++i)
     s += " --- |";
   s += "\n";
   for (const SweepPoint& p : sweep.points)
@@ -53,6 +63,7 @@ std::string sweep_markdown(const Scene& scene, const Sweep& sweep) {
       if (local_part)
         s += fmt::format(" {} | {} | {} |", pm(d.local_pol), pm(d.local_scalar),
                          pm(percent_of(d.missed, d.pol)));
+      if (mirror) s += fmt::format(" {} | {} |", pm(d.mirror), pm(percent_of(d.angular, d.mirror)));
       s += fmt::format(" {} |\n", pm(d.direct));
     }
   s += "\n| " + sweep.key + " | estimator | histories | seconds | histories/s |\n";
@@ -68,8 +79,8 @@ std::string sweep_csv(const Scene& scene, const Sweep& sweep) {
   std::string s =
       "param,value,detector,x,y,z,E_pol,E_pol_err,E_scalar,E_scalar_err,dE,dE_err,rel_diff,"
       "rel_diff_err,E_direct,E_direct_err,E_indirect,E_indirect_err,E_pol_local,"
-      "E_pol_local_err,E_scalar_local,E_scalar_local_err,missed,missed_err,estimator,histories,"
-      "seconds\n";
+      "E_pol_local_err,E_scalar_local,E_scalar_local_err,missed,missed_err,E_mirror,E_mirror_err,"
+      "dE_angular,dE_angular_err,estimator,histories,seconds\n";
   for (const SweepPoint& p : sweep.points)
     for (std::size_t i = 0; i < p.result.detectors.size(); ++i) {
       const DetectorResult& d = p.result.detectors[i];
@@ -87,6 +98,11 @@ std::string sweep_csv(const Scene& scene, const Sweep& sweep) {
                          d.missed.err);
       else
         s += ",,,,,,";
+      if (p.result.settings.transport.mirror_model)
+        s += fmt::format("{:.9g},{:.3g},{:.6g},{:.3g},", d.mirror.mean, d.mirror.err,
+                         d.angular.mean, d.angular.err);
+      else
+        s += ",,,,";
       s += fmt::format("{},{},{:.3f}\n", estimator_name(p.result.settings.estimator),
                        p.result.histories, p.result.seconds);
     }

@@ -162,7 +162,8 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
     r.detectors.push_back({estimate(t.pol, done), estimate(t.scalar, done), estimate(t.diff, done),
                            estimate(t.direct, done), estimate(t.indirect, done),
                            estimate(t.local_pol, done), estimate(t.local_scalar, done),
-                           estimate(t.missed, done)});
+                           estimate(t.missed, done), estimate(t.mirror, done),
+                           estimate(t.angular, done)});
   }
   for (std::size_t g = 0; g < scene.grids.size(); ++g) {
     const DetectorTally& t = total[n_det + g];

@@ -19,6 +19,9 @@ struct DetectorResult {
   // The paper's pure local estimate on the same histories (estimators local and complete).
   Estimate local_pol, local_scalar;
   Estimate missed;  // E - E_local (polarized, or scalar without polarized transport)
+  // The mirror model on the same paths (runs with compare_mirror) and E_scalar - E_mirror,
+  // the effect of Fresnel's angular dependence as against the constant mirror.
+  Estimate mirror, angular;
 };
 
 // dE / E_scalar, the relative effect of polarization, with its standard error (first-order

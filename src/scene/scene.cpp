@@ -31,6 +31,18 @@ LightPoint Scene::sample_light_point(double u_light, double u1, double u2) const
   return p;
 }
 
+void Scene::set_mirror_model(double reflectance) {
+  mirror_materials.clear();
+  for (const Material& m : materials) {
+    Material t = m;
+    if (m.specular == SpecularModel::fresnel) {
+      t.specular = SpecularModel::mirror;
+      t.specular_reflectance = reflectance;
+    }
+    mirror_materials.push_back(t);
+  }
+}
+
 void Scene::build() {
   accelerator = meshes.empty() ? nullptr : std::make_shared<const MeshAccelerator>(meshes);
   mirrors.clear();

@@ -39,6 +39,16 @@ struct LightPoint {
 
 struct Scene {
   std::vector<Material> materials;
+  // The mirror model's materials, index for index: each Fresnel lobe replaced by a constant
+  // mirror of the same share a (set_mirror_model); empty unless the run compares models.
+  std::vector<Material> mirror_materials;
+  void set_mirror_model(double reflectance);
+  // What the mirror model's weight is as a multiple of the scalar weight after material
+  // m's delta lobe at incidence cosine cos_i (the diffuse lobes are the same in both).
+  double mirror_factor(int m, double cos_i) const {
+    const double f = materials[m].specular_scalar(cos_i);
+    return f > 0 ? mirror_materials[m].specular_scalar(cos_i) / f : 0;
+  }
   std::vector<std::string> material_names;
   std::vector<Primitive> primitives;
   std::vector<TriangleMesh> meshes;

@@ -26,6 +26,10 @@ struct TransportOptions {
   // often lead to strong sources, and rouletting them would multiply their variance.
   int roulette_depth = 3;
   int max_bounces = 1000;  // safety stop for lossless scenes; counted as `truncated`
+  // A third, scalar transport on the same paths: every Fresnel lobe replaced by a
+  // polarization-neutral mirror of constant reflectance (Scene::mirror_materials), the
+  // "standard modelling" the paper may have compared with (issue: three models).
+  bool mirror_model = false;
 };
 
 struct SimulationSettings {
@@ -35,6 +39,7 @@ struct SimulationSettings {
   bool histories_given = false;
   double target_rel_error = 0;  // stop when every detector's relative error is below; 0: off
   double time_limit = 0;        // seconds of wall time; 0: off
+  double compare_mirror = 0;    // > 0: the mirror model's reflectance (transport.mirror_model)
 
   std::uint64_t seed = 1;
   EstimatorKind estimator = EstimatorKind::local;

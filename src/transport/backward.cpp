@@ -12,15 +12,16 @@ void BackwardEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& cou
   for (std::size_t k = 0; k < scene_.detectors.size(); ++k) {
     const PointDetector& det = scene_.detectors[k];
     WalkScore score;
+    const double ratio = options_.mirror_model ? 1.0 : 0.0;
     // E = integral of L cos over the hemisphere. Next-event estimation: a point on a light.
     walker_.connect_to_sampled_light(
         det.position, -1, det.normal, detector_response(det.normal),
-        [&](const Vec3& d_in) { return std::fabs(dot(d_in, det.normal)) / kPi; }, rng, score.pol,
-        score.scalar, counters);
+        [&](const Vec3& d_in) { return std::fabs(dot(d_in, det.normal)) / kPi; }, rng, score, ratio,
+        counters);
     score.direct = options_.polarized ? score.pol : score.scalar;
     // Point-like lights seen in specular facets (not direct light).
-    walker_.connect_via_mirrors(det.position, -1, det.normal, detector_response(det.normal),
-                                score.pol, score.scalar, counters);
+    walker_.connect_via_mirrors(det.position, -1, det.normal, detector_response(det.normal), score,
+                                ratio, counters);
     // The walk: a cosine-weighted direction, weight cos / pdf = pi.
     WalkState s;
     s.origin = det.position;
@@ -29,9 +30,11 @@ void BackwardEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& cou
     s.scalar = kPi;
     s.pdf = dot(s.dir, det.normal) / kPi;
     s.from_detector = true;
+    s.mirror_ratio = ratio;
     walker_.walk(s, rng, score, counters);
     scores.pol[k] += score.pol;
     scores.scalar[k] += score.scalar;
+    scores.mirror[k] += score.mirror;
     scores.direct[k] += score.direct;
   }
 }

@@ -7,7 +7,8 @@ namespace stokeslux {
 
 void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters& counters) const {
   const bool pol_on = options_.polarized, scalar_on = options_.scalar;
-  const double start = std::max(pol_on ? s.pol.row[0] : 0.0, scalar_on ? s.scalar : 0.0);
+  const double start = std::max(
+      {pol_on ? s.pol.row[0] : 0.0, scalar_on ? s.scalar : 0.0, s.scalar * s.mirror_ratio});
   if (start <= 0) return;
   for (int bounce = 0; bounce < options_.max_bounces; ++bounce) {
     const Hit hit = scene_.intersect({s.origin, s.dir}, s.primitive);
@@ -26,6 +27,7 @@ void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters&
       const double scalar = scalar_on ? s.scalar * light.radiance() * w : 0;
       score.pol += pol;
       score.scalar += scalar;
+      score.mirror += scalar * s.mirror_ratio;
       ++counters.contributions;
       if (s.from_detector) score.direct += pol_on ? pol : scalar;
     }
@@ -42,13 +44,15 @@ void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters&
             if (pol_on) imp = interact_adjoint(s.pol, n, d_in, brdf);
             if (scalar_on) sc = interact_scalar(s.scalar, brdf);
           },
-          [&](const Vec3& d_in) { return m.diffuse_pdf(s.dir, -d_in, n); }, rng, score.pol,
-          score.scalar, counters);
+          [&](const Vec3& d_in) { return m.diffuse_pdf(s.dir, -d_in, n); }, rng, score,
+          s.mirror_ratio, counters);
     }
     const MaterialSample smp = m.sample(s.dir, n, rng.uniform(), rng.uniform(), rng.uniform());
     if (!smp.valid) return;
     if (pol_on) s.pol = interact_adjoint(s.pol, n, -smp.direction, smp.weight);
     s.scalar = interact_scalar(s.scalar, smp.weight);
+    if (smp.delta && s.mirror_ratio > 0)
+      s.mirror_ratio *= scene_.mirror_factor(hit.material, dot(s.dir, n));
     s.delta = smp.delta;
     s.pdf = smp.delta ? 0 : m.diffuse_pdf(s.dir, smp.direction, n);
     s.origin = hit.point;
@@ -56,8 +60,9 @@ void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters&
     s.dir = smp.direction;
     s.from_detector = false;
 
-    const double throughput =
-        std::max(pol_on ? s.pol.row[0] : 0.0, scalar_on ? s.scalar : 0.0) / start;
+    const double throughput = std::max({pol_on ? s.pol.row[0] : 0.0, scalar_on ? s.scalar : 0.0,
+                                        s.scalar * s.mirror_ratio}) /
+                              start;
     if (throughput <= 0) return;
     if (bounce + 1 >= options_.roulette_depth && throughput < options_.roulette_threshold) {
       const double survive = throughput / options_.roulette_threshold;

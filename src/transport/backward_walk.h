@@ -24,10 +24,11 @@ struct WalkState {
   double pdf = 0;              // solid-angle density dir was sampled with; unused after a delta
   bool delta = false;          // dir came from a delta lobe (no MIS partner)
   bool from_detector = false;  // the first segment: what it finds is direct light
+  double mirror_ratio = 0;     // the mirror model's importance / the scalar one (0: off)
 };
 
 struct WalkScore {
-  double pol = 0, scalar = 0;
+  double pol = 0, scalar = 0, mirror = 0;
   double direct = 0;  // the part from light reaching the detector without reflection
 };
 
@@ -44,10 +45,11 @@ class BackwardWalker {
   // before the cosine, and the scalar twin). `pdf_of` gives the solid-angle density with
   // which the walk itself would sample the reversed direction, for the MIS weight. Point-like
   // lights are also connected through every planar specular facet by their mirror images
-  // (one reflection), the only way to find that light from this side.
+  // (one reflection), the only way to find that light from this side. mirror_ratio is the
+  // mirror model's importance as a multiple of the scalar one (0: no mirror model).
   template <class Response, class Pdf>
   void connect_to_light(const Vec3& x, int primitive, const Vec3& n, Response&& response,
-                        Pdf&& pdf_of, Rng& rng, double& pol, double& scalar,
+                        Pdf&& pdf_of, Rng& rng, WalkScore& score, double mirror_ratio,
                         PathCounters& counters) const;
 
   // The two parts of connect_to_light() on their own: a sampled point of a light (direct
@@ -55,11 +57,11 @@ class BackwardWalker {
   // needs those alone at the detector, where it does no next-event estimation of its own).
   template <class Response, class Pdf>
   void connect_to_sampled_light(const Vec3& x, int primitive, const Vec3& n, Response&& response,
-                                Pdf&& pdf_of, Rng& rng, double& pol, double& scalar,
+                                Pdf&& pdf_of, Rng& rng, WalkScore& score, double mirror_ratio,
                                 PathCounters& counters) const;
   template <class Response>
   void connect_via_mirrors(const Vec3& x, int primitive, const Vec3& n, Response&& response,
-                           double& pol, double& scalar, PathCounters& counters) const;
+                           WalkScore& score, double mirror_ratio, PathCounters& counters) const;
 
  private:
   const Scene& scene_;
@@ -83,17 +85,17 @@ inline double mis_weight(double a, double b) {
 
 template <class Response, class Pdf>
 void BackwardWalker::connect_to_light(const Vec3& x, int primitive, const Vec3& n,
-                                      Response&& response, Pdf&& pdf_of, Rng& rng, double& pol,
-                                      double& scalar, PathCounters& counters) const {
-  connect_to_sampled_light(x, primitive, n, response, pdf_of, rng, pol, scalar, counters);
+                                      Response&& response, Pdf&& pdf_of, Rng& rng, WalkScore& score,
+                                      double mirror_ratio, PathCounters& counters) const {
+  connect_to_sampled_light(x, primitive, n, response, pdf_of, rng, score, mirror_ratio, counters);
   if (!scene_.mirrors.empty())
-    connect_via_mirrors(x, primitive, n, response, pol, scalar, counters);
+    connect_via_mirrors(x, primitive, n, response, score, mirror_ratio, counters);
 }
 
 template <class Response, class Pdf>
 void BackwardWalker::connect_to_sampled_light(const Vec3& x, int primitive, const Vec3& n,
                                               Response&& response, Pdf&& pdf_of, Rng& rng,
-                                              double& pol, double& scalar,
+                                              WalkScore& score, double mirror_ratio,
                                               PathCounters& counters) const {
   const LightPoint lp = scene_.sample_light_point(scene_.lights.size() > 1 ? rng.uniform() : 0.0,
                                                   rng.uniform(), rng.uniform());
@@ -119,13 +121,14 @@ void BackwardWalker::connect_to_sampled_light(const Vec3& x, int primitive, cons
   const double cos_x = std::fabs(dot(w, n));
   const double mis = lp.delta ? 1.0 : mis_weight(lp.pdf_area * d2 / cos_light, pdf_of(w));
   const double g = cos_x * cos_light / d2 / lp.pdf_area * mis;
-  pol += measure(imp, light.emitted(w, emitted)) * g;
-  scalar += imp_scalar * emitted * g;
+  score.pol += measure(imp, light.emitted(w, emitted)) * g;
+  score.scalar += imp_scalar * emitted * g;
+  score.mirror += imp_scalar * emitted * g * mirror_ratio;
 }
 
 template <class Response>
 void BackwardWalker::connect_via_mirrors(const Vec3& x, int primitive, const Vec3& n,
-                                         Response&& response, double& pol, double& scalar,
+                                         Response&& response, WalkScore& score, double mirror_ratio,
                                          PathCounters& counters) const {
   for (std::size_t li = 0; li < scene_.lights.size(); ++li) {
     const Light& light = scene_.lights[li];
@@ -157,8 +160,14 @@ void BackwardWalker::connect_via_mirrors(const Vec3& x, int primitive, const Vec
       const Mueller lobe = mat.specular_fraction * mat.specular_mueller(dot(w0, f.normal));
       const double g = std::fabs(dot(w1, n)) / (D * D);
       if (options_.polarized)
-        pol += measure(interact_adjoint(imp, f.normal, w0, lobe), light.emitted(w0, intensity)) * g;
-      if (options_.scalar) scalar += interact_scalar(imp_scalar, lobe) * intensity * g;
+        score.pol +=
+            measure(interact_adjoint(imp, f.normal, w0, lobe), light.emitted(w0, intensity)) * g;
+      if (options_.scalar) {
+        const double sc = interact_scalar(imp_scalar, lobe) * intensity * g;
+        score.scalar += sc;
+        if (mirror_ratio > 0)
+          score.mirror += sc * mirror_ratio * scene_.mirror_factor(f.material, dot(w0, f.normal));
+      }
     }
   }
 }

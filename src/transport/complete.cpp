@@ -17,9 +17,10 @@ void CompleteEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& cou
       // Point-like lights seen in a planar specular facet: no walk can hit them.
       WalkScore image;
       walker_.connect_via_mirrors(det.position, -1, det.normal, detector_response(det.normal),
-                                  image.pol, image.scalar, counters);
+                                  image, options_.mirror_model ? 1.0 : 0.0, counters);
       scores.pol[k] += image.pol;
       scores.scalar[k] += image.scalar;
+      scores.mirror[k] += image.mirror;
     }
     const Vec3 dir = sample_cosine_hemisphere(det.normal, rng.uniform(), rng.uniform());
     const Hit hit = scene_.intersect({det.position, dir}, -1);
@@ -39,10 +40,13 @@ void CompleteEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& cou
     if (options_.polarized) s.pol = interact_adjoint(at_detector, hit.normal, -mirror, lobe);
     s.scalar = interact_scalar(kPi, lobe);
     s.delta = true;
+    if (options_.mirror_model)
+      s.mirror_ratio = scene_.mirror_factor(hit.material, dot(dir, hit.normal));
     WalkScore score;
     walker_.walk(s, rng, score, counters);
     scores.pol[k] += score.pol;
     scores.scalar[k] += score.scalar;
+    scores.mirror[k] += score.mirror;
   }
 }
 

@@ -13,7 +13,7 @@ void DirectEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& count
   const bool pol_on = options_.polarized, scalar_on = options_.scalar;
   forward_walk(
       scene_, options_, light_primitive_, rng, counters, [](const Vec3&, int, const Light&) {},
-      [&](const Ray& ray, double t_end, const Stokes& Q, double q, bool first) {
+      [&](const Ray& ray, double t_end, const Stokes& Q, double q, double qm, bool first) {
         for (std::size_t k = 0; k < scene_.detectors.size(); ++k) {
           const PointDetector& det = scene_.detectors[k];
           const double facing = dot(ray.dir, det.normal);
@@ -29,10 +29,11 @@ void DirectEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& count
           const double scalar = scalar_on ? q * inv_area : 0;
           scores.pol[k] += pol;
           scores.scalar[k] += scalar;
+          scores.mirror[k] += qm * inv_area;
           if (first) scores.direct[k] += pol_on ? pol : scalar;
         }
       },
-      [](const Hit&, const Material&, const Vec3&, const Stokes&, double) {});
+      [](const Hit&, const Material&, const Vec3&, const Stokes&, double, double) {});
 }
 
 }  // namespace stokeslux

@@ -6,9 +6,10 @@
 // weight on the same path, with Russian roulette. The estimators differ only in what they
 // score, given to the walk as callbacks (templates: no indirect call per collision):
 //   on_emission(p0, primitive, light)           once, at the emission point
-//   on_segment(ray, t_end, Q, q, first)         for every flight, t_end = kInfinity if it
+//   on_segment(ray, t_end, Q, q, qm, first)     for every flight, t_end = kInfinity if it
 //                                               left the scene; first: straight from the light
-//   on_collision(hit, material, d_in, Q, q)     at every collision, before sampling
+//   on_collision(hit, material, d_in, Q, q, qm) at every collision, before sampling
+// with Q the Stokes weight, q the scalar one and qm the mirror model's (0 when off).
 
 #include <algorithm>
 #include <vector>
@@ -39,11 +40,12 @@ void forward_walk(const Scene& scene, const TransportOptions& options,
   const bool pol_on = options.polarized, scalar_on = options.scalar;
   Stokes Q = light.emitted(d0, flux * emission_weight);
   double q = flux * emission_weight;
+  double mirror_ratio = options.mirror_model ? 1.0 : 0.0;  // the mirror model's weight / q
   if (q <= 0) return;
   Ray ray{p0, d0};
   for (int bounce = 0; bounce < options.max_bounces; ++bounce) {
     const Hit hit = scene.intersect(ray, prim);
-    on_segment(ray, hit.found() ? hit.t : kInfinity, Q, q, bounce == 0);
+    on_segment(ray, hit.found() ? hit.t : kInfinity, Q, q, q * mirror_ratio, bounce == 0);
     if (!hit.found()) {
       ++counters.leaked;
       return;
@@ -53,13 +55,18 @@ void forward_walk(const Scene& scene, const TransportOptions& options,
     ++counters.collisions;
     const Material& m = scene.materials[hit.material];
     const Vec3& n = hit.normal;
-    on_collision(hit, m, ray.dir, Q, q);
+    on_collision(hit, m, ray.dir, Q, q, q * mirror_ratio);
     const MaterialSample s = m.sample(ray.dir, n, rng.uniform(), rng.uniform(), rng.uniform());
     if (!s.valid) return;
     if (pol_on) Q = interact(Q, n, s.direction, s.weight);
     q = interact_scalar(q, s.weight);
+    if (s.delta && options.mirror_model)
+      mirror_ratio *= scene.mirror_factor(hit.material, dot(ray.dir, n));
 
-    const double throughput = std::max(pol_on ? Q.L[0] : 0.0, scalar_on ? q : 0.0) / flux;
+    // The mirror model rides on these paths too: the roulette must not end a path that
+    // still carries much of its weight.
+    const double throughput =
+        std::max({pol_on ? Q.L[0] : 0.0, scalar_on ? q : 0.0, q * mirror_ratio}) / flux;
     if (throughput <= 0) return;
     if (bounce + 1 >= options.roulette_depth && throughput < options.roulette_threshold) {
       const double survive = throughput / options.roulette_threshold;

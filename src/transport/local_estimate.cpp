@@ -25,7 +25,7 @@ namespace {
 // towards the detector, the polarized and scalar intensities leaving p along w.
 template <class Kernel>
 void score_detectors(const Scene& scene, const Vec3& p, int prim, Kernel&& kernel,
-                     HistoryScores& scores, PathCounters& counters) {
+                     double mirror_ratio, HistoryScores& scores, PathCounters& counters) {
   for (std::size_t k = 0; k < scene.detectors.size(); ++k) {
     const PointDetector& det = scene.detectors[k];
     Vec3 w = det.position - p;
@@ -43,6 +43,7 @@ void score_detectors(const Scene& scene, const Vec3& p, int prim, Kernel&& kerne
     const double g = cos_det / d2;
     scores.pol[k] += pol * g;
     scores.scalar[k] += scalar * g;
+    scores.mirror[k] += scalar * g * mirror_ratio;
   }
 }
 
@@ -65,12 +66,13 @@ void LocalEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& counte
               pol = pol_on ? e : 0;
               scalar = scalar_on ? e : 0;
             },
-            scores, counters);
+            options_.mirror_model ? 1.0 : 0.0, scores, counters);
         // Everything scored so far is direct light (the scores arrive cleared).
         scores.direct = pol_on ? scores.pol : scores.scalar;
       },
-      [](const Ray&, double, const Stokes&, double, bool) {},
-      [&](const Hit& hit, const Material& m, const Vec3& d_in, const Stokes& Q, double q) {
+      [](const Ray&, double, const Stokes&, double, double, bool) {},
+      [&](const Hit& hit, const Material& m, const Vec3& d_in, const Stokes& Q, double q,
+          double qm) {
         if (!m.has_diffuse()) return;
         const Vec3& n = hit.normal;
         // The Lambertian lobe is the same ideal depolarizer towards every direction on the lit
@@ -87,7 +89,7 @@ void LocalEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& counte
               pol = pol_out * std::fabs(cos_w);
               scalar = scalar_out * std::fabs(cos_w);
             },
-            scores, counters);
+            q > 0 ? qm / q : 0.0, scores, counters);
       });
 }
 

@@ -22,6 +22,7 @@ enum class LocalPart {
 struct DetectorTally {
   SampleSum pol, scalar, diff, direct, indirect;
   SampleSum local_pol, local_scalar, missed;  // missed: what the local estimate misses
+  SampleSum mirror, angular;                  // the mirror model, and E_scalar - E_mirror
 
   void merge(const DetectorTally& o) {
     pol.merge(o.pol);
@@ -32,6 +33,8 @@ struct DetectorTally {
     local_pol.merge(o.local_pol);
     local_scalar.merge(o.local_scalar);
     missed.merge(o.missed);
+    mirror.merge(o.mirror);
+    angular.merge(o.angular);
   }
 };
 
@@ -60,6 +63,8 @@ inline void add_history(const HistoryScores& h, std::vector<DetectorTally>& tall
     t.diff.add(h.pol[i] - h.scalar[i]);
     t.direct.add(h.direct[i]);
     t.indirect.add(primary[i] - h.direct[i]);
+    t.mirror.add(h.mirror[i]);
+    t.angular.add(h.scalar[i] - h.mirror[i]);
     if (local != LocalPart::none) {
       t.local_pol.add(lp[i]);
       t.local_scalar.add(ls[i]);

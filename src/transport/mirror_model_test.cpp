@@ -1,0 +1,112 @@
+// The constant-reflectance mirror: as a material, and as the third model riding on the
+// Fresnel paths (simulation.compare_mirror).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <numbers>
+
+#include "transport/local_estimate.h"
+#include "transport/test_scenes.h"
+
+namespace stokeslux {
+namespace {
+
+using testing::paper_room;
+using testing::run;
+constexpr double kPi = std::numbers::pi;
+
+// The one-plate scene of specular_paths_test: a disc at z = 0.5 shining up at a plate at
+// z = 1, detectors on the floor seeing its mirror image at z = 1.5.
+const char* kPlate = R"(
+materials: {chrome: {type: mirror, reflectance: 0.35}, glass: {type: fresnel, ior: 1.5}}
+surfaces: [{type: rect, center: [0, 0, 1], u: [6, 0, 0], v: [0, 6, 0], material: chrome}]
+lights: [{type: disc, center: [0, 0, 0.5], normal: [0, 0, 1], radius: 0.2, flux: 1000}]
+detectors:
+  - {name: steep, position: [0.6, 0, 0], normal: [0, 0, 1]}
+  - {name: oblique, position: [2.5, 0.5, 0], normal: [0, 0, 1]}
+  - {name: grazing, position: [5, 0, 0], normal: [0, 0, 1]}
+simulation: {seed: 21}
+)";
+
+// The mirrored source's direct illuminance at `det`, integrated over the disc.
+double image_illuminance(const Vec3& det, double L) {
+  const int n = 300;
+  double sum = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const double rho = 0.2 * std::sqrt((i + 0.5) / n), phi = 2 * kPi * (j + 0.5) / n;
+      const Vec3 image{rho * std::cos(phi), rho * std::sin(phi), 1.5};
+      const double d = length(det - image), c = 1.5 / d;
+      sum += L * c * c / (d * d);
+    }
+  return sum * kPi * 0.2 * 0.2 / (n * n);
+}
+
+TEST(MirrorModel, OneBounceGivesRTimesTheMirroredSourceAtAnyAngle) {
+  const SceneFile f = load_scene_text(kPlate, "plate.yaml");
+  const double L = f.scene.lights[0].radiance();
+  const RunResult c = run(f, EstimatorKind::complete, 400000);
+  const RunResult b = run(f, EstimatorKind::backward, 400000);
+  for (std::size_t i = 0; i < f.scene.detectors.size(); ++i) {
+    const double expected = 0.35 * image_illuminance(f.scene.detectors[i].position, L);
+    for (const RunResult* r : {&c, &b}) {
+      const DetectorResult& d = r->detectors[i];
+      EXPECT_NEAR(d.pol.mean, expected, 4 * d.pol.err) << f.scene.detectors[i].name;
+      EXPECT_NEAR(d.pol.mean, expected, 0.1 * expected) << f.scene.detectors[i].name;
+      EXPECT_EQ(d.diff.mean, 0);  // polarization-neutral: pol and scalar agree exactly
+    }
+  }
+}
+
+TEST(MirrorModel, RidesOnFresnelPathsWithTheMirrorsAnswer) {
+  // A glass plate, compared with a 0.35 mirror on the same paths.
+  const SceneFile f =
+      load_scene_text(kPlate, "plate.yaml",
+                      {{"surfaces.0.material", "glass"}, {"simulation.compare_mirror", "0.35"}});
+  const double L = f.scene.lights[0].radiance();
+  const RunResult c = run(f, EstimatorKind::complete, 200000);
+  for (std::size_t i = 0; i < f.scene.detectors.size(); ++i) {
+    const double expected = 0.35 * image_illuminance(f.scene.detectors[i].position, L);
+    const DetectorResult& d = c.detectors[i];
+    EXPECT_NEAR(d.mirror.mean, expected, 4 * d.mirror.err) << f.scene.detectors[i].name;
+    // Glass reflects less than 0.35 (unpolarized) up to about 78 degrees.
+    EXPECT_NEAR(d.angular.mean, d.scalar.mean - d.mirror.mean, 1e-9 * expected);
+  }
+  for (const DetectorResult& d : c.detectors)
+    EXPECT_LT(d.angular.mean, -4 * d.angular.err);
+}
+
+TEST(MirrorModel, AgreesWithASeparateRunOfTheMirrorMaterial) {
+  const SceneFile ride =
+      paper_room({{"simulation.compare_mirror", "0.5"}, {"simulation.seed", "3"}});
+  const SceneFile alone = paper_room(
+      {{"materials.wall",
+        "{type: mix, specular: mirror, specular_fraction: 0.6, specular_reflectance: 0.5, "
+        "diffuse_reflectance: 0.5}"},
+       {"simulation.seed", "4"}});
+  const RunResult a = run(ride, EstimatorKind::complete, 100000);
+  const RunResult b = run(alone, EstimatorKind::complete, 100000);
+  for (std::size_t i = 0; i < a.detectors.size(); ++i) {
+    const Estimate &x = a.detectors[i].mirror, &y = b.detectors[i].scalar;
+    EXPECT_NEAR(x.mean, y.mean, 4 * std::hypot(x.err, y.err)) << i;
+    EXPECT_GT(x.mean, 1.2 * a.detectors[i].scalar.mean);  // far brighter than Fresnel glass
+  }
+}
+
+TEST(MirrorModel, WithoutASpecularPartTheThreeModelsAgreeExactly) {
+  const SceneFile f =
+      paper_room({{"materials.wall.specular_fraction", "0"}, {"simulation.compare_mirror", "0.5"}});
+  for (EstimatorKind k : {EstimatorKind::local, EstimatorKind::complete, EstimatorKind::backward}) {
+    const RunResult r = run(f, k, 20000);
+    for (const DetectorResult& d : r.detectors) {
+      EXPECT_EQ(d.pol.mean, d.scalar.mean) << estimator_name(k);
+      EXPECT_EQ(d.mirror.mean, d.scalar.mean) << estimator_name(k);
+      EXPECT_EQ(d.angular.mean, 0) << estimator_name(k);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace stokeslux
