@@ -29,3 +29,7 @@ simulation:
   # complete: the paper's pure local estimate plus the paths it misses (those whose last
   # reflection before a detector is specular); both are reported. local: the paper's alone.
   estimator: complete
+  # The third model on the same paths: every Fresnel lobe replaced by a polarization-blind
+  # mirror of constant reflectance 0.5 (the surfaces' reflection coefficient), a likely
+  # reading of the paper's "standard modelling". Reported as E_mirror.
+  compare_mirror: 0.5

@@ -85,6 +85,13 @@ int sweep(const SweepArgs& a) {
   if (!run_python_tool("plot_sweep.py", {(fs::path(out_dir) / "sweep.csv").string(),
                                          (fs::path(out_dir) / "sweep.png").string()}))
     return 1;
+  if (files.front().settings.transport.mirror_model) {
+    // Three surface models on the same paths: their own picture.
+    if (!run_python_tool("plot_models.py", {(fs::path(out_dir) / "sweep.csv").string(),
+                                            (fs::path(out_dir) / "models.png").string()}))
+      return 1;
+    fmt::print("models.png (polarized Fresnel, scalar Fresnel, mirror) written to {}\n", out_dir);
+  }
   fmt::print("table.md, sweep.csv, sweep.json and sweep.png written to {}\n", out_dir);
   return 0;
 }

@@ -23,7 +23,7 @@ TEST(SweepCommand, WritesTableCsvJsonAndPlot) {
                                "5000 --out " +
                                dir.string());
   ASSERT_EQ(r.status, 0) << r.output;
-  for (const char* f : {"table.md", "sweep.csv", "sweep.json", "sweep.png"})
+  for (const char* f : {"table.md", "sweep.csv", "sweep.json", "sweep.png", "models.png"})
     EXPECT_TRUE(fs::exists(dir / f)) << f << "\n" << r.output;
   std::ifstream csv(dir / "sweep.csv");
   std::stringstream text;
