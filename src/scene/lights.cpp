@@ -1,5 +1,7 @@
 #include "scene/lights.h"
 
+#include "scene/shapes.h"
+
 namespace stokeslux {
 
 Light Light::disc(const Vec3& center, const Vec3& normal, double radius, double flux) {
@@ -14,14 +16,16 @@ Light Light::disc(const Vec3& center, const Vec3& normal, double radius, double 
 }
 
 Light Light::rect(const Vec3& center, const Vec3& u, const Vec3& v, double flux) {
+  // The same axes as the rectangle that is the light's body.
+  const Primitive body = make_rect(center, u, v, -1, true);
   Light l;
   l.kind = LightKind::rect;
   l.center = center;
-  l.half_u = length(u);
-  l.half_v = length(v);
-  l.u_axis = u / l.half_u;
-  l.v_axis = v / l.half_v;
-  l.normal = normalize(cross(u, v));
+  l.half_u = body.half_u;
+  l.half_v = body.half_v;
+  l.u_axis = body.u_axis;
+  l.v_axis = body.v_axis;
+  l.normal = body.normal;
   l.flux = flux;
   return l;
 }
