@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "optics/mixture.h"
 #include "optics/test_support.h"
 
 namespace stokeslux {
@@ -108,6 +109,22 @@ TEST(Material, MeanSampledWeightIsTheAlbedoOfEq21ExactlyLinearInA) {
 
 TEST(Material, BlackLambertEndsTheHistory) {
   EXPECT_FALSE(Material::lambert(0).sample(kDown45, kUp, 0.5, 0.5, 0.5).valid);
+}
+
+}  // namespace
+}  // namespace stokeslux
+
+namespace stokeslux {
+namespace {
+
+TEST(Mixture, IsTheWeightedSumOfEq21) {
+  const Mueller f = fresnel_mueller(1.5, 0.6), d = depolarizer(0.5);
+  const Mueller m = mixture(0.3, f, d);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      EXPECT_DOUBLE_EQ(m(i, j), 0.3 * f(i, j) + 0.7 * d(i, j));
+  testing::expect_mueller_near(mixture(1, f, d), f, 0);
+  testing::expect_mueller_near(mixture(0, f, d), d, 0);
 }
 
 }  // namespace
