@@ -114,17 +114,21 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
 #pragma omp parallel num_threads(threads)
     {
       HistoryScores& mine = scratch[omp_get_thread_num()];
+      // Each thread sums into its own tallies and counters and hands them over per chunk:
+      // neighbouring chunks' slots share cache lines, and counters change at every collision.
+      std::vector<DetectorTally> tallies(n_tally);
       for (;;) {
         if (sim.time_limit > 0 && seconds_since(start) >= sim.time_limit) out_of_time = true;
         if (out_of_time) break;
         const std::int64_t c = next++;
         if (c >= in_round) break;
-        std::fill(chunk_tallies[c].begin(), chunk_tallies[c].end(), DetectorTally{});
-        chunk_counters[c] = {};
+        std::fill(tallies.begin(), tallies.end(), DetectorTally{});
+        PathCounters path_counters;
         const std::uint64_t first = (round_start + c) * kChunk;
         trace_histories(*estimator, sim.seed, polarized, local, first,
-                        std::min(kChunk, max_n - first), mine, chunk_tallies[c], chunk_counters[c],
-                        scene.grids);
+                        std::min(kChunk, max_n - first), mine, tallies, path_counters, scene.grids);
+        chunk_tallies[c] = tallies;
+        chunk_counters[c] = path_counters;
       }
     }
     const std::int64_t completed = std::min<std::int64_t>(next, in_round);
