@@ -20,6 +20,9 @@ namespace {
 
 using namespace stokeslux;
 
+// The estimators as the paper compares them: without the third (mirror) model riding along.
+const Override kNoMirror{"simulation.compare_mirror", "0"};
+
 struct Measured {
   double histories_per_second = 0;
   double contributions_per_second = 0;
@@ -79,7 +82,8 @@ int main(int argc, char** argv) {
   const EstimatorKind kinds[] = {EstimatorKind::local, EstimatorKind::complete,
                                  EstimatorKind::backward, EstimatorKind::direct};
   for (const char* a : {"0", "0.6"}) {
-    const SceneFile f = load_scene_file(scene, {{"materials.wall.specular_fraction", a}});
+    const SceneFile f =
+        load_scene_file(scene, {{"materials.wall.specular_fraction", a}, kNoMirror});
     std::vector<Measured> m;
     for (EstimatorKind k : kinds)
       m.push_back(measure(f, k, seconds, 0));
@@ -98,8 +102,8 @@ int main(int argc, char** argv) {
   fmt::print("{:>10} {:>14} {:>20} {:>24}\n", "detectors", "histories/s", "core-us per history",
              "core-us per history/det");
   for (const auto& [nx, ny] : {std::pair{3, 3}, std::pair{10, 10}, std::pair{40, 25}}) {
-    const SceneFile f =
-        load_scene_file(scene, {{"materials.wall.specular_fraction", "0.6"}, floor_grid(nx, ny)});
+    const SceneFile f = load_scene_file(
+        scene, {{"materials.wall.specular_fraction", "0.6"}, kNoMirror, floor_grid(nx, ny)});
     const Measured m = measure(f, EstimatorKind::local, seconds, 0);
     fmt::print("{:>10} {:>14.4g} {:>20.4g} {:>24.4g}\n", nx * ny, m.histories_per_second,
                m.us_per_history, m.us_per_history / (nx * ny));
@@ -108,7 +112,8 @@ int main(int argc, char** argv) {
 
   fmt::print("threads (a = 0.6, 9 detectors)\n");
   fmt::print("{:<10} {:>8} {:>14} {:>16}\n", "estimator", "threads", "histories/s", "speed-up");
-  const SceneFile f = load_scene_file(scene, {{"materials.wall.specular_fraction", "0.6"}});
+  const SceneFile f =
+      load_scene_file(scene, {{"materials.wall.specular_fraction", "0.6"}, kNoMirror});
   for (EstimatorKind k : {EstimatorKind::local, EstimatorKind::complete}) {
     double one = 0;
     for (int t : {1, 2}) {
