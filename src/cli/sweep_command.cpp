@@ -1,6 +1,5 @@
 #include "cli/sweep_command.h"
 
-#include <cstdlib>
 #include <filesystem>
 
 #include <fmt/format.h>

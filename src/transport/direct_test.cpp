@@ -18,27 +18,16 @@ constexpr double kPi = std::numbers::pi;
 
 // MODEL.md section 6: the paper-room disc seen at horizontal offset d on the floor.
 double disc_illuminance(double d) {
-  const double L = 1000 / (kPi * kPi * 0.05 * 0.05), R = 0.05, h = 0.9999;
-  const double a = h * h + d * d;
-  return kPi * L / 2 * (1 - (a - R * R) / std::sqrt(std::pow(a + R * R, 2) - 4 * d * d * R * R));
+  return testing::disc_illuminance(1000 / (kPi * kPi * 0.05 * 0.05), 0.05, 0.9999, d);
 }
 
 // The direct illuminance averaged over a receiving disc of radius r around floor point p:
 // what analog simulation estimates instead of the point value.
 double disc_averaged(const Vec3& p, double r) {
-  const int nr = 200, nphi = 200;
-  double sum = 0, weight = 0;
-  for (int i = 0; i < nr; ++i) {
-    const double rho = r * (i + 0.5) / nr;
-    for (int j = 0; j < nphi; ++j) {
-      const double phi = 2 * kPi * (j + 0.5) / nphi;
-      sum += disc_illuminance(
-                 std::hypot(p.x + rho * std::cos(phi) - 0.5, p.y + rho * std::sin(phi) - 0.5)) *
-             rho;
-      weight += rho;
-    }
-  }
-  return sum / weight;
+  return testing::integrate_disc(
+             p, {0, 0, 1}, r,
+             [](const Vec3& q) { return disc_illuminance(std::hypot(q.x - 0.5, q.y - 0.5)); }) /
+         (kPi * r * r);
 }
 
 std::vector<Override> with_radius(double r, std::vector<Override> o) {

@@ -263,22 +263,18 @@ simulation: {seed: 13}
   EXPECT_TRUE(light.polarized());
   const Vec3 det = f.scene.detectors[0].position;
   // Reference: integrate over the disc with each ray's own frames.
-  double pol = 0, scalar = 0;
-  const int n = 200;
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      const double rho = 0.2 * std::sqrt((i + 0.5) / n), phi = 2 * kPi * (j + 0.5) / n;
-      const Vec3 y{rho * std::cos(phi), rho * std::sin(phi), 0.5};
+  auto reflected = [&](bool polarized) {
+    return testing::integrate_disc({0, 0, 0.5}, {0, 0, 1}, 0.2, [&](const Vec3& y) {
       const Vec3 image = y + Vec3{0, 0, 1};
       const double D = length(det - image), c = 1.5 / D;
       const Vec3 d1 = (det - image) / D;  // after the reflection
       const Vec3 d0{d1.x, d1.y, -d1.z};   // before it
       const Mueller m = fresnel_mueller(1.5, c);
-      const double t = interact(light.emitted(d0, 1), {0, 0, 1}, d1, m).L[0];
-      const double g = light.radiance() * c * c / (D * D) * light.area() / (n * n);
-      pol += t * g;
-      scalar += m(0, 0) * g;
-    }
+      const double t = polarized ? interact(light.emitted(d0, 1), {0, 0, 1}, d1, m).L[0] : m(0, 0);
+      return t * light.radiance() * c * c / (D * D);
+    });
+  };
+  const double pol = reflected(true), scalar = reflected(false);
   const RunResult r = run(f, EstimatorKind::complete, 300000);
   const DetectorResult& d = r.detectors[0];
   EXPECT_NEAR(d.pol.mean, pol, 4 * d.pol.err);

@@ -17,12 +17,7 @@ constexpr double kPi = std::numbers::pi;
 using testing::paper_room;
 using testing::run;
 
-// MODEL.md section 6: a Lambertian disc (radius R, luminance L) seen from a point on a
-// parallel plane at distance h and offset d from its axis.
-double disc_illuminance(double L, double R, double h, double d) {
-  const double a = h * h + d * d;
-  return kPi * L / 2 * (1 - (a - R * R) / std::sqrt(std::pow(a + R * R, 2) - 4 * d * d * R * R));
-}
+using testing::disc_illuminance;
 
 TEST(LocalEstimate, DirectLightMatchesTheDiscFormulaAtTheNinePaperRoomPoints) {
   const SceneFile f =

@@ -30,18 +30,13 @@ detectors:
 simulation: {seed: 21}
 )";
 
-// The mirrored source's direct illuminance at `det`, integrated over the disc.
+// The mirrored source's direct illuminance at `det`: the disc's image at z = 1.5, facing
+// down, all cosines 1.5 / d.
 double image_illuminance(const Vec3& det, double L) {
-  const int n = 300;
-  double sum = 0;
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      const double rho = 0.2 * std::sqrt((i + 0.5) / n), phi = 2 * kPi * (j + 0.5) / n;
-      const Vec3 image{rho * std::cos(phi), rho * std::sin(phi), 1.5};
-      const double d = length(det - image), c = 1.5 / d;
-      sum += L * c * c / (d * d);
-    }
-  return sum * kPi * 0.2 * 0.2 / (n * n);
+  return testing::integrate_disc({0, 0, 1.5}, {0, 0, -1}, 0.2, [&](const Vec3& image) {
+    const double d = length(det - image), c = 1.5 / d;
+    return L * c * c / (d * d);
+  });
 }
 
 TEST(MirrorModel, OneBounceGivesRTimesTheMirroredSourceAtAnyAngle) {

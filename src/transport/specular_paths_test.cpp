@@ -5,8 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <functional>
-#include <numbers>
 
 #include <fmt/format.h>
 
@@ -17,25 +15,8 @@ namespace stokeslux {
 namespace {
 
 using testing::run;
-constexpr double kPi = std::numbers::pi;
 
-// Integrates f(y) over a disc (centre c, unit normal n, radius r) with the midpoint rule
-// in polar coordinates.
-double integrate_disc(const Vec3& c, const Vec3& n, double r,
-                      const std::function<double(const Vec3&)>& f) {
-  Vec3 t, b;
-  orthonormal_basis(n, t, b);
-  const int nr = 300, nphi = 300;
-  double sum = 0;
-  for (int i = 0; i < nr; ++i) {
-    const double rho = r * (i + 0.5) / nr;
-    for (int j = 0; j < nphi; ++j) {
-      const double phi = 2 * kPi * (j + 0.5) / nphi;
-      sum += f(c + rho * (std::cos(phi) * t + std::sin(phi) * b)) * rho;
-    }
-  }
-  return sum * (r / nr) * (2 * kPi / nphi);
-}
+using testing::integrate_disc;
 
 void expect_matches(const Estimate& e, double expected, const std::string& what) {
   EXPECT_NEAR(e.mean, expected, 4 * e.err) << what;
