@@ -1,9 +1,12 @@
 #include "io/ior_text.h"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 
 #include <fmt/format.h>
+
+#include "optics/metals.h"
 
 namespace stokeslux {
 
@@ -46,6 +49,17 @@ IorParse parse_ior(std::string_view text) {
     text.remove_prefix(1);
   while (!text.empty() && text.back() == ' ')
     text.remove_suffix(1);
+  if (!text.empty() && std::isalpha(static_cast<unsigned char>(text.front()))) {
+    if (const Complex* metal = named_metal(text)) {
+      out.value = *metal;
+      return out;
+    }
+    out.error = fmt::format(
+        "malformed refractive index '{}': not a number and not a known metal (unknown metal; "
+        "known: {})",
+        original, metal_names());
+    return out;
+  }
   double re = 0, im = 0;
   if (!take_number(text, re)) return malformed();
   if (!text.empty()) {

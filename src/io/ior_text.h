@@ -1,6 +1,6 @@
 #pragma once
 // Refractive indices as users write them: "1.5" for a dielectric, "0.96+6.69i" (or with j)
-// for a metal. Shared by the command line and scene files.
+// for a metal, or a metal's name (optics/metals.h). Shared by the command line and scene files.
 
 #include <string>
 #include <string_view>

@@ -44,9 +44,10 @@ TEST(SceneFile, ReadsEveryShapeMaterialLightAndDetector) {
   const SceneFile f = load_scene_text(kGood, "good.yaml");
   EXPECT_EQ(f.scene.materials.size(), 5u);
   EXPECT_EQ(f.scene.material_names[1], "glass");
-  EXPECT_EQ(f.scene.materials[1].ior, Complex(0.96, 6.69));
-  EXPECT_EQ(f.scene.materials[4].specular, SpecularModel::mirror);
-  EXPECT_EQ(f.scene.materials[4].specular_reflectance, 0.9);
+  EXPECT_EQ(std::get<SpecularLobe>(f.scene.materials[1].lobes[0]).ior, Complex(0.96, 6.69));
+  const auto& satin = std::get<SpecularLobe>(f.scene.materials[4].lobes[0]);
+  EXPECT_EQ(satin.model, SpecularLobe::Model::mirror);
+  EXPECT_EQ(satin.reflectance, 0.9);
   // 6 box faces, rect, disc, sphere, and the light's body.
   ASSERT_EQ(f.scene.primitives.size(), 10u);
   EXPECT_EQ(f.scene.primitives[9].light, 0);
@@ -84,7 +85,7 @@ TEST(SceneFile, OverridesReplaceAndCreateKeys) {
                                        {"surfaces.2.radius", "0.3"},
                                        {"simulation.estimator", "local"},
                                        {"lights.0.flux", "500"}});
-  EXPECT_EQ(f.scene.materials[0].specular_fraction, 0.2);
+  EXPECT_EQ(f.scene.materials[0].share[0], 0.2);
   EXPECT_EQ(f.scene.primitives[7].radius, 0.3);
   EXPECT_EQ(f.scene.lights[0].flux, 500);
   const SceneFile g = load_scene_text(

@@ -1,4 +1,6 @@
-add_library(stokeslux_optics STATIC fresnel.cpp polarizers.cpp interaction.cpp material.cpp)
+add_library(stokeslux_optics STATIC fresnel.cpp polarizers.cpp interaction.cpp material.cpp
+                                    dielectric_lobe.cpp thin_dielectric_lobe.cpp sheet_lobe.cpp
+                                    ggx_lobe.cpp coated_base_lobe.cpp metals.cpp)
 target_link_libraries(stokeslux_optics PUBLIC stokeslux_core)
 
 stokeslux_layer_tests(optics_tests

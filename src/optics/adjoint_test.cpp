@@ -35,9 +35,10 @@ TEST(Adjoint, ImportanceChainsReadWhatForwardChainsDeliver) {
       const Material& mat = kinds[static_cast<int>(rng.uniform() * 4)];
       Vec3 n = testing::random_unit(rng);
       if (dot(n, light.frame.dir) > 0) n = -n;
-      const MaterialSample s =
-          mat.sample(light.frame.dir, n, rng.uniform(), rng.uniform(), rng.uniform());
-      const Mueller m = s.delta ? s.weight : mat.diffuse_brdf(light.frame.dir, s.direction, n);
+      const SurfaceFrame sf = SurfaceFrame::from_normal(n);
+      const BxdfSample s = mat.sample(sf, light.frame.dir, rng.uniform(), rng.uniform(),
+                                      rng.uniform(), TransportMode::flux);
+      const Mueller m = s.delta() ? s.weight : mat.eval(sf, light.frame.dir, s.direction).m;
       path.push_back({n, s.direction, m});
       light = interact(light, n, s.direction, m);
     }

@@ -2,30 +2,21 @@
 
 namespace stokeslux {
 
-Vec3 plane_of_incidence_axis(const Vec3& d, const Vec3& n, const Vec3& fallback) {
-  const Vec3 s = cross(d, n);
-  const double len2 = length_squared(s);
-  // sin^2 of the angle between d and n; below this the cross product is mostly rounding.
-  if (len2 > 1e-24) return s / std::sqrt(len2);
-  return perpendicular_to(d, fallback);
-}
-
-Stokes interact(const Stokes& in, const Vec3& normal, const Vec3& d_out, const Mueller& m) {
-  const Vec3 s = plane_of_incidence_axis(in.frame.dir, normal, in.frame.ref);
-  const Stokes local = in.in_frame(s);
+Stokes interact(const Stokes& in, const SurfaceFrame& sf, const Vec3& d_out, const Mueller& m) {
+  const Stokes local = in.in_frame(sf.axis(in.frame.dir));
   Stokes out;
   out.L = m * local.L;
-  out.frame = {d_out, plane_of_incidence_axis(d_out, normal, s)};
+  out.frame = {d_out, sf.axis(d_out)};
   return out;
 }
 
-double interact_intensity(const Stokes& in, const Vec3& normal, const Mueller& m) {
+double interact_intensity(const Stokes& in, const SurfaceFrame& sf, const Mueller& m) {
   if (m(0, 1) == 0 && m(0, 2) == 0 && m(0, 3) == 0) return m(0, 0) * in.L[0];
-  const Stokes local = in.in_frame(plane_of_incidence_axis(in.frame.dir, normal, in.frame.ref));
+  const Stokes local = in.in_frame(sf.axis(in.frame.dir));
   return m(0, 0) * local.L[0] + m(0, 1) * local.L[1] + m(0, 2) * local.L[2] + m(0, 3) * local.L[3];
 }
 
-Importance interact_adjoint(const Importance& out, const Vec3& normal, const Vec3& d_in,
+Importance interact_adjoint(const Importance& out, const SurfaceFrame& sf, const Vec3& d_in,
                             const Mueller& m) {
   Importance in;
   const bool depolarizing = m(0, 1) == 0 && m(0, 2) == 0 && m(0, 3) == 0 && m(1, 0) == 0 &&
@@ -35,14 +26,13 @@ Importance interact_adjoint(const Importance& out, const Vec3& normal, const Vec
     // A depolarizing lobe reads only intensity, whatever the frames: row . R . m has the
     // single entry row_0 m_00 (R leaves L0 alone). Any axis perpendicular to d_in serves.
     in.row = {out.row[0] * m(0, 0), 0, 0, 0};
-    in.frame = {d_in, plane_of_incidence_axis(d_in, normal, out.frame.ref)};
+    in.frame = {d_in, sf.axis(d_in)};
     return in;
   }
-  // The forward step's frames: s from d_in (falling back to the outgoing axis where d_in is
-  // along the normal, as the forward step keeps its ray's axis), and the outgoing axis
-  // from d_out = out.frame.dir.
-  const Vec3 out_axis = plane_of_incidence_axis(out.frame.dir, normal, out.frame.ref);
-  const Vec3 s = plane_of_incidence_axis(d_in, normal, out_axis);
+  // The forward step's frames: s from d_in, and the outgoing axis from d_out =
+  // out.frame.dir.
+  const Vec3 out_axis = sf.axis(out.frame.dir);
+  const Vec3 s = sf.axis(d_in);
   // Light leaving in the frame (out_axis) reaches the importance's frame by R(phi); the
   // row vector picks up R(phi) then m on its right.
   const Mueller r = frame_rotation({out.frame.dir, out_axis}, out.frame.ref);

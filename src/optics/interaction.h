@@ -7,25 +7,29 @@
 // Frames: s = normalize(d_in x N) is perpendicular to the plane of incidence; the
 // incoming frame is (s, d_in x s, d_in). The outgoing reference axis is
 // normalize(d_out x N), perpendicular to the plane of (N, d_out); for the mirror direction
-// of eq. 6 that is s itself, so specular Mueller matrices (optics/fresnel.h) apply as
-// they are. When d_in or d_out is along N the plane is undefined and any axis serves; the
-// code then keeps the ray's own reference axis so that no rotation is applied at all.
+// of eq. 6 and for the refracted one that is s itself, so specular Mueller matrices
+// (optics/fresnel.h) apply as they are. When d_in or d_out is along N the plane is
+// undefined and the surface's tangent serves (optics/surface_frame.h), the same axis the
+// lobes build their matrices in.
+//
+// This is the one place where Stokes vectors and importance rows change frames; lobes
+// only build matrices in the frames SurfaceFrame::axis() names.
 
 #include "core/stokes.h"
+#include "optics/surface_frame.h"
 
 namespace stokeslux {
 
-// The reference axis perpendicular to the plane of (d, n); `fallback` (projected) when d
-// is parallel to n.
-Vec3 plane_of_incidence_axis(const Vec3& d, const Vec3& n, const Vec3& fallback);
-
 // m is the material's Mueller matrix in the plane-of-incidence frames (per unit incoming
 // flux for a delta lobe, per steradian for a BRDF). The normal may face either side.
-Stokes interact(const Stokes& in, const Vec3& normal, const Vec3& d_out, const Mueller& m);
+Stokes interact(const Stokes& in, const SurfaceFrame& sf, const Vec3& d_out, const Mueller& m);
+inline Stokes interact(const Stokes& in, const Vec3& normal, const Vec3& d_out, const Mueller& m) {
+  return interact(in, SurfaceFrame::from_normal(normal), d_out, m);
+}
 
 // L0 of interact(...) alone, as a detector reads it: only row 0 of m is needed, and the
 // frame rotation is skipped when that row ignores polarization (a depolarizing lobe).
-double interact_intensity(const Stokes& in, const Vec3& normal, const Mueller& m);
+double interact_intensity(const Stokes& in, const SurfaceFrame& sf, const Mueller& m);
 
 // Importance: the adjoint of a Stokes vector, for paths traced from the detector back
 // towards the lights (MODEL.md eq. 5 read right to left). `row` is the first row of the
@@ -42,8 +46,12 @@ struct Importance {
 // plane-of-incidence frame of d_in. row_new = row . R(out axis -> out.frame) . m, with the
 // same frames as interact(), so that (interact_adjoint(w, ...).row . L) equals
 // (w.row . interact(L, ...).L) for every L.
-Importance interact_adjoint(const Importance& out, const Vec3& normal, const Vec3& d_in,
+Importance interact_adjoint(const Importance& out, const SurfaceFrame& sf, const Vec3& d_in,
                             const Mueller& m);
+inline Importance interact_adjoint(const Importance& out, const Vec3& normal, const Vec3& d_in,
+                                   const Mueller& m) {
+  return interact_adjoint(out, SurfaceFrame::from_normal(normal), d_in, m);
+}
 
 // The reading row . L with the light's Stokes vector rotated into the importance's frame
 // (same direction).

@@ -96,17 +96,19 @@ void run_chains(int bounces, int chains, std::uint64_t seed) {
       const double cos_i = -dot(light.frame.dir, n);
       const Vec3 d_out = reflect(light.frame.dir, n);
       Complex rs, rp;
-      if (m.specular == SpecularModel::mirror) {
-        rs = -std::sqrt(m.specular_reflectance);
-        rp = std::sqrt(m.specular_reflectance);
+      const auto& lobe = std::get<SpecularLobe>(m.lobes[0]);
+      if (lobe.model == SpecularLobe::Model::mirror) {
+        rs = -std::sqrt(lobe.reflectance);
+        rp = std::sqrt(lobe.reflectance);
       } else {
-        const FresnelAmplitudes a = fresnel_amplitudes(m.ior, cos_i);
+        const FresnelAmplitudes a = fresnel_amplitudes(lobe.ior, cos_i);
         rs = a.rs;
         rp = a.rp;
       }
       const Mat3 j = jones(light.frame.dir, n, d_out, rs, rp, light.frame.ref);
       g = mul(mul(j, g), adjoint(j));
-      light = interact(light, n, d_out, m.specular_mueller(cos_i));
+      light = interact(light, n, d_out,
+                       testing::first_delta(m, SurfaceFrame::from_normal(n), light.frame.dir).m);
     }
     const StokesVector oracle = stokes_of(g, light.frame);
     const double trace = (g[0][0] + g[1][1] + g[2][2]).real();

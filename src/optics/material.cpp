@@ -3,108 +3,271 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/sampling.h"
-
 namespace stokeslux {
+
+void Material::add(const Lobe& lobe, double w) {
+  lobes[count] = lobe;
+  share[count] = w;
+  ++count;
+}
 
 Material Material::lambert(double reflectance) {
   Material m;
-  m.diffuse_reflectance = reflectance;
+  LambertLobe l;
+  l.rho = reflectance;
+  m.add(l, 1);
   return m;
 }
 
 Material Material::fresnel(Complex ior) {
   Material m;
-  m.specular_fraction = 1;
-  m.specular = SpecularModel::fresnel;
-  m.ior = ior;
+  SpecularLobe s;
+  s.ior = ior;
+  m.add(s, 1);
   return m;
 }
 
 Material Material::mirror(double reflectance) {
   Material m;
-  m.specular_fraction = 1;
-  m.specular = SpecularModel::mirror;
-  m.specular_reflectance = reflectance;
+  SpecularLobe s;
+  s.model = SpecularLobe::Model::mirror;
+  s.reflectance = reflectance;
+  m.add(s, 1);
   return m;
 }
 
-Material Material::mix(double specular_fraction, Complex ior, double diffuse_reflectance) {
-  Material m = fresnel(ior);
-  m.specular_fraction = specular_fraction;
-  m.diffuse_reflectance = diffuse_reflectance;
+Material Material::mix(double specular_fraction, Complex ior, double diffuse_reflectance,
+                       double roughness) {
+  Material m;
+  if (roughness >= kSmoothRoughness) {
+    GgxLobe g;
+    g.ior = ior;
+    g.alpha = roughness;
+    m.add(g, specular_fraction);
+  } else {
+    SpecularLobe s;
+    s.ior = ior;
+    m.add(s, specular_fraction);
+  }
+  LambertLobe l;
+  l.rho = diffuse_reflectance;
+  m.add(l, 1 - specular_fraction);
   return m;
 }
 
 Material Material::mix_mirror(double specular_fraction, double specular_reflectance,
                               double diffuse_reflectance) {
   Material m = mirror(specular_reflectance);
-  m.specular_fraction = specular_fraction;
-  m.diffuse_reflectance = diffuse_reflectance;
+  m.share[0] = specular_fraction;
+  LambertLobe l;
+  l.rho = diffuse_reflectance;
+  m.add(l, 1 - specular_fraction);
   return m;
 }
 
-double Material::diffuse_brdf_scalar(const Vec3& d_in, const Vec3& d_out, const Vec3& n) const {
-  // Reflection only: the light must arrive from the side it leaves to.
-  if (dot(d_in, n) * dot(d_out, n) >= 0) return 0;
-  return (1 - specular_fraction) * diffuse_reflectance / std::numbers::pi;
+Material Material::dielectric(double ior, double ior_outside) {
+  Material m;
+  m.adaptive = true;
+  DielectricLobe d;
+  d.inside = ior;
+  d.outside = ior_outside;
+  m.add(d, 1);
+  d.transmission = true;
+  m.add(d, 1);
+  return m;
 }
 
-Mueller Material::diffuse_brdf(const Vec3& d_in, const Vec3& d_out, const Vec3& n) const {
-  return depolarizer(diffuse_brdf_scalar(d_in, d_out, n));
+Material Material::thin_dielectric(double ior, double absorptance) {
+  Material m;
+  m.adaptive = true;
+  ThinDielectricLobe t;
+  t.ior = ior;
+  t.absorptance = absorptance;
+  m.add(t, 1);
+  t.transmission = true;
+  m.add(t, 1);
+  return m;
 }
 
-double Material::diffuse_pdf(const Vec3& d_in, const Vec3& d_out, const Vec3& n) const {
-  if (!has_diffuse() || dot(d_in, n) * dot(d_out, n) >= 0) return 0;
-  const double a = specular == SpecularModel::none ? 0.0 : specular_fraction;
-  return (1 - a) * std::fabs(dot(d_out, n)) / std::numbers::pi;
+Material Material::polarizer(const Vec3& axis, double transmittance, double extinction) {
+  Material m;
+  SheetLobe s;
+  s.axis = axis;
+  s.transmittance = transmittance;
+  s.extinction = extinction;
+  m.add(s, 1);
+  return m;
 }
 
-Mueller Material::specular_mueller(double cos_incidence) const {
-  switch (specular) {
-    case SpecularModel::fresnel:
-      return fresnel_mueller(ior, std::fabs(cos_incidence));
-    case SpecularModel::mirror:
-      // A perfect conductor has r_s = -1, r_p = 1 at every angle (the n -> infinity limit
-      // of optics/fresnel.h): polarization-neutral in world terms.
-      return specular_reflectance * Mueller::diagonal(1, 1, -1, -1);
-    case SpecularModel::none:
+Material Material::retarder(const Vec3& axis, double retardance_radians) {
+  Material m;
+  SheetLobe s;
+  s.kind = SheetLobe::Kind::retarder;
+  s.axis = axis;
+  s.retardance = retardance_radians;
+  m.add(s, 1);
+  return m;
+}
+
+Material Material::rough_fresnel(Complex ior, double roughness) {
+  if (roughness < kSmoothRoughness) return fresnel(ior);
+  Material m;
+  GgxLobe g;
+  g.ior = ior;
+  g.alpha = roughness;
+  m.add(g, 1);
+  return m;
+}
+
+Material Material::coated_diffuse(double ior, double roughness, double diffuse_reflectance) {
+  Material m = rough_fresnel(ior, roughness);
+  m.adaptive = true;
+  m.add(CoatedBaseLobe::make(ior, diffuse_reflectance), 1);
+  return m;
+}
+
+unsigned Material::flags() const {
+  unsigned f = 0;
+  for (int k = 0; k < count; ++k)
+    if (share[k] > 0) f |= lobe_flags(k);
+  return f;
+}
+
+bool Material::has_flag_where(unsigned all_of, unsigned none_of) const {
+  for (int k = 0; k < count; ++k) {
+    const unsigned f = lobe_flags(k);
+    if (share[k] > 0 && (f & all_of) == all_of && !(f & none_of) && !(all_of & kDelta && f & kNull))
+      return true;
+  }
+  return false;
+}
+
+bool Material::lambertian_only() const {
+  for (int k = 0; k < count; ++k)
+    if (share[k] > 0 && !(lobe_flags(k) & kDelta) && !std::holds_alternative<LambertLobe>(lobes[k]))
+      return false;
+  return true;
+}
+
+double Material::brdf_lambert() const {
+  double f = 0;
+  for (int k = 0; k < count; ++k)
+    if (const auto* l = std::get_if<LambertLobe>(&lobes[k]))
+      f += share[k] * l->rho / std::numbers::pi;
+  return f;
+}
+
+LobeValue Material::eval(const SurfaceFrame& sf, const Vec3& d_in, const Vec3& d_out) const {
+  LobeValue sum;
+  for (int k = 0; k < count; ++k) {
+    if (share[k] <= 0 || lobe_flags(k) & kDelta) continue;
+    const LobeValue v =
+        std::visit([&](const auto& l) { return l.eval(sf, d_in, d_out); }, lobes[k]);
+    sum.m = sum.m + share[k] * v.m;
+    sum.scalar += share[k] * v.scalar;
+  }
+  return sum;
+}
+
+double Material::choice(int k, const SurfaceFrame& sf, const Vec3& dir) const {
+  if (!adaptive) return share[k];
+  double total = 0, mine = 0;
+  for (int j = 0; j < count; ++j) {
+    const double h =
+        share[j] * std::visit([&](const auto& l) { return l.hint(sf, dir); }, lobes[j]);
+    total += h;
+    if (j == k) mine = h;
+  }
+  return total > 0 ? mine / total : 0;
+}
+
+double Material::pdf(const SurfaceFrame& sf, const Vec3& dir, const Vec3& next) const {
+  double p = 0;
+  for (int k = 0; k < count; ++k) {
+    if (share[k] <= 0 || lobe_flags(k) & kDelta) continue;
+    const double c = choice(k, sf, dir);
+    if (c > 0) p += c * std::visit([&](const auto& l) { return l.pdf(sf, dir, next); }, lobes[k]);
+  }
+  return p;
+}
+
+BxdfSample Material::sample_lobe(int k, const SurfaceFrame& sf, const Vec3& dir, double u1,
+                                 double u2, TransportMode mode) const {
+  BxdfSample out;
+  out.lobe = k;
+  out.flags = lobe_flags(k);
+  std::visit(
+      [&](const auto& l) {
+        if (out.flags & kDelta) {
+          if (!l.delta_direction(sf, dir, out.direction)) return;
+          const LobeValue v =
+              l.delta_value(sf, mode == TransportMode::flux ? dir : -out.direction, mode);
+          out.weight = v.m;
+          out.scalar_weight = v.scalar;
+        } else {
+          const LobeDraw d = l.sample(sf, dir, u1, u2, mode);
+          if (!d.valid) return;
+          out.direction = d.next;
+          out.weight = d.weight;
+          out.scalar_weight = d.scalar;
+        }
+      },
+      lobes[k]);
+  return out;
+}
+
+BxdfSample Material::sample(const SurfaceFrame& sf, const Vec3& dir, double u_lobe, double u1,
+                            double u2, TransportMode mode) const {
+  // The lobe: cumulative choice probabilities (a mixture's shares, or share x hint).
+  int k = count - 1;
+  double p = 0;
+  for (int j = 0; j < count; ++j) {
+    p = choice(j, sf, dir);
+    if (u_lobe < p) {
+      k = j;
       break;
+    }
+    u_lobe -= p;
+    if (j == count - 1) p = 0;  // the choices did not add up to 1: the rest is absorbed
   }
-  return Mueller::zero();
-}
-
-double Material::specular_scalar(double cos_incidence) const {
-  switch (specular) {
-    case SpecularModel::fresnel:
-      return fresnel_amplitudes(ior, std::fabs(cos_incidence)).unpolarized();
-    case SpecularModel::mirror:
-      return specular_reflectance;
-    case SpecularModel::none:
-      break;
+  BxdfSample out;
+  if (p <= 0) return out;
+  out = sample_lobe(k, sf, dir, u1, u2, mode);
+  // A mixture's lobe weight is its own (share / choice = 1, MODEL.md section 5 note 3); a
+  // layered material's is share / choice.
+  if (adaptive) {
+    const double f = share[k] / p;
+    out.weight = f * out.weight;
+    out.scalar_weight *= f;
   }
-  return 0;
-}
-
-MaterialSample Material::sample(const Vec3& d_in, const Vec3& n, double u_lobe, double u1,
-                                double u2) const {
-  MaterialSample out;
-  const double cos_in = dot(d_in, n);
-  // The side the light arrives on; reflected light leaves on that side.
-  const Vec3 n_out = cos_in < 0 ? n : -n;
-  const double a = specular == SpecularModel::none ? 0.0 : specular_fraction;
-  if (u_lobe < a) {
-    out.direction = reflect(d_in, n);
-    out.weight = specular_mueller(cos_in);
-    out.scalar_weight = out.weight(0, 0);
-    out.delta = true;
-  } else {
-    out.direction = sample_cosine_hemisphere(n_out, u1, u2);
-    out.weight = depolarizer(diffuse_reflectance);
-    out.scalar_weight = diffuse_reflectance;
-  }
+  if (!out.delta()) out.pdf = pdf(sf, dir, out.direction);
   out.valid = out.scalar_weight > 0;
   return out;
+}
+
+LobeValue Material::null_transmission(const SurfaceFrame& sf, const Vec3& d) const {
+  LobeValue sum;
+  for (int k = 0; k < count; ++k) {
+    if (share[k] <= 0 || !(lobe_flags(k) & kNull)) continue;
+    const LobeValue v = std::visit(
+        [&](const auto& l) { return l.delta_value(sf, d, TransportMode::flux); }, lobes[k]);
+    sum.m = sum.m + share[k] * v.m;
+    sum.scalar += share[k] * v.scalar;
+  }
+  return sum;
+}
+
+LobeValue Material::delta_reflection(const SurfaceFrame& sf, const Vec3& d_in) const {
+  LobeValue sum;
+  for (int k = 0; k < count; ++k) {
+    const unsigned f = lobe_flags(k);
+    if (share[k] <= 0 || !(f & kDelta) || !(f & kReflection)) continue;
+    const LobeValue v = std::visit(
+        [&](const auto& l) { return l.delta_value(sf, d_in, TransportMode::flux); }, lobes[k]);
+    sum.m = sum.m + share[k] * v.m;
+    sum.scalar += share[k] * v.scalar;
+  }
+  return sum;
 }
 
 }  // namespace stokeslux

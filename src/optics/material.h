@@ -1,79 +1,111 @@
 #pragma once
-// Surface materials (DESIGN.md names): `lambert`, `fresnel`, `mix`, `mirror`. Every material
-// is a mixture (eq. 21) of at most two lobes,
-//   rho = a * rho_specular + (1 - a) * rho_D,
-// a diffuse Lambertian lobe (an ideal depolarizer, BRDF rho_D / pi) and a delta lobe in
-// the mirror direction of eq. 6 (Fresnel reflection, or a polarization-neutral mirror of
-// constant reflectance). lambert is a = 0, fresnel and mirror are a = 1.
+// Surface materials: a weighted set of at most three lobes (optics/lobe.h), in the manner
+// of pbrt-v4's BxDFs. Each lobe k carries a share w_k (eq. 21's a and 1 - a for `mix`,
+// 1 for the parts of a layered material); the material scatters as sum_k w_k lobe_k.
 //
-// One value type rather than a class hierarchy: estimators query materials at every
-// collision, and a flat struct costs no indirect call and no allocation.
+//   lambert         Lambertian (an ideal depolarizer)
+//   fresnel         specular Fresnel reflection, eq. 7 (metals with complex ior)
+//   mirror          constant reflectance, polarization-neutral
+//   mix             eq. 21: a * (Fresnel or mirror, smooth or rough) + (1 - a) * Lambertian
+//   dielectric      smooth interface that reflects and refracts
+//   thin_dielectric window pane: reflection + undeviated transmission
+//   polarizer, retarder   thin direction-preserving sheets
+//   rough_fresnel   GGX microfacet reflection
+//   coated_diffuse  glossy paint: a coating's reflection over a Lambertian base
+//
+// Sampling chooses a lobe with probability w_k (materials whose lobes sum to a mixture,
+// eq. 21: the weight of the sampled lobe is then its own, MODEL.md section 5 note 3), or,
+// for layered materials whose parts trade energy with the angle (dielectric, pane, paint),
+// with probability proportional to w_k times the lobe's hint at this incidence.
+//
+// Lobes are held in a std::variant: calling one is a jump, not a virtual call, and a
+// material is a value without allocation.
 
-#include <complex>
+#include <array>
+#include <variant>
 
-#include "core/mueller.h"
-#include "core/vec3.h"
-#include "optics/fresnel.h"
+#include "optics/bxdf.h"
+#include "optics/coated_base_lobe.h"
+#include "optics/dielectric_lobe.h"
+#include "optics/ggx_lobe.h"
+#include "optics/lambert_lobe.h"
+#include "optics/sheet_lobe.h"
+#include "optics/specular_lobe.h"
+#include "optics/thin_dielectric_lobe.h"
 
 namespace stokeslux {
 
-enum class SpecularModel {
-  none,     // no delta lobe
-  fresnel,  // Fresnel reflection off index `ior` (eq. 7)
-  mirror,   // constant reflectance, the Mueller matrix of a perfect conductor times it
-};
+using Lobe = std::variant<LambertLobe, SpecularLobe, DielectricLobe, ThinDielectricLobe, SheetLobe,
+                          GgxLobe, CoatedBaseLobe>;
 
-// The outcome of sampling a material: the outgoing direction, and the weight of the
-// sampled lobe divided by its probability (Mueller matrix in the plane-of-incidence frames
-// of optics/interaction.h, and its scalar twin).
-struct MaterialSample {
-  Vec3 direction;
-  Mueller weight;
-  double scalar_weight = 0;
-  bool delta = false;
-  bool valid = false;  // false: the history ends here (no lobe, or absorbed)
-};
+// Below this GGX alpha a rough lobe is treated as the smooth delta lobe: its peak would
+// be narrower than double precision resolves in a connection.
+inline constexpr double kSmoothRoughness = 1e-3;
 
 struct Material {
-  double specular_fraction = 0;    // a of eq. 21
-  double diffuse_reflectance = 0;  // rho_D of the Lambertian lobe
-  SpecularModel specular = SpecularModel::none;
-  Complex ior{1.5, 0};              // for SpecularModel::fresnel
-  double specular_reflectance = 1;  // for SpecularModel::mirror
+  static constexpr int kMaxLobes = 3;
+  std::array<Lobe, kMaxLobes> lobes{};
+  std::array<double, kMaxLobes> share{};
+  int count = 0;
+  bool adaptive = false;  // lobe choice in proportion to share x hint (else share)
 
   static Material lambert(double reflectance);
   static Material fresnel(Complex ior);
   static Material mirror(double reflectance);
-  // eq. 21 with a Fresnel specular lobe (the paper's surfaces).
-  static Material mix(double specular_fraction, Complex ior, double diffuse_reflectance);
+  // eq. 21 with a Fresnel specular lobe (the paper's surfaces); roughness > 0 makes the
+  // specular lobe GGX.
+  static Material mix(double specular_fraction, Complex ior, double diffuse_reflectance,
+                      double roughness = 0);
   // eq. 21 with a constant-reflectance mirror lobe.
   static Material mix_mirror(double specular_fraction, double specular_reflectance,
                              double diffuse_reflectance);
+  static Material dielectric(double ior, double ior_outside);
+  static Material thin_dielectric(double ior, double absorptance);
+  static Material polarizer(const Vec3& axis, double transmittance, double extinction);
+  static Material retarder(const Vec3& axis, double retardance_radians);
+  static Material rough_fresnel(Complex ior, double roughness);
+  static Material coated_diffuse(double ior, double roughness, double diffuse_reflectance);
 
-  bool has_delta() const { return specular != SpecularModel::none && specular_fraction > 0; }
-  bool has_diffuse() const { return specular_fraction < 1 && diffuse_reflectance > 0; }
+  unsigned lobe_flags(int k) const {
+    return std::visit([](const auto& l) { return l.flags(); }, lobes[k]);
+  }
+  // Flags of every lobe with a non-zero share, or'ed.
+  unsigned flags() const;
+  bool has(unsigned flag) const { return flags() & flag; }
+  bool has_delta() const { return has_flag_where(kDelta, 0); }
+  bool has_delta_reflection() const { return has_flag_where(kDelta | kReflection, 0); }
+  bool has_nondelta() const { return has_flag_where(0, kDelta); }
+  bool has_null() const { return has_flag_where(kNull, 0); }
+  bool transmits() const { return has(kTransmission); }
+  // Every non-delta lobe is Lambertian: what leaves towards any direction on the lit side
+  // is the same depolarized intensity, brdf_lambert() per steradian.
+  bool lambertian_only() const;
+  double brdf_lambert() const;
 
-  // The non-delta part as a BRDF (per steradian) for light arriving along d_in and leaving
-  // along d_out at a surface of normal n (either side): (1 - a) rho_D / pi times the ideal
-  // depolarizer, zero for transmission. This is the kernel of the local estimate (eq. 20,
-  // MODEL.md section 5 note 2: expected-value scoring whatever lobe is sampled next).
-  Mueller diffuse_brdf(const Vec3& d_in, const Vec3& d_out, const Vec3& n) const;
-  double diffuse_brdf_scalar(const Vec3& d_in, const Vec3& d_out, const Vec3& n) const;
+  // The non-delta lobes summed: the kernel of the local estimate and of next-event
+  // estimation (eq. 20; expected-value scoring, MODEL.md section 5 note 2).
+  LobeValue eval(const SurfaceFrame& sf, const Vec3& d_in, const Vec3& d_out) const;
+  // The density with which sample() yields the non-delta tracing direction `next`.
+  double pdf(const SurfaceFrame& sf, const Vec3& dir, const Vec3& next) const;
 
-  // Solid-angle density with which sample() produces the non-delta direction d_out for
-  // light arriving along d_in: (1 - a) |cos| / pi on the reflected side (for MIS).
-  double diffuse_pdf(const Vec3& d_in, const Vec3& d_out, const Vec3& n) const;
+  // Chooses a lobe, then a direction. u_lobe, u1, u2 uniform in [0, 1).
+  BxdfSample sample(const SurfaceFrame& sf, const Vec3& dir, double u_lobe, double u1, double u2,
+                    TransportMode mode) const;
+  // Lobe k forced (complete estimator): its share times its own sample, no choice.
+  BxdfSample sample_lobe(int k, const SurfaceFrame& sf, const Vec3& dir, double u1, double u2,
+                         TransportMode mode) const;
 
-  // The delta lobe's own Mueller matrix (without the factor a) for incidence cosine
-  // |cos theta|: what one specular reflection does, in the plane-of-incidence frames.
-  Mueller specular_mueller(double cos_incidence) const;
-  // Its scalar twin, the unpolarized reflectance (rho_perp + rho_par) / 2.
-  double specular_scalar(double cos_incidence) const;
+  // Direction-preserving transmission (null lobes) for light along d, shares included.
+  LobeValue null_transmission(const SurfaceFrame& sf, const Vec3& d) const;
+  // Delta reflection for light arriving along d_in, towards reflect(d_in, n).
+  LobeValue delta_reflection(const SurfaceFrame& sf, const Vec3& d_in) const;
 
-  // Picks a lobe with probability a (delta) or 1 - a (diffuse, cosine-weighted), then a
-  // direction. u_lobe, u1, u2 uniform in [0, 1). The weight of the sampled lobe is its own
-  // weight (MODEL.md section 5 note 3): the specular Mueller matrix, or rho_D.
-  MaterialSample sample(const Vec3& d_in, const Vec3& n, double u_lobe, double u1, double u2) const;
+  // The probability of choosing lobe k for a path arriving along dir.
+  double choice(int k, const SurfaceFrame& sf, const Vec3& dir) const;
+
+ private:
+  void add(const Lobe& lobe, double w);
+  bool has_flag_where(unsigned all_of, unsigned none_of) const;
 };
 
 }  // namespace stokeslux

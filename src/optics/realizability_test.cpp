@@ -34,15 +34,16 @@ TEST(Realizability, EveryMaterialMapsPhysicalLightToPhysicalLight) {
       const double dop = trial % 2 ? 1.0 : rng.uniform();
       const Stokes in{testing::random_stokes(rng, 1 + rng.uniform(), dop),
                       make_frame(d_in, testing::random_unit(rng))};
-      const MaterialSample s =
-          material.sample(d_in, n, rng.uniform(), rng.uniform(), rng.uniform());
+      const SurfaceFrame sf = SurfaceFrame::from_normal(n);
+      const BxdfSample s = material.sample(sf, d_in, rng.uniform(), rng.uniform(), rng.uniform(),
+                                           TransportMode::flux);
       if (!s.valid) continue;
-      const Stokes out = interact(in, n, s.direction, s.weight);
+      const Stokes out = interact(in, sf, s.direction, s.weight);
       const double pol = std::sqrt(out.L[1] * out.L[1] + out.L[2] * out.L[2] + out.L[3] * out.L[3]);
       EXPECT_GE(out.L[0] + 1e-12, pol);
       EXPECT_LE(out.L[0], in.L[0] + 1e-12);
       EXPECT_GE(out.L[0], -1e-15);
-      EXPECT_LE(interact_scalar(in.L[0], s.weight), in.L[0] + 1e-12);
+      EXPECT_LE(s.scalar_weight * in.L[0], in.L[0] + 1e-12);
       ++checked;
     }
   }

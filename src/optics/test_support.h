@@ -9,6 +9,7 @@
 #include "core/mueller.h"
 #include "core/rng.h"
 #include "core/stokes.h"
+#include "optics/material.h"
 
 namespace stokeslux::testing {
 
@@ -28,6 +29,16 @@ inline Vec3 random_unit(Rng& rng) {
 inline StokesVector random_stokes(Rng& rng, double L0, double dop) {
   const Vec3 axis = random_unit(rng);
   return {L0, L0 * dop * axis.x, L0 * dop * axis.y, L0 * dop * axis.z};
+}
+
+// The first delta lobe of a material for light arriving along d_in (its own matrix, without
+// the lobe's share), in the frames of optics/interaction.h.
+inline LobeValue first_delta(const Material& m, const SurfaceFrame& sf, const Vec3& d_in) {
+  for (int k = 0; k < m.count; ++k)
+    if (m.lobe_flags(k) & kDelta)
+      return std::visit([&](const auto& l) { return l.delta_value(sf, d_in, TransportMode::flux); },
+                        m.lobes[k]);
+  return {};
 }
 
 }  // namespace stokeslux::testing

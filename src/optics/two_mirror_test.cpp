@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "optics/test_support.h"
+
 #include <cmath>
 
 #include "optics/interaction.h"
@@ -25,7 +27,7 @@ TwoBounces reflect_twice(const Vec3& n1, const Vec3& n2) {
     const double cos_i = -dot(light.frame.dir, n);
     EXPECT_NEAR(cos_i, std::sqrt(0.5), 1e-15);  // 45 degrees each time
     const Vec3 d_out = reflect(light.frame.dir, n);
-    const Mueller m = glass.specular_mueller(cos_i);
+    const Mueller m = testing::first_delta(glass, SurfaceFrame::from_normal(n), light.frame.dir).m;
     light = interact(light, n, d_out, m);
     scalar = interact_scalar(scalar, m);
   }

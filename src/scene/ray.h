@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "core/vec3.h"
+#include "optics/surface_frame.h"
 
 namespace stokeslux {
 
@@ -18,6 +19,7 @@ struct Hit {
   double t = kInfinity;
   Vec3 point;
   Vec3 normal;         // unit geometric normal of the primitive's front side
+  Vec3 tangent;        // unit, perpendicular to normal: the surface's own reference axis
   int primitive = -1;  // analytic primitive, or Scene::primitives.size() + global triangle
   bool front = true;   // the ray arrived on the front side (dot(dir, normal) < 0)
   // What was hit, filled by Scene::intersect for analytic primitives and triangles alike.
@@ -26,6 +28,7 @@ struct Hit {
   bool two_sided = true;
 
   bool found() const { return primitive >= 0; }
+  SurfaceFrame surface() const { return {normal, tangent}; }
 };
 
 }  // namespace stokeslux

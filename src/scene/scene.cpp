@@ -35,22 +35,49 @@ void Scene::set_mirror_model(double reflectance) {
   mirror_materials.clear();
   for (const Material& m : materials) {
     Material t = m;
-    if (m.specular == SpecularModel::fresnel) {
-      t.specular = SpecularModel::mirror;
-      t.specular_reflectance = reflectance;
-    }
+    for (int k = 0; k < t.count; ++k)
+      if (auto* s = std::get_if<SpecularLobe>(&t.lobes[k]);
+          s && s->model == SpecularLobe::Model::fresnel) {
+        s->model = SpecularLobe::Model::mirror;
+        s->reflectance = reflectance;
+      }
     mirror_materials.push_back(t);
   }
+}
+
+double Scene::mirror_factor(int m, int k, double cos_i) const {
+  const auto* fresnel = std::get_if<SpecularLobe>(&materials[m].lobes[k]);
+  const auto* mirror = std::get_if<SpecularLobe>(&mirror_materials[m].lobes[k]);
+  if (!fresnel || !mirror || fresnel->model == mirror->model) return 1;
+  const double f = fresnel->at_cosine(std::fabs(cos_i)).scalar;
+  return f > 0 ? mirror->at_cosine(std::fabs(cos_i)).scalar / f : 0;
+}
+
+double Scene::mirror_factor_reflection(int m, double cos_i) const {
+  const Material& a = materials[m];
+  const Material& b = mirror_materials[m];
+  double fa = 0, fb = 0;
+  for (int k = 0; k < a.count; ++k) {
+    const auto* sa = std::get_if<SpecularLobe>(&a.lobes[k]);
+    const auto* sb = std::get_if<SpecularLobe>(&b.lobes[k]);
+    if (!sa || !sb) continue;
+    fa += a.share[k] * sa->at_cosine(std::fabs(cos_i)).scalar;
+    fb += b.share[k] * sb->at_cosine(std::fabs(cos_i)).scalar;
+  }
+  return fa > 0 ? fb / fa : 1;
 }
 
 void Scene::build() {
   accelerator = meshes.empty() ? nullptr : std::make_shared<const MeshAccelerator>(meshes);
   mirrors.clear();
+  has_sheets = false;
+  for (const Material& m : materials)
+    has_sheets = has_sheets || m.has_null();
   bool point_like = false;
   for (const Light& l : lights)
     point_like = point_like || !l.has_area();
   if (!point_like) return;
-  auto specular = [&](int m) { return m >= 0 && materials[m].has_delta(); };
+  auto specular = [&](int m) { return m >= 0 && materials[m].has_delta_reflection(); };
   for (std::size_t i = 0; i < primitives.size(); ++i) {
     const Primitive& p = primitives[i];
     if (p.planar() && specular(p.material))
@@ -113,6 +140,8 @@ Hit Scene::intersect(const Ray& ray, int skip, double t_min) const {
       hit.t = exact > t_min ? exact : t;
       hit.point = ray.origin + hit.t * ray.dir;
       hit.normal = n;
+      Vec3 b;
+      orthonormal_basis(n, hit.tangent, b);
       hit.front = denom < 0;
       hit.primitive = static_cast<int>(n_prims + accelerator->global_index(mesh, tri));
       hit.material = m.materials[tri];
@@ -139,6 +168,56 @@ bool Scene::occluded(const Vec3& from, const Vec3& to, int skip) const {
     return accelerator->occluded(ray, 1e-9, t_max - 1e-5, skip >= n_prims ? skip - n_prims : -1);
   }
   return false;
+}
+
+}  // namespace stokeslux
+
+namespace stokeslux {
+
+SegmentTransmission Scene::transmission(const Vec3& from, const Vec3& to, int skip,
+                                        bool light_towards_from) const {
+  SegmentTransmission out;
+  const Vec3 delta = to - from;
+  const double dist = length(delta);
+  const Vec3 dir = delta / dist;
+  const Vec3 light_dir = light_towards_from ? -dir : dir;
+  out.frame = make_frame(light_dir, {1, 0, 0});
+  if (!has_sheets) {
+    out.blocked = occluded(from, to, skip);
+    return out;
+  }
+  // Walk the segment from surface to surface: a sheet passes the light with its matrix,
+  // anything else blocks it. The end point usually lies on a surface: stop just short.
+  Vec3 origin = from;
+  int prim = skip;
+  double left = dist;
+  for (int crossing = 0; crossing < 64; ++crossing) {
+    const Hit hit = intersect({origin, dir}, prim);
+    if (!hit.found() || hit.t >= left * (1 - 1e-9) - 1e-9) return out;
+    if (hit.material < 0 || !materials[hit.material].has_null()) {
+      out.blocked = true;
+      return out;
+    }
+    const SurfaceFrame sf = hit.surface();
+    const LobeValue v = materials[hit.material].null_transmission(sf, light_dir);
+    const Vec3 axis = sf.axis(light_dir);
+    // The crossing's matrix in the segment's frame: R(axis -> ref) M R(ref -> axis).
+    const Mueller here =
+        frame_rotation({light_dir, axis}, out.frame.ref) * v.m * frame_rotation(out.frame, axis);
+    // Crossings met from `from` outward come last for light arriving at `from`.
+    out.m = light_towards_from ? out.m * here : here * out.m;
+    out.scalar *= v.scalar;
+    out.identity = false;
+    if (v.scalar <= 0 && out.m(0, 0) <= 0) {
+      out.blocked = true;
+      return out;
+    }
+    origin = hit.point;
+    prim = hit.primitive;
+    left -= hit.t;
+  }
+  out.blocked = true;  // more sheets than any real assembly has: treat as opaque
+  return out;
 }
 
 }  // namespace stokeslux

@@ -13,6 +13,7 @@
 #include "scene/lights.h"
 #include "scene/mesh.h"
 #include "scene/mesh_accelerator.h"
+#include "scene/segment_transmission.h"
 #include "scene/shapes.h"
 
 namespace stokeslux {
@@ -43,17 +44,17 @@ struct Scene {
   // mirror of the same share a (set_mirror_model); empty unless the run compares models.
   std::vector<Material> mirror_materials;
   void set_mirror_model(double reflectance);
-  // What the mirror model's weight is as a multiple of the scalar weight after material
-  // m's delta lobe at incidence cosine cos_i (the diffuse lobes are the same in both).
-  double mirror_factor(int m, double cos_i) const {
-    const double f = materials[m].specular_scalar(cos_i);
-    return f > 0 ? mirror_materials[m].specular_scalar(cos_i) / f : 0;
-  }
+  // What the mirror model's weight is as a multiple of the scalar weight after lobe k of
+  // material m at incidence cosine cos_i: 1 for every lobe but the Fresnel specular ones.
+  double mirror_factor(int m, int k, double cos_i) const;
+  // The same for the sum of a material's delta reflection lobes (mirror-image connections).
+  double mirror_factor_reflection(int m, double cos_i) const;
   std::vector<std::string> material_names;
   std::vector<Primitive> primitives;
   std::vector<TriangleMesh> meshes;
   std::shared_ptr<const MeshAccelerator> accelerator;  // built by build() when there are meshes
   std::vector<MirrorFacet> mirrors;  // built by build() when some light is point-like
+  bool has_sheets = false;           // some material has a null (direction-preserving) lobe
 
   // Distance along `ray` to facet f within (0, t_max), kInfinity if the ray misses it.
   double mirror_distance(const MirrorFacet& f, const Ray& ray, double t_max) const;
@@ -78,8 +79,19 @@ struct Scene {
   // primitive or triangle the ray leaves, which it cannot hit again; -1 for none).
   Hit intersect(const Ray& ray, int skip, double t_min = 1e-9) const;
   // True if anything blocks the open segment from `from` (on primitive `skip`) to `to`.
-  // Stops at the first blocker.
+  // Stops at the first blocker. Thin sheets block here too: see transmission().
   bool occluded(const Vec3& from, const Vec3& to, int skip) const;
+  // The shadow query: the segment from `from` (on primitive `skip`) to `to`, passing every
+  // thin sheet with its Mueller matrix (Radiance passes its glass the same way) and blocked
+  // by anything else. The light travels from `to` to `from` when light_towards_from, else
+  // from `from` to `to`; the matrices are those for that direction.
+  SegmentTransmission transmission(const Vec3& from, const Vec3& to, int skip,
+                                   bool light_towards_from) const;
+  // The surface a path hits absorbs (ends the path) there: material-less bodies, and the
+  // back of closed shapes whose material does not transmit.
+  bool absorbs(const Hit& h) const {
+    return h.material < 0 || (!h.front && !h.two_sided && !materials[h.material].transmits());
+  }
 };
 
 }  // namespace stokeslux

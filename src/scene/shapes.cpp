@@ -26,6 +26,7 @@ Primitive make_disc(const Vec3& center, const Vec3& normal, double radius, int m
   p.kind = ShapeKind::disc;
   p.center = center;
   p.normal = normalize(normal);
+  orthonormal_basis(p.normal, p.u_axis, p.v_axis);
   p.radius = radius;
   p.material = material;
   return p;
@@ -85,8 +86,11 @@ bool intersect(const Primitive& p, const Ray& ray, double t_min, double t_max, H
   if (p.kind == ShapeKind::sphere) {
     const Vec3 outward = (hit.point - p.center) / p.radius;
     hit.normal = p.inward ? -outward : outward;
+    Vec3 b;
+    orthonormal_basis(hit.normal, hit.tangent, b);
   } else {
     hit.normal = p.normal;
+    hit.tangent = p.u_axis;
   }
   hit.front = dot(ray.dir, hit.normal) < 0;
   return true;

@@ -1,8 +1,9 @@
 #pragma once
 // Analytic primitives and their exact ray intersection: rectangles (a box is six of them),
 // discs and spheres. A primitive has a front side (its normal); closed shapes (box,
-// sphere) reflect only on the front and absorb on the back, open ones (rect, disc) reflect
-// on both sides.
+// sphere) reflect only on the front and absorb on the back unless their material
+// transmits (a glass block), open ones (rect, disc) scatter on both sides. The front is
+// the outside of a transmitting material's medium (optics/dielectric_lobe.h).
 
 #include "scene/ray.h"
 
@@ -14,7 +15,7 @@ struct Primitive {
   ShapeKind kind = ShapeKind::rect;
   Vec3 center;
   Vec3 normal;                    // unit front normal (rect, disc)
-  Vec3 u_axis, v_axis;            // rect: unit in-plane axes, u_axis x v_axis = normal
+  Vec3 u_axis, v_axis;            // unit in-plane axes, u_axis x v_axis = normal (disc: any)
   double half_u = 0, half_v = 0;  // rect half extents
   double radius = 0;              // disc, sphere
   bool inward = false;            // sphere: the front side is the inside

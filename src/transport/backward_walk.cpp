@@ -18,10 +18,12 @@ void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters&
     }
     if (hit.light >= 0 && hit.front) {
       // The walk found a light; next-event estimation could have found it too unless the
-      // last direction came from a delta lobe.
+      // last direction came from a delta lobe. Thin sheets on the way are crossed by both
+      // strategies, so the light's density is measured from the last other vertex.
       const Light& light = scene_.lights[hit.light];
       const double cos_light = -dot(s.dir, light.normal);
-      const double pdf_light = scene_.light_pdf_area(hit.light) * hit.t * hit.t / cos_light;
+      const double r = s.travelled + hit.t;
+      const double pdf_light = scene_.light_pdf_area(hit.light) * r * r / cos_light;
       const double w = s.delta ? 1.0 : mis_weight(s.pdf, pdf_light);
       const double pol = pol_on ? measure(s.pol, light.emitted(-s.dir, light.radiance())) * w : 0;
       const double scalar = scalar_on ? s.scalar * light.radiance() * w : 0;
@@ -31,34 +33,42 @@ void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters&
       ++counters.contributions;
       if (s.from_detector) score.direct += pol_on ? pol : scalar;
     }
-    if ((!hit.front && !hit.two_sided) || hit.material < 0) return;
+    if (scene_.absorbs(hit)) return;
     ++counters.collisions;
     const Material& m = scene_.materials[hit.material];
-    const Vec3& n = hit.normal;
+    const SurfaceFrame sf = hit.surface();
     const Vec3 d_out = -s.dir;  // the light leaves this vertex towards the previous one
-    if (m.has_diffuse()) {
+    if (m.has_nondelta()) {
       connect_to_light(
-          hit.point, hit.primitive, n,
+          hit.point, hit.primitive, sf.n,
           [&](const Vec3& d_in, Importance& imp, double& sc) {
-            const Mueller brdf = m.diffuse_brdf(d_in, d_out, n);
-            if (pol_on) imp = interact_adjoint(s.pol, n, d_in, brdf);
-            if (scalar_on) sc = interact_scalar(s.scalar, brdf);
+            const LobeValue f = m.eval(sf, d_in, d_out);
+            if (pol_on) imp = interact_adjoint(s.pol, sf, d_in, f.m);
+            if (scalar_on) sc = s.scalar * f.scalar;
           },
-          [&](const Vec3& d_in) { return m.diffuse_pdf(s.dir, -d_in, n); }, rng, score,
-          s.mirror_ratio, counters);
+          [&](const Vec3& d_in) { return m.pdf(sf, s.dir, -d_in); }, rng, score, s.mirror_ratio,
+          counters);
     }
-    const MaterialSample smp = m.sample(s.dir, n, rng.uniform(), rng.uniform(), rng.uniform());
+    const BxdfSample smp =
+        m.sample(sf, s.dir, rng.uniform(), rng.uniform(), rng.uniform(), TransportMode::radiance);
     if (!smp.valid) return;
-    if (pol_on) s.pol = interact_adjoint(s.pol, n, -smp.direction, smp.weight);
-    s.scalar = interact_scalar(s.scalar, smp.weight);
-    if (smp.delta && s.mirror_ratio > 0)
-      s.mirror_ratio *= scene_.mirror_factor(hit.material, dot(s.dir, n));
-    s.delta = smp.delta;
-    s.pdf = smp.delta ? 0 : m.diffuse_pdf(s.dir, smp.direction, n);
+    if (pol_on) s.pol = interact_adjoint(s.pol, sf, -smp.direction, smp.weight);
+    s.scalar *= smp.scalar_weight;
+    if (smp.delta() && s.mirror_ratio > 0)
+      s.mirror_ratio *= scene_.mirror_factor(hit.material, smp.lobe, dot(s.dir, sf.n));
+    if (smp.flags & kNull) {
+      // Through a thin sheet: the direction, its density and what kind of light this is
+      // (direct or not) stay those of the last real vertex.
+      s.travelled += hit.t;
+    } else {
+      s.delta = smp.delta();
+      s.pdf = smp.pdf;
+      s.travelled = 0;
+      s.from_detector = false;
+    }
     s.origin = hit.point;
     s.primitive = hit.primitive;
     s.dir = smp.direction;
-    s.from_detector = false;
 
     const double throughput = std::max({pol_on ? s.pol.row[0] : 0.0, scalar_on ? s.scalar : 0.0,
                                         s.scalar * s.mirror_ratio}) /

@@ -24,6 +24,8 @@ struct WalkState {
   double pdf = 0;              // solid-angle density dir was sampled with; unused after a delta
   bool delta = false;          // dir came from a delta lobe (no MIS partner)
   bool from_detector = false;  // the first segment: what it finds is direct light
+  double travelled = 0;        // distance since the last vertex that was not a thin sheet
+                               // (the light's density for MIS is measured from there)
   double mirror_ratio = 0;     // the mirror model's importance / the scalar one (0: off)
 };
 
@@ -116,14 +118,15 @@ void BackwardWalker::connect_to_sampled_light(const Vec3& x, int primitive, cons
   response(w, imp, imp_scalar);
   if (imp.row[0] == 0 && imp_scalar == 0) return;
   ++counters.shadow_rays;
-  if (scene_.occluded(x, lp.point, primitive)) return;
+  const SegmentTransmission t = scene_.transmission(x, lp.point, primitive, true);
+  if (t.blocked) return;
   ++counters.contributions;
   const double cos_x = std::fabs(dot(w, n));
   const double mis = lp.delta ? 1.0 : mis_weight(lp.pdf_area * d2 / cos_light, pdf_of(w));
   const double g = cos_x * cos_light / d2 / lp.pdf_area * mis;
-  score.pol += measure(imp, light.emitted(w, emitted)) * g;
-  score.scalar += imp_scalar * emitted * g;
-  score.mirror += imp_scalar * emitted * g * mirror_ratio;
+  score.pol += measure(imp, t.apply(light.emitted(w, emitted))) * g;
+  score.scalar += imp_scalar * emitted * g * t.scalar;
+  score.mirror += imp_scalar * emitted * g * t.scalar * mirror_ratio;
 }
 
 template <class Response>
@@ -154,19 +157,25 @@ void BackwardWalker::connect_via_mirrors(const Vec3& x, int primitive, const Vec
       response(w1, imp, imp_scalar);
       if (imp.row[0] == 0 && imp_scalar == 0) continue;
       counters.shadow_rays += 2;
-      if (scene_.occluded(x, m, primitive) || scene_.occluded(m, L, f.primitive)) continue;
+      // Light runs L -> m -> x; each leg passes thin sheets with their matrices.
+      const SegmentTransmission to_x = scene_.transmission(x, m, primitive, true);
+      if (to_x.blocked) continue;
+      const SegmentTransmission to_m = scene_.transmission(m, L, f.primitive, true);
+      if (to_m.blocked) continue;
       ++counters.contributions;
-      const Material& mat = scene_.materials[f.material];
-      const Mueller lobe = mat.specular_fraction * mat.specular_mueller(dot(w0, f.normal));
+      const SurfaceFrame sf = SurfaceFrame::from_normal(f.normal);
+      const LobeValue lobe = scene_.materials[f.material].delta_reflection(sf, w0);
       const double g = std::fabs(dot(w1, n)) / (D * D);
-      if (options_.polarized)
-        score.pol +=
-            measure(interact_adjoint(imp, f.normal, w0, lobe), light.emitted(w0, intensity)) * g;
+      if (options_.polarized) {
+        const Stokes at_mirror = to_m.apply(light.emitted(w0, intensity));
+        score.pol += measure(imp, to_x.apply(interact(at_mirror, sf, w1, lobe.m))) * g;
+      }
       if (options_.scalar) {
-        const double sc = interact_scalar(imp_scalar, lobe) * intensity * g;
+        const double sc = imp_scalar * lobe.scalar * to_m.scalar * to_x.scalar * intensity * g;
         score.scalar += sc;
         if (mirror_ratio > 0)
-          score.mirror += sc * mirror_ratio * scene_.mirror_factor(f.material, dot(w0, f.normal));
+          score.mirror +=
+              sc * mirror_ratio * scene_.mirror_factor_reflection(f.material, dot(w0, f.normal));
       }
     }
   }

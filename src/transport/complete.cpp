@@ -23,30 +23,49 @@ void CompleteEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& cou
       scores.mirror[k] += image.mirror;
     }
     const Vec3 dir = sample_cosine_hemisphere(det.normal, rng.uniform(), rng.uniform());
-    const Hit hit = scene_.intersect({det.position, dir}, -1);
-    if (!hit.found()) continue;
-    if ((!hit.front && !hit.two_sided) || hit.material < 0) continue;
-    const Material& m = scene_.materials[hit.material];
-    if (!m.has_delta()) continue;
-    ++counters.collisions;
-    // Forced delta lobe: its share a of eq. 21 times its own matrix; cos / pdf = pi.
-    const Vec3 mirror = reflect(dir, hit.normal);
-    const Mueller lobe = m.specular_fraction * m.specular_mueller(dot(dir, hit.normal));
-    const Importance at_detector{{kPi, 0, 0, 0}, make_frame(-dir, det.normal)};
-    WalkState s;
-    s.origin = hit.point;
-    s.primitive = hit.primitive;
-    s.dir = mirror;
-    if (options_.polarized) s.pol = interact_adjoint(at_detector, hit.normal, -mirror, lobe);
-    s.scalar = interact_scalar(kPi, lobe);
-    s.delta = true;
-    if (options_.mirror_model)
-      s.mirror_ratio = scene_.mirror_factor(hit.material, dot(dir, hit.normal));
-    WalkScore score;
-    walker_.walk(s, rng, score, counters);
-    scores.pol[k] += score.pol;
-    scores.scalar[k] += score.scalar;
-    scores.mirror[k] += score.mirror;
+    // The detector's importance for light arriving along -dir; cos / pdf = pi.
+    Importance imp{{kPi, 0, 0, 0}, make_frame(-dir, det.normal)};
+    double imp_scalar = kPi;
+    Vec3 origin = det.position;
+    int prim = -1;
+    // Thin sheets in front of the detector are passed with their matrices (the local
+    // estimate's shadow rays pass them too); the first other surface ends the search.
+    for (int crossing = 0; crossing < 64; ++crossing) {
+      const Hit hit = scene_.intersect({origin, dir}, prim);
+      if (!hit.found() || scene_.absorbs(hit)) break;
+      const Material& m = scene_.materials[hit.material];
+      if (!m.has_delta() && !m.has_null()) break;
+      ++counters.collisions;
+      const SurfaceFrame sf = hit.surface();
+      for (int j = 0; j < m.count; ++j) {
+        const unsigned flags = m.lobe_flags(j);
+        if (m.share[j] <= 0 || !(flags & kDelta) || (flags & kNull)) continue;
+        // Forced delta lobe (reflection or refraction): its share times its own matrix.
+        const BxdfSample smp = m.sample_lobe(j, sf, dir, 0, 0, TransportMode::radiance);
+        if (smp.scalar_weight <= 0 && smp.weight(0, 0) <= 0) continue;
+        WalkState s;
+        s.origin = hit.point;
+        s.primitive = hit.primitive;
+        s.dir = smp.direction;
+        if (options_.polarized)
+          s.pol = interact_adjoint(imp, sf, -smp.direction, m.share[j] * smp.weight);
+        s.scalar = imp_scalar * (m.share[j] * smp.scalar_weight);
+        s.delta = true;
+        if (options_.mirror_model)
+          s.mirror_ratio = scene_.mirror_factor(hit.material, j, dot(dir, sf.n));
+        WalkScore score;
+        walker_.walk(s, rng, score, counters);
+        scores.pol[k] += score.pol;
+        scores.scalar[k] += score.scalar;
+        scores.mirror[k] += score.mirror;
+      }
+      if (!m.has_null()) break;
+      const LobeValue through = m.null_transmission(sf, -dir);
+      if (options_.polarized) imp = interact_adjoint(imp, sf, -dir, through.m);
+      imp_scalar *= through.scalar;
+      origin = hit.point;
+      prim = hit.primitive;
+    }
   }
 }
 

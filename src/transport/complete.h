@@ -7,11 +7,13 @@
 // whose reflection towards the detector is diffuse (local estimate: the diffuse kernel at
 // x), or from a last vertex whose reflection towards the detector is the delta lobe. Only
 // the last kind is missing. For it, per history and detector, a backward walk starts at
-// the detector (cosine-weighted direction), and at its first hit takes the delta lobe
-// only, with weight a * M (the lobe's share of eq. 21 times its Mueller matrix: forced, not
-// sampled), then continues as a full backward walk (any lobes, next-event estimation at
-// diffuse vertices, MIS). A walk whose first hit is a light or a surface without a delta
-// lobe adds nothing: those paths belong to the local estimate.
+// the detector (cosine-weighted direction), and at its first hit starts one walk per delta
+// lobe (reflection and refraction), each with weight w_k M_k (the lobe's share times its
+// Mueller matrix: forced, not sampled), continued as a full backward walk (any lobes,
+// next-event estimation at non-delta vertices, MIS). Thin sheets (null lobes) on the way
+// are passed with their matrices, as the local estimate's shadow rays pass them. A walk
+// whose first hit is a light or a surface without a delta lobe adds nothing: those paths
+// belong to the local estimate.
 
 #include "scene/scene.h"
 #include "transport/backward_walk.h"

@@ -9,6 +9,8 @@
 //   on_segment(ray, t_end, Q, q, qm, first)     for every flight, t_end = kInfinity if it
 //                                               left the scene; first: straight from the light
 //   on_collision(hit, material, d_in, Q, q, qm) at every collision, before sampling
+// Thin sheets are collisions like any other: their null lobe carries the path on along its
+// own direction, and the estimators' shadow rays pass them with their Mueller matrices.
 // with Q the Stokes weight, q the scalar one and qm the mirror model's (0 when off).
 
 #include <algorithm>
@@ -50,18 +52,19 @@ void forward_walk(const Scene& scene, const TransportOptions& options,
       ++counters.leaked;
       return;
     }
-    // The back of a closed shape and material-less bodies (lights) absorb.
-    if ((!hit.front && !hit.two_sided) || hit.material < 0) return;
+    // The back of a closed shape (unless it transmits) and material-less bodies absorb.
+    if (scene.absorbs(hit)) return;
     ++counters.collisions;
     const Material& m = scene.materials[hit.material];
-    const Vec3& n = hit.normal;
+    const SurfaceFrame sf = hit.surface();
     on_collision(hit, m, ray.dir, Q, q, q * mirror_ratio);
-    const MaterialSample s = m.sample(ray.dir, n, rng.uniform(), rng.uniform(), rng.uniform());
+    const BxdfSample s =
+        m.sample(sf, ray.dir, rng.uniform(), rng.uniform(), rng.uniform(), TransportMode::flux);
     if (!s.valid) return;
-    if (pol_on) Q = interact(Q, n, s.direction, s.weight);
-    q = interact_scalar(q, s.weight);
-    if (s.delta && options.mirror_model)
-      mirror_ratio *= scene.mirror_factor(hit.material, dot(ray.dir, n));
+    if (pol_on) Q = interact(Q, sf, s.direction, s.weight);
+    q *= s.scalar_weight;
+    if (s.delta() && options.mirror_model)
+      mirror_ratio *= scene.mirror_factor(hit.material, s.lobe, dot(ray.dir, sf.n));
 
     // The mirror model rides on these paths too: the roulette must not end a path that
     // still carries much of its weight.

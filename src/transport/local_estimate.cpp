@@ -3,7 +3,8 @@
 // collisions r_n with Stokes weights Q_n in flux units. The emission point and every
 // collision score every detector with the kernel of eq. 20,
 //   k(r_n, r) = [R rho(r_n; in -> towards r) R] cos(at r_n) cos(at r) / |r - r_n|^2 Theta,
-// using only the non-delta (diffuse) part of the material, expected-value scored whatever
+// using only the non-delta part of the material (each non-delta lobe's Mueller BRDF, rotated
+// by the interaction step), expected-value scored whatever
 // lobe the history follows next (MODEL.md section 5 note 2). Delta lobes score nothing:
 // light whose last reflection before the detector is specular is missed by this estimator.
 // The scalar weight rides along the same path (polarization-blind transport), so E_pol and
@@ -21,11 +22,14 @@ namespace stokeslux {
 
 namespace {
 
-// Scores every detector from point p (on primitive `prim`) given, per unit direction w
-// towards the detector, the polarized and scalar intensities leaving p along w.
-template <class Kernel>
+// Scores every detector from point p (on primitive `prim`). `kernel(w, pol, scalar)` gives
+// the polarized and scalar intensities leaving p towards unit direction w; when the shadow
+// ray crosses thin sheets (Scene::transmission), `stokes(w)` gives the polarized light
+// leaving along w as a Stokes vector, which the sheets' matrix then acts on.
+template <class Kernel, class StokesTowards>
 void score_detectors(const Scene& scene, const Vec3& p, int prim, Kernel&& kernel,
-                     double mirror_ratio, HistoryScores& scores, PathCounters& counters) {
+                     StokesTowards&& stokes, bool pol_on, double mirror_ratio,
+                     HistoryScores& scores, PathCounters& counters) {
   for (std::size_t k = 0; k < scene.detectors.size(); ++k) {
     const PointDetector& det = scene.detectors[k];
     Vec3 w = det.position - p;
@@ -38,7 +42,12 @@ void score_detectors(const Scene& scene, const Vec3& p, int prim, Kernel&& kerne
     kernel(w, pol, scalar);
     if (pol == 0 && scalar == 0) continue;
     ++counters.shadow_rays;
-    if (scene.occluded(p, det.position, prim)) continue;
+    const SegmentTransmission t = scene.transmission(p, det.position, prim, false);
+    if (t.blocked) continue;
+    if (!t.identity) {
+      if (pol_on) pol = t.apply(stokes(w)).L[0];
+      scalar *= t.scalar;
+    }
     ++counters.contributions;
     const double g = cos_det / d2;
     scores.pol[k] += pol * g;
@@ -66,30 +75,55 @@ void LocalEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& counte
               pol = pol_on ? e : 0;
               scalar = scalar_on ? e : 0;
             },
-            options_.mirror_model ? 1.0 : 0.0, scores, counters);
+            [&](const Vec3& w) { return light.emitted(w, flux * light.emission_kernel(w)); },
+            pol_on, options_.mirror_model ? 1.0 : 0.0, scores, counters);
         // Everything scored so far is direct light (the scores arrive cleared).
         scores.direct = pol_on ? scores.pol : scores.scalar;
       },
       [](const Ray&, double, const Stokes&, double, double, bool) {},
       [&](const Hit& hit, const Material& m, const Vec3& d_in, const Stokes& Q, double q,
           double qm) {
-        if (!m.has_diffuse()) return;
-        const Vec3& n = hit.normal;
-        // The Lambertian lobe is the same ideal depolarizer towards every direction on the lit
-        // side, so what leaves towards any detector is computed once per collision.
-        const Mueller brdf = m.diffuse_brdf(d_in, -d_in, n);
-        const double pol_out = pol_on ? interact_intensity(Q, n, brdf) : 0;
-        const double scalar_out = scalar_on ? interact_scalar(q, brdf) : 0;
-        const double side = dot(d_in, n);
+        if (!m.has_nondelta()) return;
+        const SurfaceFrame sf = hit.surface();
+        const double side = dot(d_in, sf.n);
+        const double ratio = q > 0 ? qm / q : 0.0;
+        if (m.lambertian_only()) {
+          // The Lambertian lobe is the same ideal depolarizer towards every direction on the
+          // lit side, so what leaves towards any detector is computed once per collision.
+          const double f = m.brdf_lambert();
+          const double pol_out = pol_on ? f * Q.L[0] : 0;
+          const double scalar_out = scalar_on ? f * q : 0;
+          score_detectors(
+              scene_, hit.point, hit.primitive,
+              [&](const Vec3& w, double& pol, double& scalar) {
+                const double cos_w = dot(w, sf.n);
+                if (cos_w * side >= 0) return;  // behind the surface: no reflection there
+                pol = pol_out * std::fabs(cos_w);
+                scalar = scalar_out * std::fabs(cos_w);
+              },
+              [&](const Vec3& w) {
+                return unpolarized(pol_out * std::fabs(dot(w, sf.n)), make_frame(w, sf.n));
+              },
+              pol_on, ratio, scores, counters);
+          return;
+        }
+        // Any other non-delta lobe (rough metal, paint): its Mueller BRDF towards each
+        // detector, through the interaction step.
+        Stokes out;
         score_detectors(
             scene_, hit.point, hit.primitive,
             [&](const Vec3& w, double& pol, double& scalar) {
-              const double cos_w = dot(w, n);
-              if (cos_w * side >= 0) return;  // behind the surface: no reflection there
-              pol = pol_out * std::fabs(cos_w);
-              scalar = scalar_out * std::fabs(cos_w);
+              const double cos_w = std::fabs(dot(w, sf.n));
+              const LobeValue f = m.eval(sf, d_in, w);
+              if (pol_on) {
+                out = interact(Q, sf, w, f.m);
+                for (double& x : out.L)
+                  x *= cos_w;
+                pol = out.L[0];
+              }
+              scalar = scalar_on ? f.scalar * q * cos_w : 0;
             },
-            q > 0 ? qm / q : 0.0, scores, counters);
+            [&](const Vec3&) { return out; }, pol_on, ratio, scores, counters);
       });
 }
 
