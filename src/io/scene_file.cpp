@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -17,6 +18,10 @@ namespace stokeslux {
 namespace {
 
 class SceneBuilder {
+  std::map<int, YAML::Node> sheet_nodes_;  // sheet materials: their axis, for messages
+  const std::vector<Material>* materials_ = nullptr;
+  int next_material_ = 0;
+
  public:
   SceneBuilder(const YamlReader& r, std::filesystem::path base_dir)
       : r_(r), base_dir_(std::move(base_dir)) {}
@@ -45,24 +50,48 @@ class SceneBuilder {
  private:
   void materials(const YAML::Node& node, Scene& scene) {
     const std::string path = "materials";
+    materials_ = &scene.materials;
     if (!node.IsMap()) r_.fail(node, path, "expected a map from material names to materials");
     for (const auto& kv : node) {
       const std::string name = kv.first.as<std::string>();
       if (names_.count(name)) r_.fail(kv.first, path, fmt::format("duplicate material '{}'", name));
       names_[name] = static_cast<int>(scene.materials.size());
       scene.material_names.push_back(name);
+      next_material_ = static_cast<int>(scene.materials.size());
       scene.materials.push_back(material(kv.second, join(path, name)));
     }
   }
 
   Material material(const YAML::Node& m, const std::string& path) {
     if (!m.IsMap()) r_.fail(m, path, "expected a map with a 'type'");
-    const int type = r_.choice(r_.require(m, path, "type"), join(path, "type"),
-                               {"lambert", "fresnel", "mirror", "mix"});
+    const int type =
+        r_.choice(r_.require(m, path, "type"), join(path, "type"),
+                  {"lambert", "fresnel", "mirror", "mix", "dielectric", "thin_dielectric",
+                   "polarizer", "retarder", "rough_fresnel", "coated_diffuse"});
     auto reflectance = [&](const char* key) {
       return r_.in_range(r_.require(m, path, key), join(path, key), 0, 1);
     };
     auto ior = [&] { return r_.ior(r_.require(m, path, "ior"), join(path, "ior")); };
+    // A dielectric's index: real (a complex index would be an absorbing medium, whose
+    // transmitted wave is not a ray).
+    auto real_ior = [&](const char* key, double fallback) {
+      if (!m[key]) return fallback;
+      const Complex n = r_.ior(m[key], join(path, key));
+      if (n.imag() != 0)
+        r_.fail(m[key], join(path, key),
+                "a transmitting material needs a real refractive index (no absorption term)");
+      return n.real();
+    };
+    auto roughness = [&](bool required) {
+      if (!required && !m["roughness"]) return 0.0;
+      const YAML::Node n = r_.require(m, path, "roughness");
+      const double r = r_.number(n, join(path, "roughness"));
+      if (r < 0 || r > 1)
+        r_.fail(n, join(path, "roughness"),
+                fmt::format("roughness (GGX alpha) must be in [0, 1], got {}", r));
+      return r;
+    };
+    auto axis = [&] { return r_.direction(r_.require(m, path, "axis"), join(path, "axis")); };
     switch (type) {
       case 0:
         r_.check_map(m, path, {"type", "reflectance"});
@@ -73,10 +102,46 @@ class SceneBuilder {
       case 2:
         r_.check_map(m, path, {"type", "reflectance"});
         return Material::mirror(reflectance("reflectance"));
+      case 4: {
+        r_.check_map(m, path, {"type", "ior", "ior_outside"});
+        r_.require(m, path, "ior");
+        return Material::dielectric(real_ior("ior", 1.5), real_ior("ior_outside", 1.0));
+      }
+      case 5: {
+        r_.check_map(m, path, {"type", "ior", "absorptance"});
+        r_.require(m, path, "ior");
+        const double a =
+            m["absorptance"] ? r_.in_range(m["absorptance"], join(path, "absorptance"), 0, 1) : 0.0;
+        if (a >= 1)
+          r_.fail(m["absorptance"], join(path, "absorptance"), "absorptance must be below 1");
+        return Material::thin_dielectric(real_ior("ior", 1.52), a);
+      }
+      case 6: {
+        r_.check_map(m, path, {"type", "axis", "transmittance", "extinction"});
+        const double t = m["transmittance"] ? reflectance("transmittance") : 1.0;
+        const double e = m["extinction"] ? reflectance("extinction") : 0.0;
+        sheet_nodes_[next_material_] = m["axis"];
+        return Material::polarizer(axis(), t, e);
+      }
+      case 7: {
+        r_.check_map(m, path, {"type", "axis", "retardance"});
+        const double deg = r_.number(r_.require(m, path, "retardance"), join(path, "retardance"));
+        sheet_nodes_[next_material_] = m["axis"];
+        return Material::retarder(axis(), deg * std::numbers::pi / 180);
+      }
+      case 8:
+        r_.check_map(m, path, {"type", "ior", "roughness"});
+        return Material::rough_fresnel(ior(), roughness(true));
+      case 9: {
+        r_.check_map(m, path, {"type", "ior", "roughness", "diffuse_reflectance"});
+        r_.require(m, path, "ior");
+        return Material::coated_diffuse(real_ior("ior", 1.5), roughness(false),
+                                        reflectance("diffuse_reflectance"));
+      }
       default: {
         r_.check_map(m, path,
                      {"type", "specular_fraction", "diffuse_reflectance", "specular", "ior",
-                      "specular_reflectance"});
+                      "specular_reflectance", "roughness"});
         const double a = reflectance("specular_fraction");
         const double rho_d = reflectance("diffuse_reflectance");
         const bool mirror = m["specular"] && r_.choice(m["specular"], join(path, "specular"),
@@ -84,14 +149,32 @@ class SceneBuilder {
         if (mirror) {
           if (m["ior"])
             r_.fail(m["ior"], path, "'ior' belongs to a Fresnel lobe, not 'specular: mirror'");
+          if (m["roughness"])
+            r_.fail(m["roughness"], path,
+                    "'roughness' needs a Fresnel lobe, not 'specular: mirror'");
           return Material::mix_mirror(a, reflectance("specular_reflectance"), rho_d);
         }
         if (m["specular_reflectance"])
           r_.fail(m["specular_reflectance"], path,
                   "'specular_reflectance' needs 'specular: mirror'; a Fresnel lobe takes 'ior'");
-        return Material::mix(a, ior(), rho_d);
+        return Material::mix(a, ior(), rho_d, roughness(false));
       }
     }
+  }
+
+  // A sheet (polarizer, retarder) needs an axis that has a direction on the sheet: not
+  // along the normal of the surface it lies on.
+  void check_sheet_axis(int material, const Vec3& normal, const YAML::Node& where,
+                        const std::string& path) {
+    const auto it = sheet_nodes_.find(material);
+    if (it == sheet_nodes_.end()) return;
+    const Material& m = materials_->at(material);
+    const Vec3 axis = std::get<SheetLobe>(m.lobes[0]).axis;
+    if (length(cross(axis, normalize(normal))) < 1e-6)
+      r_.fail(it->second, path,
+              fmt::format("the sheet's axis is parallel to the normal of {} it lies on: give an "
+                          "axis within the sheet",
+                          where.IsDefined() ? "the surface" : "a surface"));
   }
 
   int material_ref(const YAML::Node& s, const std::string& path) {
@@ -148,7 +231,9 @@ class SceneBuilder {
           r_.check_map(s, path, {"type", "center", "u", "v", "material"});
           const Vec3 c = point(s, path, "center"), u = point(s, path, "u"), v = point(s, path, "v");
           check_rect_axes(s, path, u, v);
-          scene.primitives.push_back(make_rect(c, u, v, material_ref(s, path), true));
+          const int mat = material_ref(s, path);
+          check_sheet_axis(mat, cross(u, v), s, join(path, "material"));
+          scene.primitives.push_back(make_rect(c, u, v, mat, true));
           break;
         }
         case 2: {
@@ -156,7 +241,9 @@ class SceneBuilder {
           const Vec3 c = point(s, path, "center");
           const Vec3 n = r_.direction(r_.require(s, path, "normal"), join(path, "normal"));
           const double radius = r_.positive(r_.require(s, path, "radius"), join(path, "radius"));
-          scene.primitives.push_back(make_disc(c, n, radius, material_ref(s, path)));
+          const int mat = material_ref(s, path);
+          check_sheet_axis(mat, n, s, join(path, "material"));
+          scene.primitives.push_back(make_disc(c, n, radius, mat));
           break;
         }
         default: {
@@ -173,8 +260,9 @@ class SceneBuilder {
 
   // {type: mesh, file, material | materials: {NAME: material} + default_material, transform}
   void mesh(const YAML::Node& s, const std::string& path, Scene& scene) {
-    r_.check_map(s, path,
-                 {"type", "file", "material", "materials", "default_material", "transform"});
+    r_.check_map(
+        s, path,
+        {"type", "file", "material", "materials", "default_material", "transform", "facing"});
     const YAML::Node file = r_.require(s, path, "file");
     const std::string full = (base_dir_ / r_.string(file, join(path, "file"))).string();
     if (s["material"] && (s["materials"] || s["default_material"]))
@@ -226,6 +314,15 @@ class SceneBuilder {
     } catch (const InputError& e) {
       r_.fail(file, join(path, "file"), e.what());
     }
+    if (s["facing"] && facing_inward(s, path)) {
+      // The winding's normals point into the solid: turn every triangle over.
+      for (auto& tri : mesh.triangles)
+        std::swap(tri[1], tri[2]);
+      for (Vec3& n : mesh.normals)
+        n = -n;
+    }
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+      check_sheet_axis(mesh.materials[t], mesh.normals[t], s, join(path, "materials"));
     if (const std::size_t open = mesh.open_edges())
       warnings_.push_back(
           fmt::format("{}: {} open edges: the surface is not closed, light may "

@@ -6,5 +6,5 @@ target_link_libraries(stokeslux_optics PUBLIC stokeslux_core)
 stokeslux_layer_tests(optics_tests
   SOURCES fresnel_test.cpp polarizers_test.cpp interaction_test.cpp material_test.cpp
           two_mirror_test.cpp realizability_test.cpp jones_oracle_test.cpp
-          adjoint_test.cpp
+          adjoint_test.cpp transmission_oracle_test.cpp lobes_test.cpp
   LIBS stokeslux_optics)
