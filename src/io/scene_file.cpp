@@ -18,7 +18,8 @@ namespace stokeslux {
 namespace {
 
 class SceneBuilder {
-  std::map<int, YAML::Node> sheet_nodes_;  // sheet materials: their axis, for messages
+  // Sheet materials: their axis node and key path, for messages.
+  std::map<int, std::pair<YAML::Node, std::string>> sheet_nodes_;
   const std::vector<Material>* materials_ = nullptr;
   int next_material_ = 0;
 
@@ -120,13 +121,13 @@ class SceneBuilder {
         r_.check_map(m, path, {"type", "axis", "transmittance", "extinction"});
         const double t = m["transmittance"] ? reflectance("transmittance") : 1.0;
         const double e = m["extinction"] ? reflectance("extinction") : 0.0;
-        sheet_nodes_[next_material_] = m["axis"];
+        sheet_nodes_[next_material_] = {m["axis"], join(path, "axis")};
         return Material::polarizer(axis(), t, e);
       }
       case 7: {
         r_.check_map(m, path, {"type", "axis", "retardance"});
         const double deg = r_.number(r_.require(m, path, "retardance"), join(path, "retardance"));
-        sheet_nodes_[next_material_] = m["axis"];
+        sheet_nodes_[next_material_] = {m["axis"], join(path, "axis")};
         return Material::retarder(axis(), deg * std::numbers::pi / 180);
       }
       case 8:
@@ -164,17 +165,15 @@ class SceneBuilder {
 
   // A sheet (polarizer, retarder) needs an axis that has a direction on the sheet: not
   // along the normal of the surface it lies on.
-  void check_sheet_axis(int material, const Vec3& normal, const YAML::Node& where,
-                        const std::string& path) {
+  void check_sheet_axis(int material, const Vec3& normal, const std::string& surface) {
     const auto it = sheet_nodes_.find(material);
     if (it == sheet_nodes_.end()) return;
-    const Material& m = materials_->at(material);
-    const Vec3 axis = std::get<SheetLobe>(m.lobes[0]).axis;
+    const Vec3 axis = std::get<SheetLobe>(materials_->at(material).lobes[0]).axis;
     if (length(cross(axis, normalize(normal))) < 1e-6)
-      r_.fail(it->second, path,
+      r_.fail(it->second.first, it->second.second,
               fmt::format("the sheet's axis is parallel to the normal of {} it lies on: give an "
                           "axis within the sheet",
-                          where.IsDefined() ? "the surface" : "a surface"));
+                          surface));
   }
 
   int material_ref(const YAML::Node& s, const std::string& path) {
@@ -232,7 +231,7 @@ class SceneBuilder {
           const Vec3 c = point(s, path, "center"), u = point(s, path, "u"), v = point(s, path, "v");
           check_rect_axes(s, path, u, v);
           const int mat = material_ref(s, path);
-          check_sheet_axis(mat, cross(u, v), s, join(path, "material"));
+          check_sheet_axis(mat, cross(u, v), path);
           scene.primitives.push_back(make_rect(c, u, v, mat, true));
           break;
         }
@@ -242,7 +241,7 @@ class SceneBuilder {
           const Vec3 n = r_.direction(r_.require(s, path, "normal"), join(path, "normal"));
           const double radius = r_.positive(r_.require(s, path, "radius"), join(path, "radius"));
           const int mat = material_ref(s, path);
-          check_sheet_axis(mat, n, s, join(path, "material"));
+          check_sheet_axis(mat, n, path);
           scene.primitives.push_back(make_disc(c, n, radius, mat));
           break;
         }
@@ -322,7 +321,8 @@ class SceneBuilder {
         n = -n;
     }
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-      check_sheet_axis(mesh.materials[t], mesh.normals[t], s, join(path, "materials"));
+      check_sheet_axis(mesh.materials[t], mesh.normals[t],
+                       fmt::format("{} (triangle {})", path, t));
     if (const std::size_t open = mesh.open_edges())
       warnings_.push_back(
           fmt::format("{}: {} open edges: the surface is not closed, light may "

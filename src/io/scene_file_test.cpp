@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 
 namespace stokeslux {
 namespace {
@@ -242,6 +243,101 @@ TEST(SceneFile, ReadsFromDisk) {
   std::ofstream(path) << kGood;
   EXPECT_EQ(load_scene_file(path.string()).scene.detectors.size(), 2u);
   std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace stokeslux
+
+namespace stokeslux {
+namespace {
+
+// The materials of issue 10: each is read, and each bad value is a file:line:col error.
+const char* kOptics = R"(materials:
+  metal: {type: rough_fresnel, ior: aluminium, roughness: 0.3}
+  pane: {type: thin_dielectric, ior: 1.52, absorptance: 0.02}
+  glass: {type: dielectric, ior: 1.5, ior_outside: 1}
+  film: {type: polarizer, axis: [1, 0, 0], transmittance: 0.9, extinction: 0.001}
+  plate: {type: retarder, axis: [1, 1, 0], retardance: 90}
+  paint: {type: coated_diffuse, ior: 1.5, roughness: 0, diffuse_reflectance: 0.6}
+  satin: {type: mix, specular_fraction: 0.3, ior: gold, diffuse_reflectance: 0.5, roughness: 0.2}
+surfaces:
+  - {type: rect, center: [0, 0, 0.5], u: [1, 0, 0], v: [0, 1, 0], material: film}
+  - {type: box, min: [-1, -1, 0], max: [1, 1, 0.2], material: glass, facing: outward}
+lights:
+  - {type: point, position: [0, 0, 1], flux: 1000}
+detectors:
+  - {name: d, position: [0, 0, 0], normal: [0, 0, 1]}
+)";
+
+TEST(SceneFile, ReadsTheMaterialsWherePolarizationMatters) {
+  const SceneFile f = load_scene_text(kOptics, "optics.yaml");
+  ASSERT_EQ(f.scene.materials.size(), 7u);
+  EXPECT_EQ(std::get<GgxLobe>(f.scene.materials[0].lobes[0]).ior, Complex(1.02, 6.56));
+  EXPECT_TRUE(f.scene.materials[1].has_null());
+  EXPECT_TRUE(f.scene.materials[2].transmits());
+  EXPECT_EQ(std::get<SheetLobe>(f.scene.materials[3].lobes[0]).extinction, 0.001);
+  EXPECT_NEAR(std::get<SheetLobe>(f.scene.materials[4].lobes[0]).retardance, std::numbers::pi / 2,
+              1e-15);
+  EXPECT_EQ(f.scene.materials[5].count, 2);
+  EXPECT_EQ(std::get<GgxLobe>(f.scene.materials[6].lobes[0]).ior, Complex(0.66, 2.53));
+}
+
+TEST(SceneFile, BadOpticalValuesNameFileLineAndColumn) {
+  const BadCase cases[] = {
+      {"unknown metal",
+       {{"materials.metal.ior", "unobtainium"}},
+       "--set materials.metal.ior",
+       "unknown metal"},
+      {"negative roughness",
+       {{"materials.metal.roughness", "-0.1"}},
+       "--set materials.metal",
+       "roughness"},
+      {"non-finite roughness",
+       {{"materials.metal.roughness", ".inf"}},
+       "--set materials.metal",
+       "finite"},
+      {"zero ior", {{"materials.glass.ior", "0"}}, "--set materials.glass.ior", "positive"},
+      {"negative ior", {{"materials.pane.ior", "-1.5"}}, "--set materials.pane.ior", "positive"},
+      {"complex dielectric",
+       {{"materials.glass.ior", "1.5+0.1i"}},
+       "--set materials.glass.ior",
+       "real refractive index"},
+      {"extinction above 1",
+       {{"materials.film.extinction", "1.5"}},
+       "--set materials.film",
+       "extinction"},
+      {"extinction below 0",
+       {{"materials.film.extinction", "-0.5"}},
+       "--set materials.film",
+       "extinction"},
+      {"axis along the normal",
+       {{"materials.film.axis", "[0, 0, 1]"}},
+       "--set materials.film.axis",
+       "parallel to the normal"},
+      {"absorptance 1",
+       {{"materials.pane.absorptance", "1"}},
+       "--set materials.pane",
+       "absorptance"},
+  };
+  for (const BadCase& c : cases) {
+    try {
+      load_scene_text(kOptics, "optics.yaml", c.overrides);
+      ADD_FAILURE() << c.what << ": no error";
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_EQ(m.rfind(c.location, 0), 0u) << c.what << ": " << m;
+      EXPECT_NE(m.find(c.message), std::string::npos) << c.what << ": " << m;
+    }
+  }
+  // In the file: the position of the offending value.
+  std::string text = kOptics;
+  text.replace(text.find("ior: aluminium"), 14, "ior: bronze");
+  try {
+    load_scene_text(text, "optics.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("optics.yaml:2:", 0), 0u) << e.what();
+  }
 }
 
 }  // namespace

@@ -1,0 +1,272 @@
+// The materials of optics/material.h in traced scenes, against formulas evaluated here:
+// a window pane between a point light and detectors, polarizers and retarders (Malus's
+// law, crossed sheets, half- and quarter-wave plates), a glass slab under a disc light,
+// a glass block on a floor, and transmitting spheres inside an integrating sphere.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "optics/fresnel.h"
+#include "transport/test_scenes.h"
+
+namespace stokeslux {
+namespace {
+
+using namespace testing;
+constexpr double kPi = std::numbers::pi;
+
+// Pane transmittance per polarization from the incoherent formula T = (1 - R) / (1 + R).
+double pane_t(double R) {
+  return (1 - R) / (1 + R);
+}
+
+// A point light 1 m above a detector plane, a pane of n = 1.52 half-way; detectors at
+// 0, 30, 45, 60, 75 degrees from the light's axis.
+std::string pane_scene(const std::string& polarization, const std::string& estimator) {
+  std::string dets;
+  for (double deg : {0.0, 30.0, 45.0, 60.0, 75.0})
+    dets += fmt::format("  - {{name: d{}, position: [{:.17g}, 0, 0], normal: [0, 0, 1]}}\n", deg,
+                        std::tan(deg * kPi / 180));
+  return fmt::format(R"(
+materials: {{pane: {{type: thin_dielectric, ior: 1.52}}}}
+surfaces: [{{type: rect, center: [0, 0, 0.5], u: [20, 0, 0], v: [0, 20, 0], material: pane}}]
+lights: [{{type: point, position: [0, 0, 1], flux: 1000 {}}}]
+detectors:
+{}simulation: {{histories: 2000, seed: 3, estimator: {}}}
+)",
+                     polarization, dets, estimator);
+}
+
+TEST(MaterialsInScenes, PaneBetweenAPointLightAndDetectorsAtFiveAngles) {
+  // s: polarized along y (perpendicular to the planes of incidence through the x axis);
+  // p: along x, projected onto each ray (in the plane of incidence).
+  const std::string kinds[] = {"", ", polarization: {stokes: [1, 1, 0, 0], axis: [0, 1, 0]}",
+                               ", polarization: {stokes: [1, 1, 0, 0], axis: [1, 0, 0]}"};
+  for (int kind = 0; kind < 3; ++kind)
+    for (const char* est : {"local", "complete"}) {
+      const SceneFile f = load_scene_text(pane_scene(kinds[kind], est), "pane");
+      const RunResult r = run(f);
+      for (int i = 0; i < 5; ++i) {
+        const double deg = std::array{0.0, 30.0, 45.0, 60.0, 75.0}[i];
+        const double c = std::cos(deg * kPi / 180), d2 = 1 / (c * c);
+        const FresnelAmplitudes a = fresnel_amplitudes(1.52, c);
+        const double ts = pane_t(a.Rs()), tp = pane_t(a.Rp());
+        const double t_pol = kind == 0 ? 0.5 * (ts + tp) : kind == 1 ? ts : tp;
+        const double t_scalar = pane_t(a.unpolarized());
+        const double e0 = 1000 / (4 * kPi) * c / d2;
+        const DetectorResult& d = r.detectors[i];
+        EXPECT_NEAR(d.pol.mean, e0 * t_pol, 4 * d.pol.err + 1e-9 * e0) << est << kind << deg;
+        EXPECT_NEAR(d.scalar.mean, e0 * t_scalar, 4 * d.scalar.err + 1e-9 * e0) << est << deg;
+      }
+    }
+}
+
+// Linearly polarized light (along x) from a point 1 m above a detector, through sheets
+// at the heights and materials given.
+double through_sheets(const std::string& materials, const std::string& sheets,
+                      const std::string& estimator = "local") {
+  const std::string text = fmt::format(R"(
+materials: {{{}}}
+surfaces: [{}]
+lights: [{{type: point, position: [0, 0, 1], flux: 1000,
+           polarization: {{stokes: [1, 1, 0, 0], axis: [1, 0, 0]}}}}]
+detectors: [{{name: d, position: [0, 0, 0], normal: [0, 0, 1]}}]
+simulation: {{histories: 1000, seed: 4, estimator: {}}}
+)",
+                                       materials, sheets, estimator);
+  const RunResult r = run(load_scene_text(text, "sheets"));
+  return r.detectors[0].pol.mean / (1000 / (4 * kPi));
+}
+
+std::string sheet(double z, const std::string& material) {
+  return fmt::format(
+      "{{type: rect, center: [0, 0, {}], u: [5, 0, 0], v: [0, 5, 0], material: {}}},", z, material);
+}
+
+std::string axis_at(double deg) {
+  return fmt::format("[{:.17g}, {:.17g}, 0]", std::cos(deg * kPi / 180), std::sin(deg * kPi / 180));
+}
+
+TEST(MaterialsInScenes, MalusLawThroughAPolarizer) {
+  for (double deg : {0.0, 30.0, 60.0, 90.0})
+    for (const char* est : {"local", "complete"}) {
+      const double t = through_sheets(
+          fmt::format("pol: {{type: polarizer, axis: {}}}", axis_at(deg)), sheet(0.5, "pol"), est);
+      EXPECT_NEAR(t, std::pow(std::cos(deg * kPi / 180), 2), 1e-9) << deg;
+    }
+}
+
+TEST(MaterialsInScenes, CrossedPolarizersPassTheExtinction) {
+  // Unpolarized light through two crossed sheet polarizers of extinction e: e of it.
+  const std::string text = R"(
+materials:
+  a: {type: polarizer, axis: [1, 0, 0], transmittance: 1, extinction: 0.01}
+  b: {type: polarizer, axis: [0, 1, 0], transmittance: 1, extinction: 0.01}
+surfaces:
+  - {type: rect, center: [0, 0, 0.6], u: [5, 0, 0], v: [0, 5, 0], material: a}
+  - {type: rect, center: [0, 0, 0.4], u: [5, 0, 0], v: [0, 5, 0], material: b}
+lights: [{type: point, position: [0, 0, 1], flux: 1000}]
+detectors: [{name: d, position: [0, 0, 0], normal: [0, 0, 1]}]
+simulation: {histories: 1000, seed: 4, estimator: local}
+)";
+  const RunResult r = run(load_scene_text(text, "crossed"));
+  const double e0 = 1000 / (4 * kPi);
+  EXPECT_NEAR(r.detectors[0].pol.mean / e0, 0.01, 1e-12);
+  // Polarization-blind: two neutral filters of (1 + e) / 2.
+  EXPECT_NEAR(r.detectors[0].scalar.mean / e0, 0.505 * 0.505, 1e-12);
+}
+
+TEST(MaterialsInScenes, HalfWavePlateAt22_5DegreesTurnsThePlaneBy45) {
+  const std::string mats = fmt::format(
+      "hwp: {{type: retarder, axis: {}, retardance: 180}}, at45: {{type: polarizer, axis: {}}}, "
+      "at135: {{type: polarizer, axis: {}}}",
+      axis_at(22.5), axis_at(45), axis_at(135));
+  EXPECT_NEAR(through_sheets(mats, sheet(0.6, "hwp") + sheet(0.3, "at45")), 1, 1e-9);
+  EXPECT_NEAR(through_sheets(mats, sheet(0.6, "hwp") + sheet(0.3, "at135")), 0, 1e-9);
+}
+
+TEST(MaterialsInScenes, QuarterWavePlateAt45DegreesMakesCircularLightOfTheStatedHandedness) {
+  // x light through a quarter-wave plate with its fast axis at +45 degrees is circular
+  // (any analyzer passes half) with L3 = -L0 (optics/polarizers.h); a second plate with
+  // its fast axis along x turns L3 = -L0 into linear light at +45 degrees (L3 = +L0 would
+  // give -45).
+  const std::string mats = fmt::format(
+      "q45: {{type: retarder, axis: {}, retardance: 90}}, q0: {{type: retarder, axis: [1, 0, 0], "
+      "retardance: 90}}, at45: {{type: polarizer, axis: {}}}, at135: {{type: polarizer, axis: "
+      "{}}}, "
+      "at0: {{type: polarizer, axis: [1, 0, 0]}}",
+      axis_at(45), axis_at(45), axis_at(135));
+  EXPECT_NEAR(through_sheets(mats, sheet(0.6, "q45") + sheet(0.3, "at0")), 0.5, 1e-9);
+  EXPECT_NEAR(through_sheets(mats, sheet(0.6, "q45") + sheet(0.3, "at45")), 0.5, 1e-9);
+  EXPECT_NEAR(through_sheets(mats, sheet(0.7, "q45") + sheet(0.5, "q0") + sheet(0.3, "at45")), 1,
+              1e-9);
+  EXPECT_NEAR(through_sheets(mats, sheet(0.7, "q45") + sheet(0.5, "q0") + sheet(0.3, "at135")), 0,
+              1e-9);
+}
+
+// A glass slab (n = 1.5, z in [0.4, 0.6]) between a Lambertian disc light (z = 1, radius
+// r, facing down) and detectors on the floor. Reference: over the disc, each point seen
+// along the ray that refracts through the slab: E = integral of L T(t) cos t sin t /
+// (rho rho'(t)) dA, with rho(t) = h tan t + w tan t_t the ray's horizontal reach (the
+// apparent distance), h the air and w the glass thickness along z, and T the slab's
+// transmittance (two interfaces with the light reflected back and forth inside).
+double slab_reference(double x, double radius, double flux, bool polarized) {
+  const double n = 1.5, h = 0.8, w = 0.2, L = flux / (kPi * kPi * radius * radius);
+  auto reach = [&](double t) {
+    const double s = std::sin(t);
+    return h * std::tan(t) + w * s / std::sqrt(n * n - s * s);
+  };
+  auto dreach = [&](double t) {
+    const double s = std::sin(t), c = std::cos(t);
+    return h / (c * c) + w * c * n * n / std::pow(n * n - s * s, 1.5);
+  };
+  return integrate_disc({0, 0, 1}, {0, 0, -1}, radius, [&](const Vec3& y) {
+    const double rho = std::hypot(y.x - x, y.y);
+    double lo = 0, hi = kPi / 2 - 1e-9;
+    for (int i = 0; i < 100; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (reach(mid) < rho ? lo : hi) = mid;
+    }
+    const double t = 0.5 * (lo + hi), c = std::cos(t);
+    const FresnelAmplitudes a = fresnel_amplitudes(n, c);
+    const double T = polarized ? 0.5 * (pane_t(a.Rs()) + pane_t(a.Rp())) : pane_t(a.unpolarized());
+    return L * T * c * std::sin(t) / (rho * dreach(t));
+  });
+}
+
+TEST(MaterialsInScenes, GlassSlabBetweenADiscLightAndDetectors) {
+  const char* text = R"(
+materials: {glass: {type: dielectric, ior: 1.5}}
+surfaces: [{type: box, min: [-3, -3, 0.4], max: [3, 3, 0.6], material: glass, facing: outward}]
+lights: [{type: disc, center: [0, 0, 1], normal: [0, 0, -1], radius: 0.15, flux: 1000}]
+detectors:
+  - {name: a, position: [0.3, 0, 0], normal: [0, 0, 1]}
+  - {name: b, position: [0.8, 0, 0], normal: [0, 0, 1]}
+simulation: {seed: 5}
+)";
+  const SceneFile f = load_scene_text(text, "slab");
+  for (EstimatorKind k : {EstimatorKind::complete, EstimatorKind::backward}) {
+    const RunResult r = run(f, k, 200000);
+    for (int i = 0; i < 2; ++i) {
+      const double x = i == 0 ? 0.3 : 0.8;
+      const double pol = slab_reference(x, 0.15, 1000, true);
+      const double scalar = slab_reference(x, 0.15, 1000, false);
+      const DetectorResult& d = r.detectors[i];
+      EXPECT_NEAR(d.pol.mean, pol, 4 * d.pol.err) << estimator_name(k) << " " << x;
+      EXPECT_NEAR(d.scalar.mean, scalar, 4 * d.scalar.err) << estimator_name(k) << " " << x;
+      EXPECT_NEAR(d.pol.mean, pol, 0.05 * pol);  // sanity: errors of a few per cent at most
+      EXPECT_LT(d.pol.err, 0.03 * pol);
+    }
+  }
+}
+
+TEST(MaterialsInScenes, GlassBlockOnAFloorAgreesAcrossEstimators) {
+  const char* text = R"(
+materials:
+  glass: {type: dielectric, ior: 1.5}
+  floor: {type: lambert, reflectance: 0.6}
+surfaces:
+  - {type: rect, center: [0, 0, 0], u: [2, 0, 0], v: [0, 2, 0], material: floor}
+  - {type: box, min: [-0.2, -0.2, 0.001], max: [0.2, 0.2, 0.3], material: glass, facing: outward}
+lights: [{type: disc, center: [0.1, 0, 1], normal: [0, 0, -1], radius: 0.2, flux: 1000}]
+detectors:
+  - {name: beside, position: [0.45, 0, 0], normal: [0, 0, 1]}
+  - {name: far, position: [-0.7, 0.3, 0], normal: [0, 0, 1]}
+  - {name: wall, position: [0, -0.21, 0.15], normal: [0, -1, 0]}
+simulation: {seed: 6}
+)";
+  const SceneFile f = load_scene_text(text, "block");
+  const RunResult c = run(f, EstimatorKind::complete, 100000);
+  const RunResult b = run(f, EstimatorKind::backward, 100000);
+  const RunResult d = run(f, EstimatorKind::direct, 1000000);
+  for (int i = 0; i < 3; ++i) {
+    for (const RunResult* o : {&b, &d}) {
+      const DetectorResult& x = c.detectors[i];
+      const DetectorResult& y = o->detectors[i];
+      EXPECT_NEAR(x.pol.mean, y.pol.mean, 4 * std::hypot(x.pol.err, y.pol.err)) << i;
+      EXPECT_NEAR(x.scalar.mean, y.scalar.mean, 4 * std::hypot(x.scalar.err, y.scalar.err)) << i;
+    }
+    EXPECT_GT(c.detectors[i].pol.mean, 1);
+  }
+  EXPECT_NEAR(c.detectors[0].diff.mean, b.detectors[0].diff.mean,
+              4 * std::hypot(c.detectors[0].diff.err, b.detectors[0].diff.err));
+}
+
+// An integrating sphere (radius 1, Lambertian walls of rho = 0.5) with a point light at
+// its centre inside a concentric sphere of the material under test: by symmetry the wall
+// irradiance is uniform, so a lossless object (reflected + transmitted = incident) leaves
+// the sphere's E = flux / (4 pi R^2 (1 - rho)) unchanged, and a lossy one lowers it. Only
+// direction-preserving objects qualify here: a point light seen through a reflecting or
+// refracting shell is out of reach of the local estimate and of paths from the detector
+// (the lobe tests check those materials' energy balance directly).
+double furnace(const std::string& material, std::uint64_t histories = 100000) {
+  const std::string text = fmt::format(R"(
+materials: {{wall: {{type: lambert, reflectance: 0.5}}, test: {}}}
+surfaces:
+  - {{type: sphere, center: [0, 0, 0], radius: 1, material: wall, facing: inward}}
+  - {{type: sphere, center: [0, 0, 0], radius: 0.3, material: test, facing: outward}}
+lights: [{{type: point, position: [0, 0, 0], flux: 1000}}]
+detectors: [{{name: w, position: [0, 0, -0.999999], normal: [0, 0, 1]}}]
+simulation: {{seed: 8, estimator: local}}
+)",
+                                       material);
+  const RunResult r = run(load_scene_text(text, "furnace"), EstimatorKind::local, histories);
+  const double expected = 1000 / (4 * kPi * 0.5);
+  const DetectorResult& d = r.detectors[0];
+  EXPECT_LT(d.pol.err, 0.01 * expected) << material;
+  return (d.pol.mean - expected) / std::max(d.pol.err, 1e-12);  // in standard errors
+}
+
+TEST(MaterialsInScenes, SheetsConserveFluxInAFurnaceAndLossySheetsDoNot) {
+  EXPECT_LT(std::fabs(furnace("{type: retarder, axis: [1, 0, 0], retardance: 90}")), 4);
+  EXPECT_LT(furnace("{type: thin_dielectric, ior: 1.52, absorptance: 0.2}"), -10);
+  EXPECT_LT(furnace("{type: polarizer, axis: [1, 0, 0]}"), -10);
+}
+
+}  // namespace
+}  // namespace stokeslux
