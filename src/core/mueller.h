@@ -10,7 +10,13 @@ namespace stokeslux {
 using StokesVector = std::array<double, 4>;
 
 struct Mueller {
-  std::array<std::array<double, 4>, 4> m{};
+  std::array<std::array<double, 4>, 4> m;
+
+  constexpr Mueller() : m{} {}
+  // Left unwritten, for results that every path assigns before use: zeroing 128 bytes at
+  // every collision only to overwrite them is measurable in the history loop.
+  struct NoInit {};
+  explicit Mueller(NoInit) {}
 
   static constexpr Mueller zero() { return {}; }
   static constexpr Mueller diagonal(double a, double b, double c, double d) {

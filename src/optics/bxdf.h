@@ -38,10 +38,9 @@ struct LobeValue {
 // above) times |cos| of the sampled direction over its density (non-delta), or the delta
 // matrix over its probability; scalar_weight is its twin.
 struct BxdfSample {
-  Vec3 direction;  // the next tracing direction
-  Mueller weight;
+  Vec3 direction;                     // the next tracing direction
+  Mueller weight{Mueller::NoInit{}};  // written by every sampler that returns valid
   double scalar_weight = 0;
-  double pdf = 0;      // solid-angle density of `direction` over all lobes (0 for delta)
   unsigned flags = 0;  // of the sampled lobe
   int lobe = -1;       // its index in the material
   bool valid = false;  // false: the path ends here (absorbed, or no lobe)

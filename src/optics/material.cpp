@@ -3,12 +3,36 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/sampling.h"
+
 namespace stokeslux {
 
 void Material::add(const Lobe& lobe, double w) {
   lobes[count] = lobe;
   share[count] = w;
   ++count;
+  refresh();
+}
+
+void Material::refresh() {
+  Summary& m = summary_;
+  m = Summary{};
+  for (int k = 0; k < count; ++k) {
+    m.lobe_flags[k] = std::visit([](const auto& l) { return l.flags(); }, lobes[k]);
+    if (share[k] > 0) m.flags |= m.lobe_flags[k];
+  }
+  m.delta = has_flag_where(kDelta, 0);
+  m.delta_reflection = has_flag_where(kDelta | kReflection, 0);
+  m.nondelta = has_flag_where(0, kDelta);
+  m.null = has_flag_where(kNull, 0);
+  for (int k = 0; k < count; ++k) {
+    if (share[k] <= 0 || m.lobe_flags[k] & kDelta) continue;
+    if (const auto* l = std::get_if<LambertLobe>(&lobes[k])) {
+      m.brdf_lambert += share[k] * l->rho / std::numbers::pi;
+      m.lambert_share += share[k];
+    } else
+      m.lambertian_only = false;
+  }
 }
 
 Material Material::lambert(double reflectance) {
@@ -59,6 +83,7 @@ Material Material::mix_mirror(double specular_fraction, double specular_reflecta
                               double diffuse_reflectance) {
   Material m = mirror(specular_reflectance);
   m.share[0] = specular_fraction;
+  m.refresh();
   LambertLobe l;
   l.rho = diffuse_reflectance;
   m.add(l, 1 - specular_fraction);
@@ -126,13 +151,6 @@ Material Material::coated_diffuse(double ior, double roughness, double diffuse_r
   return m;
 }
 
-unsigned Material::flags() const {
-  unsigned f = 0;
-  for (int k = 0; k < count; ++k)
-    if (share[k] > 0) f |= lobe_flags(k);
-  return f;
-}
-
 bool Material::has_flag_where(unsigned all_of, unsigned none_of) const {
   for (int k = 0; k < count; ++k) {
     const unsigned f = lobe_flags(k);
@@ -142,22 +160,11 @@ bool Material::has_flag_where(unsigned all_of, unsigned none_of) const {
   return false;
 }
 
-bool Material::lambertian_only() const {
-  for (int k = 0; k < count; ++k)
-    if (share[k] > 0 && !(lobe_flags(k) & kDelta) && !std::holds_alternative<LambertLobe>(lobes[k]))
-      return false;
-  return true;
-}
-
-double Material::brdf_lambert() const {
-  double f = 0;
-  for (int k = 0; k < count; ++k)
-    if (const auto* l = std::get_if<LambertLobe>(&lobes[k]))
-      f += share[k] * l->rho / std::numbers::pi;
-  return f;
-}
-
 LobeValue Material::eval(const SurfaceFrame& sf, const Vec3& d_in, const Vec3& d_out) const {
+  if (summary_.lambertian_only) {
+    const double f = same_side(sf, d_in, d_out) ? summary_.brdf_lambert : 0.0;
+    return {depolarizer(f), f};
+  }
   LobeValue sum;
   for (int k = 0; k < count; ++k) {
     if (share[k] <= 0 || lobe_flags(k) & kDelta) continue;
@@ -182,6 +189,10 @@ double Material::choice(int k, const SurfaceFrame& sf, const Vec3& dir) const {
 }
 
 double Material::pdf(const SurfaceFrame& sf, const Vec3& dir, const Vec3& next) const {
+  if (summary_.lambertian_only && !adaptive) {
+    if (!same_side(sf, dir, next)) return 0;
+    return summary_.lambert_share * std::fabs(dot(next, sf.n)) / std::numbers::pi;
+  }
   double p = 0;
   for (int k = 0; k < count; ++k) {
     if (share[k] <= 0 || lobe_flags(k) & kDelta) continue;
@@ -195,7 +206,23 @@ BxdfSample Material::sample_lobe(int k, const SurfaceFrame& sf, const Vec3& dir,
                                  double u2, TransportMode mode) const {
   BxdfSample out;
   out.lobe = k;
-  out.flags = lobe_flags(k);
+  out.flags = summary_.lobe_flags[k];
+  // The paper's two lobes first, without the visit: they are most of every scene's work.
+  if (const auto* l = std::get_if<LambertLobe>(&lobes[k])) {
+    const Vec3 n_out = dot(dir, sf.n) < 0 ? sf.n : -sf.n;
+    out.direction = sample_cosine_hemisphere(n_out, u1, u2);
+    out.weight = depolarizer(l->rho);
+    out.scalar_weight = l->rho;
+    return out;
+  }
+  if (const auto* l = std::get_if<SpecularLobe>(&lobes[k])) {
+    out.direction = reflect(dir, sf.n);
+    const LobeValue v = l->at_cosine(std::fabs(dot(dir, sf.n)));
+    out.weight = v.m;
+    out.scalar_weight = v.scalar;
+    return out;
+  }
+  out.weight = Mueller::zero();
   std::visit(
       [&](const auto& l) {
         if (out.flags & kDelta) {
@@ -230,9 +257,12 @@ BxdfSample Material::sample(const SurfaceFrame& sf, const Vec3& dir, double u_lo
     u_lobe -= p;
     if (j == count - 1) p = 0;  // the choices did not add up to 1: the rest is absorbed
   }
-  BxdfSample out;
-  if (p <= 0) return out;
-  out = sample_lobe(k, sf, dir, u1, u2, mode);
+  if (p <= 0) {
+    BxdfSample none;
+    none.weight = Mueller::zero();
+    return none;
+  }
+  BxdfSample out = sample_lobe(k, sf, dir, u1, u2, mode);
   // A mixture's lobe weight is its own (share / choice = 1, MODEL.md section 5 note 3); a
   // layered material's is share / choice.
   if (adaptive) {
@@ -240,7 +270,6 @@ BxdfSample Material::sample(const SurfaceFrame& sf, const Vec3& dir, double u_lo
     out.weight = f * out.weight;
     out.scalar_weight *= f;
   }
-  if (!out.delta()) out.pdf = pdf(sf, dir, out.direction);
   out.valid = out.scalar_weight > 0;
   return out;
 }

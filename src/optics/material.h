@@ -66,21 +66,22 @@ struct Material {
   static Material rough_fresnel(Complex ior, double roughness);
   static Material coated_diffuse(double ior, double roughness, double diffuse_reflectance);
 
-  unsigned lobe_flags(int k) const {
-    return std::visit([](const auto& l) { return l.flags(); }, lobes[k]);
-  }
+  unsigned lobe_flags(int k) const { return summary_.lobe_flags[k]; }
   // Flags of every lobe with a non-zero share, or'ed.
-  unsigned flags() const;
+  unsigned flags() const { return summary_.flags; }
   bool has(unsigned flag) const { return flags() & flag; }
-  bool has_delta() const { return has_flag_where(kDelta, 0); }
-  bool has_delta_reflection() const { return has_flag_where(kDelta | kReflection, 0); }
-  bool has_nondelta() const { return has_flag_where(0, kDelta); }
-  bool has_null() const { return has_flag_where(kNull, 0); }
+  bool has_delta() const { return summary_.delta; }  // null lobes excluded
+  bool has_delta_reflection() const { return summary_.delta_reflection; }
+  bool has_nondelta() const { return summary_.nondelta; }
+  bool has_null() const { return summary_.null; }
   bool transmits() const { return has(kTransmission); }
   // Every non-delta lobe is Lambertian: what leaves towards any direction on the lit side
   // is the same depolarized intensity, brdf_lambert() per steradian.
-  bool lambertian_only() const;
-  double brdf_lambert() const;
+  bool lambertian_only() const { return summary_.lambertian_only; }
+  double brdf_lambert() const { return summary_.brdf_lambert; }
+
+  // Recomputes what the queries above read; call after changing lobes or shares by hand.
+  void refresh();
 
   // The non-delta lobes summed: the kernel of the local estimate and of next-event
   // estimation (eq. 20; expected-value scoring, MODEL.md section 5 note 2).
@@ -106,6 +107,16 @@ struct Material {
  private:
   void add(const Lobe& lobe, double w);
   bool has_flag_where(unsigned all_of, unsigned none_of) const;
+
+  // Queried at every collision: computed once, not by visiting the lobes each time.
+  struct Summary {
+    std::array<unsigned, kMaxLobes> lobe_flags{};
+    unsigned flags = 0;
+    bool delta = false, delta_reflection = false, nondelta = false, null = false;
+    bool lambertian_only = true;
+    double brdf_lambert = 0;
+    double lambert_share = 0;  // sum of the Lambertian lobes' shares
+  } summary_;
 };
 
 }  // namespace stokeslux

@@ -41,6 +41,7 @@ void Scene::set_mirror_model(double reflectance) {
         s->model = SpecularLobe::Model::mirror;
         s->reflectance = reflectance;
       }
+    t.refresh();
     mirror_materials.push_back(t);
   }
 }
@@ -174,18 +175,15 @@ bool Scene::occluded(const Vec3& from, const Vec3& to, int skip) const {
 
 namespace stokeslux {
 
-SegmentTransmission Scene::transmission(const Vec3& from, const Vec3& to, int skip,
-                                        bool light_towards_from) const {
+SegmentTransmission Scene::transmission_through_sheets(const Vec3& from, const Vec3& to, int skip,
+                                                       bool light_towards_from) const {
   SegmentTransmission out;
+  out.m = Mueller::identity();
   const Vec3 delta = to - from;
   const double dist = length(delta);
   const Vec3 dir = delta / dist;
   const Vec3 light_dir = light_towards_from ? -dir : dir;
   out.frame = make_frame(light_dir, {1, 0, 0});
-  if (!has_sheets) {
-    out.blocked = occluded(from, to, skip);
-    return out;
-  }
   // Walk the segment from surface to surface: a sheet passes the light with its matrix,
   // anything else blocks it. The end point usually lies on a surface: stop just short.
   Vec3 origin = from;

@@ -86,7 +86,17 @@ struct Scene {
   // by anything else. The light travels from `to` to `from` when light_towards_from, else
   // from `from` to `to`; the matrices are those for that direction.
   SegmentTransmission transmission(const Vec3& from, const Vec3& to, int skip,
-                                   bool light_towards_from) const;
+                                   bool light_towards_from) const {
+    if (!has_sheets) {
+      // The common case: a yes-or-no query that stops at the first blocker.
+      SegmentTransmission out;
+      out.blocked = occluded(from, to, skip);
+      return out;
+    }
+    return transmission_through_sheets(from, to, skip, light_towards_from);
+  }
+  SegmentTransmission transmission_through_sheets(const Vec3& from, const Vec3& to, int skip,
+                                                  bool light_towards_from) const;
   // The surface a path hits absorbs (ends the path) there: material-less bodies, and the
   // back of closed shapes whose material does not transmit.
   bool absorbs(const Hit& h) const {

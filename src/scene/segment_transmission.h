@@ -10,8 +10,8 @@ namespace stokeslux {
 
 struct SegmentTransmission {
   bool blocked = false;
-  bool identity = true;  // nothing crossed: m is the identity and scalar 1
-  Mueller m = Mueller::identity();
+  bool identity = true;          // nothing crossed: m is the identity and scalar 1
+  Mueller m{Mueller::NoInit{}};  // meaningful only when !identity
   double scalar = 1;
   Frame frame;  // frame.dir: the light's direction along the segment; m acts in this frame
 

@@ -62,7 +62,7 @@ void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters&
       s.travelled += hit.t;
     } else {
       s.delta = smp.delta();
-      s.pdf = smp.pdf;
+      s.pdf = smp.delta() ? 0 : m.pdf(sf, s.dir, smp.direction);
       s.travelled = 0;
       s.from_detector = false;
     }
