@@ -110,6 +110,24 @@ int main(int argc, char** argv) {
   }
   fmt::print("\n");
 
+  fmt::print("cost of a local-estimate contribution by the kind of wall lobe (paper room)\n");
+  fmt::print("{:<44} {:>14} {:>18} {:>16}\n", "walls", "histories/s", "contributions/s",
+             "core-ns/contrib.");
+  const std::pair<const char*, const char*> walls[] = {
+      {"mix a = 0.6, smooth (Lambertian kernel)",
+       "{type: mix, specular_fraction: 0.6, ior: 1.5, diffuse_reflectance: 0.5}"},
+      {"mix a = 0.6, rough GGX 0.3",
+       "{type: mix, specular_fraction: 0.6, ior: 1.5, diffuse_reflectance: 0.5, roughness: 0.3}"},
+      {"rough_fresnel aluminium 0.3", "{type: rough_fresnel, ior: aluminium, roughness: 0.3}"},
+      {"coated_diffuse 0.669", "{type: coated_diffuse, ior: 1.5, diffuse_reflectance: 0.669}"}};
+  for (const auto& [label, material] : walls) {
+    const SceneFile f = load_scene_file(scene, {{"materials.wall", material}, kNoMirror});
+    const Measured m = measure(f, EstimatorKind::local, seconds, 1);
+    fmt::print("{:<44} {:>14.4g} {:>18.4g} {:>16.4g}\n", label, m.histories_per_second,
+               m.contributions_per_second, 1e9 / m.contributions_per_second);
+  }
+  fmt::print("\n");
+
   fmt::print("threads (a = 0.6, 9 detectors)\n");
   fmt::print("{:<10} {:>8} {:>14} {:>16}\n", "estimator", "threads", "histories/s", "speed-up");
   const SceneFile f =

@@ -5,5 +5,9 @@ target_link_libraries(stokeslux_transport PUBLIC stokeslux_scene)
 stokeslux_layer_tests(transport_tests SOURCES local_estimate_test.cpp cross_validation_test.cpp
                       specular_paths_test.cpp direct_test.cpp lights_test.cpp mesh_test.cpp
                       mirror_model_test.cpp materials_scenes_test.cpp
+                      examples_test.cpp
                       LIBS stokeslux_transport
                       stokeslux_run)
+if(STOKESLUX_TESTS)
+  target_compile_definitions(transport_tests PRIVATE STOKESLUX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
