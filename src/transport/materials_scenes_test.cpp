@@ -66,19 +66,20 @@ TEST(MaterialsInScenes, PaneBetweenAPointLightAndDetectorsAtFiveAngles) {
     }
 }
 
-// Linearly polarized light (along x) from a point 1 m above a detector, through sheets
-// at the heights and materials given.
+// Polarized light (by default linear along x) from a point 1 m above a detector, through
+// sheets at the heights and materials given.
 double through_sheets(const std::string& materials, const std::string& sheets,
-                      const std::string& estimator = "local") {
+                      const std::string& estimator = "local",
+                      const std::string& stokes = "[1, 1, 0, 0]") {
   const std::string text = fmt::format(R"(
 materials: {{{}}}
 surfaces: [{}]
 lights: [{{type: point, position: [0, 0, 1], flux: 1000,
-           polarization: {{stokes: [1, 1, 0, 0], axis: [1, 0, 0]}}}}]
+           polarization: {{stokes: {}, axis: [1, 0, 0]}}}}]
 detectors: [{{name: d, position: [0, 0, 0], normal: [0, 0, 1]}}]
 simulation: {{histories: 1000, seed: 4, estimator: {}}}
 )",
-                                       materials, sheets, estimator);
+                                       materials, sheets, stokes, estimator);
   const RunResult r = run(load_scene_text(text, "sheets"));
   return r.detectors[0].pol.mean / (1000 / (4 * kPi));
 }
@@ -147,6 +148,17 @@ TEST(MaterialsInScenes, QuarterWavePlateAt45DegreesMakesCircularLightOfTheStated
               1e-9);
   EXPECT_NEAR(through_sheets(mats, sheet(0.7, "q45") + sheet(0.5, "q0") + sheet(0.3, "at135")), 0,
               1e-9);
+  // The handedness of a source's L3 as the scene file states it: the light travels along
+  // -z with reference axis x, so its frame's y is world -y and the plate's world +45 degree
+  // axis lies at -45 degrees in that frame. Retarding by [[c, -s], [s, c]] (the fast-axis
+  // convention of optics/polarizers.h), L3 = -1 becomes L2 = +1 in the plate's frame,
+  // linear at +45 degrees from its axis: world x. The opposite sign would give world y.
+  const std::string circular = "[1, 0, 0, -1]";
+  EXPECT_NEAR(through_sheets(mats, sheet(0.6, "q45") + sheet(0.3, "at0"), "local", circular), 1,
+              1e-9);
+  EXPECT_NEAR(through_sheets(mats + ", at90: {type: polarizer, axis: [0, 1, 0]}",
+                             sheet(0.6, "q45") + sheet(0.3, "at90"), "local", circular),
+              0, 1e-9);
 }
 
 // A glass slab (n = 1.5, z in [0.4, 0.6]) between a Lambertian disc light (z = 1, radius
@@ -266,6 +278,42 @@ TEST(MaterialsInScenes, SheetsConserveFluxInAFurnaceAndLossySheetsDoNot) {
   EXPECT_LT(std::fabs(furnace("{type: retarder, axis: [1, 0, 0], retardance: 90}")), 4);
   EXPECT_LT(furnace("{type: thin_dielectric, ior: 1.52, absorptance: 0.2}"), -10);
   EXPECT_LT(furnace("{type: polarizer, axis: [1, 0, 0]}"), -10);
+}
+
+}  // namespace
+}  // namespace stokeslux
+
+namespace stokeslux {
+namespace {
+
+// A glass ball (a lens) between a disc light and detectors on its far side, one near the
+// focus and one beside it: light reaches them only through two refractions (and internal
+// reflections), found by the complete estimator's refraction walks and by the backward
+// walks; the two must agree.
+TEST(MaterialsInScenes, GlassSphereFocusesLightOnItsFarSide) {
+  const char* text = R"(
+materials: {glass: {type: dielectric, ior: 1.5}}
+surfaces: [{type: sphere, center: [0, 0, 0.6], radius: 0.3, material: glass, facing: outward}]
+lights: [{type: disc, center: [0, 0, 1.5], normal: [0, 0, -1], radius: 0.2, flux: 1000}]
+detectors:
+  - {name: focus, position: [0, 0, 0.05], normal: [0, 0, 1]}
+  - {name: rim, position: [0.25, 0, 0.1], normal: [0, 0, 1]}
+simulation: {seed: 10}
+)";
+  const SceneFile f = load_scene_text(text, "lens");
+  const RunResult c = testing::run(f, EstimatorKind::complete, 200000);
+  const RunResult b = testing::run(f, EstimatorKind::backward, 200000);
+  for (int i = 0; i < 2; ++i) {
+    const DetectorResult& x = c.detectors[i];
+    const DetectorResult& y = b.detectors[i];
+    EXPECT_NEAR(x.pol.mean, y.pol.mean, 4 * std::hypot(x.pol.err, y.pol.err)) << i;
+    EXPECT_NEAR(x.scalar.mean, y.scalar.mean, 4 * std::hypot(x.scalar.err, y.scalar.err)) << i;
+    EXPECT_NEAR(x.diff.mean, y.diff.mean, 4 * std::hypot(x.diff.err, y.diff.err)) << i;
+    EXPECT_LT(x.pol.err, 0.05 * x.pol.mean);
+  }
+  // Without the ball the focus would get the disc's direct light; the ball concentrates it.
+  const double direct = testing::disc_illuminance(1000 / (kPi * kPi * 0.04), 0.2, 1.45, 0);
+  EXPECT_GT(c.detectors[0].pol.mean, 2 * direct);
 }
 
 }  // namespace

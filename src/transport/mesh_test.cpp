@@ -16,8 +16,8 @@ namespace {
 namespace fs = std::filesystem;
 using testing::run;
 
-// The unit cube as 12 triangles, wound so that normals face inward; `skip` leaves out the
-// last `skip` triangles (an open box).
+// The unit cube as 12 triangles, wound counter-clockwise seen from outside (normals
+// (b - a) x (c - a) face out); `skip` leaves out the last `skip` triangles (an open box).
 std::string cube_obj(int skip = 0) {
   std::string s = "# unit cube\n";
   for (int i = 0; i < 8; ++i)
@@ -126,6 +126,59 @@ TEST(Mesh, BadObjFilesNameFileAndLine) {
       EXPECT_EQ(std::string(e.what()).rfind("scene.yaml:", 0), 0u) << e.what();
     }
   }
+}
+
+}  // namespace
+}  // namespace stokeslux
+
+namespace stokeslux {
+namespace {
+
+// The glass slab of materials_scenes_test as a closed OBJ box (`facing: outward`: the
+// winding's normals point out of the solid, the medium is inside) gives the light of the
+// analytic `facing: outward` box; `facing: inward` turns the triangles over and makes the
+// slab a slab-shaped hole in glass, which the light reaches differently.
+TEST(Mesh, ClosedGlassMeshActsAsTheAnalyticGlassBlock) {
+  const fs::path obj = write_obj("slab.obj", cube_obj());
+  const std::string scene = R"(
+materials: {glass: {type: dielectric, ior: 1.5}}
+surfaces: [SLAB]
+lights: [{type: disc, center: [0, 0, 1], normal: [0, 0, -1], radius: 0.15, flux: 1000}]
+detectors:
+  - {name: a, position: [0.3, 0, 0], normal: [0, 0, 1]}
+  - {name: b, position: [0.8, 0, 0], normal: [0, 0, 1]}
+simulation: {seed: 9}
+)";
+  auto with = [&](const std::string& slab) {
+    std::string s = scene;
+    return s.replace(s.find("SLAB"), 4, slab);
+  };
+  const SceneFile box = load_scene_text(
+      with("{type: box, min: [-3, -3, 0.4], max: [3, 3, 0.6], material: glass, facing: outward}"),
+      "box");
+  const SceneFile mesh = load_scene_text(
+      with(fmt::format("{{type: mesh, file: {}, material: glass, facing: outward, transform: "
+                       "{{scale: [6, 6, 0.2], translate: [-3, -3, 0.4]}}}}",
+                       obj.string())),
+      "mesh");
+  ASSERT_EQ(mesh.scene.meshes[0].open_edges(), 0u);
+  const RunResult a = run(box, EstimatorKind::complete, 100000);
+  const RunResult b = run(mesh, EstimatorKind::complete, 100000);
+  for (int i = 0; i < 2; ++i) {
+    const DetectorResult& x = a.detectors[i];
+    const DetectorResult& y = b.detectors[i];
+    EXPECT_NEAR(x.pol.mean, y.pol.mean, 4 * std::hypot(x.pol.err, y.pol.err)) << i;
+    EXPECT_NEAR(x.scalar.mean, y.scalar.mean, 4 * std::hypot(x.scalar.err, y.scalar.err)) << i;
+    EXPECT_GT(y.pol.mean, 0.5 * x.pol.mean);
+  }
+  // The mesh's first face (z = 0 in the OBJ, the slab's bottom) faces down, out of the
+  // solid; turned over it faces up.
+  EXPECT_LT(mesh.scene.meshes[0].normals[0].z, -0.99);
+  std::string inward =
+      with(fmt::format("{{type: mesh, file: {}, material: glass, facing: inward, transform: "
+                       "{{scale: [6, 6, 0.2], translate: [-3, -3, 0.4]}}}}",
+                       obj.string()));
+  EXPECT_GT(load_scene_text(inward, "inward").scene.meshes[0].normals[0].z, 0.99);
 }
 
 }  // namespace
