@@ -67,15 +67,7 @@ Mueller fresnel_transmission_mueller(const FresnelTransmission& t) {
 }
 
 Mueller fresnel_mueller(const FresnelAmplitudes& a) {
-  const double Rs = a.Rs(), Rp = a.Rp();
-  const Complex cs = a.rs * std::conj(a.rp);
-  Mueller m;
-  m(0, 0) = m(1, 1) = 0.5 * (Rs + Rp);
-  m(0, 1) = m(1, 0) = 0.5 * (Rs - Rp);
-  m(2, 2) = m(3, 3) = cs.real();
-  m(2, 3) = cs.imag();
-  m(3, 2) = -cs.imag();
-  return m;
+  return diagonal_jones_mueller(a.rs, a.rp, 1);
 }
 
 double brewster_angle(Complex n) {

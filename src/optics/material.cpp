@@ -90,28 +90,29 @@ Material Material::mix_mirror(double specular_fraction, double specular_reflecta
   return m;
 }
 
-Material Material::dielectric(double ior, double ior_outside) {
+template <class L>
+Material Material::reflect_and_transmit(L lobe) {
   Material m;
   m.adaptive = true;
-  DielectricLobe d;
-  d.inside = ior;
-  d.outside = ior_outside;
-  m.add(d, 1);
-  d.transmission = true;
-  m.add(d, 1);
+  lobe.transmission = false;
+  m.add(lobe, 1);
+  lobe.transmission = true;
+  m.add(lobe, 1);
   return m;
 }
 
+Material Material::dielectric(double ior, double ior_outside) {
+  DielectricLobe d;
+  d.inside = ior;
+  d.outside = ior_outside;
+  return reflect_and_transmit(d);
+}
+
 Material Material::thin_dielectric(double ior, double absorptance) {
-  Material m;
-  m.adaptive = true;
   ThinDielectricLobe t;
   t.ior = ior;
   t.absorptance = absorptance;
-  m.add(t, 1);
-  t.transmission = true;
-  m.add(t, 1);
-  return m;
+  return reflect_and_transmit(t);
 }
 
 Material Material::polarizer(const Vec3& axis, double transmittance, double extinction) {

@@ -106,6 +106,10 @@ struct Material {
 
  private:
   void add(const Lobe& lobe, double w);
+  // An interface's reflection and transmission halves, each of share 1, chosen by their
+  // albedo at the incidence.
+  template <class L>
+  static Material reflect_and_transmit(L lobe);
   bool has_flag_where(unsigned all_of, unsigned none_of) const;
 
   // Queried at every collision: computed once, not by visiting the lobes each time.
