@@ -177,16 +177,22 @@ LobeValue Material::eval(const SurfaceFrame& sf, const Vec3& d_in, const Vec3& d
   return sum;
 }
 
-double Material::choice(int k, const SurfaceFrame& sf, const Vec3& dir) const {
-  if (!adaptive) return share[k];
-  double total = 0, mine = 0;
-  for (int j = 0; j < count; ++j) {
-    const double h =
-        share[j] * std::visit([&](const auto& l) { return l.hint(sf, dir); }, lobes[j]);
-    total += h;
-    if (j == k) mine = h;
+std::array<double, Material::kMaxLobes> Material::choices(const SurfaceFrame& sf,
+                                                          const Vec3& dir) const {
+  std::array<double, kMaxLobes> p{};
+  if (!adaptive) {
+    for (int k = 0; k < count; ++k)
+      p[k] = share[k];
+    return p;
   }
-  return total > 0 ? mine / total : 0;
+  double total = 0;
+  for (int k = 0; k < count; ++k) {
+    p[k] = share[k] * std::visit([&](const auto& l) { return l.hint(sf, dir); }, lobes[k]);
+    total += p[k];
+  }
+  for (int k = 0; k < count; ++k)
+    p[k] = total > 0 ? p[k] / total : 0;
+  return p;
 }
 
 double Material::pdf(const SurfaceFrame& sf, const Vec3& dir, const Vec3& next) const {
@@ -194,11 +200,11 @@ double Material::pdf(const SurfaceFrame& sf, const Vec3& dir, const Vec3& next) 
     if (!same_side(sf, dir, next)) return 0;
     return summary_.lambert_share * std::fabs(dot(next, sf.n)) / std::numbers::pi;
   }
+  const std::array<double, kMaxLobes> c = choices(sf, dir);
   double p = 0;
   for (int k = 0; k < count; ++k) {
-    if (share[k] <= 0 || lobe_flags(k) & kDelta) continue;
-    const double c = choice(k, sf, dir);
-    if (c > 0) p += c * std::visit([&](const auto& l) { return l.pdf(sf, dir, next); }, lobes[k]);
+    if (share[k] <= 0 || lobe_flags(k) & kDelta || c[k] <= 0) continue;
+    p += c[k] * std::visit([&](const auto& l) { return l.pdf(sf, dir, next); }, lobes[k]);
   }
   return p;
 }
@@ -247,10 +253,11 @@ BxdfSample Material::sample_lobe(int k, const SurfaceFrame& sf, const Vec3& dir,
 BxdfSample Material::sample(const SurfaceFrame& sf, const Vec3& dir, double u_lobe, double u1,
                             double u2, TransportMode mode) const {
   // The lobe: cumulative choice probabilities (a mixture's shares, or share x hint).
+  const std::array<double, kMaxLobes> c = choices(sf, dir);
   int k = count - 1;
   double p = 0;
   for (int j = 0; j < count; ++j) {
-    p = choice(j, sf, dir);
+    p = c[j];
     if (u_lobe < p) {
       k = j;
       break;

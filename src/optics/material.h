@@ -101,8 +101,8 @@ struct Material {
   // Delta reflection for light arriving along d_in, towards reflect(d_in, n).
   LobeValue delta_reflection(const SurfaceFrame& sf, const Vec3& d_in) const;
 
-  // The probability of choosing lobe k for a path arriving along dir.
-  double choice(int k, const SurfaceFrame& sf, const Vec3& dir) const;
+  // The probabilities of choosing each lobe for a path arriving along dir.
+  std::array<double, kMaxLobes> choices(const SurfaceFrame& sf, const Vec3& dir) const;
 
  private:
   void add(const Lobe& lobe, double w);
