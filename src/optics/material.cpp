@@ -222,13 +222,20 @@ BxdfSample Material::sample_lobe(int k, const SurfaceFrame& sf, const Vec3& dir,
     out.scalar_weight = l->rho;
     return out;
   }
-  if (const auto* l = std::get_if<SpecularLobe>(&lobes[k])) {
+  if (const auto* l = std::get_if<SpecularLobe>(&lobes[k]);
+      l && l->model == SpecularLobe::Model::fresnel) {
     out.direction = reflect(dir, sf.n);
-    const LobeValue v = l->at_cosine(std::fabs(dot(dir, sf.n)));
-    out.weight = v.m;
-    out.scalar_weight = v.scalar;
+    const FresnelAmplitudes a = fresnel_amplitudes(l->ior, std::fabs(dot(dir, sf.n)));
+    out.weight = fresnel_mueller(a);
+    out.scalar_weight = a.unpolarized();
     return out;
   }
+  sample_other_lobe(k, sf, dir, u1, u2, mode, out);
+  return out;
+}
+
+void Material::sample_other_lobe(int k, const SurfaceFrame& sf, const Vec3& dir, double u1,
+                                 double u2, TransportMode mode, BxdfSample& out) const {
   out.weight = Mueller::zero();
   std::visit(
       [&](const auto& l) {
@@ -247,13 +254,13 @@ BxdfSample Material::sample_lobe(int k, const SurfaceFrame& sf, const Vec3& dir,
         }
       },
       lobes[k]);
-  return out;
 }
 
 BxdfSample Material::sample(const SurfaceFrame& sf, const Vec3& dir, double u_lobe, double u1,
                             double u2, TransportMode mode) const {
   // The lobe: cumulative choice probabilities (a mixture's shares, or share x hint).
-  const std::array<double, kMaxLobes> c = choices(sf, dir);
+  // A mixture chooses by its shares; only layered materials need the hints.
+  const std::array<double, kMaxLobes> c = adaptive ? choices(sf, dir) : share;
   int k = count - 1;
   double p = 0;
   for (int j = 0; j < count; ++j) {
@@ -265,12 +272,9 @@ BxdfSample Material::sample(const SurfaceFrame& sf, const Vec3& dir, double u_lo
     u_lobe -= p;
     if (j == count - 1) p = 0;  // the choices did not add up to 1: the rest is absorbed
   }
-  if (p <= 0) {
-    BxdfSample none;
-    none.weight = Mueller::zero();
-    return none;
-  }
-  BxdfSample out = sample_lobe(k, sf, dir, u1, u2, mode);
+  // One named result, returned once, so that it is built in place (no copy of the matrix).
+  BxdfSample out = p > 0 ? sample_lobe(k, sf, dir, u1, u2, mode) : BxdfSample{};
+  if (p <= 0) out.weight = Mueller::zero();
   // A mixture's lobe weight is its own (share / choice = 1, MODEL.md section 5 note 3); a
   // layered material's is share / choice.
   if (adaptive) {

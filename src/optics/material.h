@@ -106,6 +106,9 @@ struct Material {
 
  private:
   void add(const Lobe& lobe, double w);
+  // sample_lobe() for every lobe but the Lambertian and smooth Fresnel ones.
+  void sample_other_lobe(int k, const SurfaceFrame& sf, const Vec3& dir, double u1, double u2,
+                         TransportMode mode, BxdfSample& out) const;
   // An interface's reflection and transmission halves, each of share 1, chosen by their
   // albedo at the incidence.
   template <class L>
