@@ -318,3 +318,62 @@ simulation: {seed: 10}
 
 }  // namespace
 }  // namespace stokeslux
+
+namespace stokeslux {
+namespace {
+
+// The white furnace: a closed box whose six faces are Lambertian emitters of radiance
+// 1 / pi (black bodies: they absorb what comes back) fills its inside with a uniform,
+// isotropic, unpolarized radiance field. A lossless object inside changes nothing: every
+// detector, wherever it looks, reads pi L = 1 lx, polarized and scalar (in equilibrium the
+// field stays unpolarized). A lossy object casts a shadow: below 1.
+std::string furnace_box(const std::string& material) {
+  std::string faces;
+  const char* specs[] = {
+      "[0, 0, -1], u: [1, 0, 0], v: [0, 1, 0]", "[0, 0, 1], u: [0, 1, 0], v: [1, 0, 0]",
+      "[0, -1, 0], u: [0, 0, 1], v: [1, 0, 0]", "[0, 1, 0], u: [1, 0, 0], v: [0, 0, 1]",
+      "[-1, 0, 0], u: [0, 1, 0], v: [0, 0, 1]", "[1, 0, 0], u: [0, 0, 1], v: [0, 1, 0]"};
+  for (const char* s : specs)  // half-extents 1: area 4, flux pi L A = 4 lm
+    faces += fmt::format("  - {{type: rect, center: {}, flux: 4}}\n", s);
+  return fmt::format(R"(
+materials: {{test: {}}}
+surfaces: [{{type: sphere, center: [0, 0, 0], radius: 0.3, material: test, facing: outward}}]
+lights:
+{}detectors:
+  - {{name: below, position: [0, 0, -0.45], normal: [0, 0, 1]}}
+  - {{name: aside, position: [0.5, 0.1, 0], normal: [-1, 0, 0]}}
+simulation: {{seed: 12}}
+)",
+                     material, faces);
+}
+
+TEST(MaterialsInScenes, WhiteFurnaceLosslessObjectsAreInvisibleLossyOnesCastShadows) {
+  const char* lossless[] = {"{type: lambert, reflectance: 1}",
+                            "{type: mirror, reflectance: 1}",
+                            "{type: dielectric, ior: 1.5}",
+                            "{type: thin_dielectric, ior: 1.52}",
+                            "{type: coated_diffuse, ior: 1.5, diffuse_reflectance: 1}",
+                            "{type: retarder, axis: [1, 0, 0], retardance: 90}"};
+  const char* lossy[] = {"{type: fresnel, ior: 1.5}",
+                         "{type: rough_fresnel, ior: gold, roughness: 0.3}",
+                         "{type: coated_diffuse, ior: 1.5, diffuse_reflectance: 0.6}",
+                         "{type: polarizer, axis: [1, 0, 0]}"};
+  for (EstimatorKind k : {EstimatorKind::backward, EstimatorKind::complete}) {
+    for (const char* m : lossless) {
+      const RunResult r = testing::run(load_scene_text(furnace_box(m), "furnace"), k, 200000);
+      for (const DetectorResult& d : r.detectors) {
+        EXPECT_NEAR(d.pol.mean, 1, 4 * d.pol.err + 1e-9) << m << " " << estimator_name(k);
+        EXPECT_NEAR(d.scalar.mean, 1, 4 * d.scalar.err + 1e-9) << m << " " << estimator_name(k);
+        EXPECT_LT(d.pol.err, 0.02);
+      }
+    }
+    for (const char* m : lossy) {
+      const RunResult r = testing::run(load_scene_text(furnace_box(m), "furnace"), k, 200000);
+      EXPECT_LT(r.detectors[0].pol.mean, 1 - 4 * r.detectors[0].pol.err) << m;
+      EXPECT_LT(r.detectors[0].scalar.mean, 1 - 4 * r.detectors[0].scalar.err) << m;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace stokeslux
