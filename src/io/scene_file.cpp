@@ -1,5 +1,6 @@
 #include "io/scene_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -37,6 +38,20 @@ class SceneBuilder {
     lights(r_.require(root, "", "lights"), out.scene);
     detectors(r_.require(root, "", "detectors"), out.scene);
     if (root["simulation"]) simulation(root["simulation"], out.settings);
+    const bool point_like = std::any_of(out.scene.lights.begin(), out.scene.lights.end(),
+                                        [](const Light& l) { return !l.has_area(); });
+    const EstimatorKind est = out.settings.estimator;
+    if (point_like && !unreachable_.empty() &&
+        (est == EstimatorKind::complete || est == EstimatorKind::backward)) {
+      std::string list;
+      for (const std::string& u : unreachable_)
+        list += (list.empty() ? "" : ", ") + u;
+      warnings_.push_back(fmt::format(
+          "point-like lights seen through refraction or in curved specular surfaces are out of "
+          "reach of the {} estimator, which leaves that light out: {}; estimator: direct "
+          "finds it",
+          estimator_name(est), list));
+    }
     out.warnings = warnings_;
     if (out.settings.transport.mirror_model) {
       if (!out.settings.transport.scalar)
@@ -211,8 +226,10 @@ class SceneBuilder {
       if (!s.IsMap()) r_.fail(s, path, "expected a map with a 'type'");
       const int type = r_.choice(r_.require(s, path, "type"), join(path, "type"),
                                  {"box", "rect", "disc", "sphere", "mesh"});
+      const std::size_t first_primitive = scene.primitives.size();
       if (type == 4) {
         mesh(s, path, scene);
+        note_reach(scene, first_primitive, path, s["file"].as<std::string>());
         continue;
       }
       switch (type) {
@@ -254,7 +271,31 @@ class SceneBuilder {
           break;
         }
       }
+      note_reach(scene, first_primitive, path, r_.string(s["type"], join(path, "type")));
     }
+  }
+
+  // Surfaces through which a point-like light can only be seen by a path that no
+  // estimator but `direct` builds: refracting ones, and curved ones with a delta
+  // reflection (planar facets are reached by mirror images). Called after each surface.
+  void note_reach(const Scene& scene, std::size_t first_primitive, const std::string& path,
+                  const std::string& what) {
+    bool refracts = false, curved_mirror = false;
+    for (std::size_t i = first_primitive; i < scene.primitives.size(); ++i) {
+      const Primitive& p = scene.primitives[i];
+      if (p.material < 0) continue;
+      const Material& m = scene.materials[p.material];
+      refracts = refracts || m.refracts();
+      curved_mirror = curved_mirror || (!p.planar() && m.has_delta_reflection());
+    }
+    if (!scene.meshes.empty() && reach_meshes_ < scene.meshes.size()) {
+      for (; reach_meshes_ < scene.meshes.size(); ++reach_meshes_)
+        for (int mat : scene.meshes[reach_meshes_].materials)
+          refracts = refracts || (mat >= 0 && scene.materials[mat].refracts());
+    }
+    if (refracts || curved_mirror)
+      unreachable_.push_back(
+          fmt::format("{} ({}, {})", path, what, refracts ? "refracting" : "curved specular"));
   }
 
   // {type: mesh, file, material | materials: {NAME: material} + default_material, transform}
@@ -538,6 +579,8 @@ class SceneBuilder {
   const YamlReader& r_;
   std::filesystem::path base_dir_;  // relative file names start here
   std::vector<std::string> warnings_;
+  std::vector<std::string> unreachable_;  // see note_reach()
+  std::size_t reach_meshes_ = 0;
   std::map<std::string, int> names_;
 };
 

@@ -25,6 +25,7 @@ void Material::refresh() {
   m.delta_reflection = has_flag_where(kDelta | kReflection, 0);
   m.nondelta = has_flag_where(0, kDelta);
   m.null = has_flag_where(kNull, 0);
+  m.refraction = has_flag_where(kTransmission | kDelta, 0);
   for (int k = 0; k < count; ++k) {
     if (share[k] <= 0 || m.lobe_flags[k] & kDelta) continue;
     if (const auto* l = std::get_if<LambertLobe>(&lobes[k])) {

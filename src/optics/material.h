@@ -74,6 +74,7 @@ struct Material {
   bool has_delta_reflection() const { return summary_.delta_reflection; }
   bool has_nondelta() const { return summary_.nondelta; }
   bool has_null() const { return summary_.null; }
+  bool refracts() const { return summary_.refraction; }  // a delta transmission that bends
   bool transmits() const { return has(kTransmission); }
   // Every non-delta lobe is Lambertian: what leaves towards any direction on the lit side
   // is the same depolarized intensity, brdf_lambert() per steradian.
@@ -120,6 +121,7 @@ struct Material {
     std::array<unsigned, kMaxLobes> lobe_flags{};
     unsigned flags = 0;
     bool delta = false, delta_reflection = false, nondelta = false, null = false;
+    bool refraction = false;
     bool lambertian_only = true;
     double brdf_lambert = 0;
     double lambert_share = 0;  // sum of the Lambertian lobes' shares

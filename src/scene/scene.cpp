@@ -82,7 +82,15 @@ void Scene::build() {
   for (std::size_t i = 0; i < primitives.size(); ++i) {
     const Primitive& p = primitives[i];
     if (p.planar() && specular(p.material))
-      mirrors.push_back({static_cast<int>(i), p.material, p.center, p.normal, {}, {}, {}, false});
+      mirrors.push_back({static_cast<int>(i),
+                         p.material,
+                         p.center,
+                         p.normal,
+                         {},
+                         {},
+                         {},
+                         false,
+                         !p.two_sided && !materials[p.material].transmits()});
   }
   long global = 0;
   for (const TriangleMesh& m : meshes)

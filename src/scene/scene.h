@@ -27,6 +27,7 @@ struct MirrorFacet {
   Vec3 point, normal;  // a point of the plane and its unit normal
   Vec3 a, b, c;        // a triangle's corners (mesh facets)
   bool triangle = false;
+  bool front_only = false;  // the back absorbs (a closed shape's face, not transmitting)
 };
 
 // A point on a light chosen for next-event estimation.

@@ -140,7 +140,8 @@ void BackwardWalker::connect_via_mirrors(const Vec3& x, int primitive, const Vec
     for (const MirrorFacet& f : scene_.mirrors) {
       if (f.primitive == primitive) continue;
       const double side_x = dot(x - f.point, f.normal), side_l = dot(L - f.point, f.normal);
-      if (side_x * side_l <= 0) continue;  // a reflection needs both on the same side
+      if (side_x * side_l <= 0) continue;        // a reflection needs both on the same side
+      if (f.front_only && side_x < 0) continue;  // the back of a closed shape absorbs
       const Vec3 image = L - 2 * side_l * f.normal;
       const Vec3 to_image = image - x;
       const double D = length(to_image);

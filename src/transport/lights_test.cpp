@@ -286,3 +286,65 @@ simulation: {seed: 13}
 
 }  // namespace
 }  // namespace stokeslux
+
+namespace stokeslux {
+namespace {
+
+// A point light seen through refraction or in a curved mirror cannot be reached by paths
+// from a detector: `complete` and `backward` say so, naming the surfaces; the paper room
+// (an area light) and `direct` get no such warning.
+TEST(PointLight, OutOfReachThroughRefractionOrCurvedMirrorsIsWarnedAbout) {
+  const std::string text = R"(
+materials: {glass: {type: dielectric, ior: 1.5}, chrome: {type: fresnel, ior: silver},
+            pane: {type: thin_dielectric, ior: 1.52}}
+surfaces:
+  - {type: sphere, center: [0, 0, 0.6], radius: 0.3, material: glass, facing: outward}
+  - {type: sphere, center: [1, 0, 0.6], radius: 0.2, material: chrome, facing: outward}
+  - {type: rect, center: [0, 0, 2], u: [1, 0, 0], v: [0, 1, 0], material: pane}
+lights: [{type: point, position: [0, 0, 1.5], flux: 1000}]
+detectors: [{name: focus, position: [0, 0, 0.05], normal: [0, 0, 1]}]
+simulation: {estimator: complete}
+)";
+  for (const char* est : {"complete", "backward"}) {
+    const SceneFile f = load_scene_text(text, "lens", {{"simulation.estimator", est}});
+    ASSERT_EQ(f.warnings.size(), 1u) << est;
+    EXPECT_NE(f.warnings[0].find("out of reach"), std::string::npos);
+    EXPECT_NE(f.warnings[0].find("surfaces.0 (sphere, refracting)"), std::string::npos);
+    EXPECT_NE(f.warnings[0].find("surfaces.1 (sphere, curved specular)"), std::string::npos);
+    EXPECT_EQ(f.warnings[0].find("surfaces.2"), std::string::npos);  // a pane is passed
+  }
+  EXPECT_TRUE(load_scene_text(text, "lens", {{"simulation.estimator", "direct"}}).warnings.empty());
+  EXPECT_TRUE(load_scene_text(text, "lens",
+                              {{"lights.0",
+                                "{type: disc, center: [0, 0, 1.5], normal: [0, 0, -1], "
+                                "radius: 0.1, flux: 1000}"}})
+                  .warnings.empty());
+  EXPECT_TRUE(testing::paper_room({{"simulation.estimator", "complete"}}).warnings.empty());
+}
+
+// The back of a closed shape absorbs, so a point light and a detector outside an
+// inward-facing glossy box see no image in its faces: a detector facing the box's top (its
+// back) reads nothing, and one facing the light reads the direct light alone.
+TEST(PointLight, NoMirrorImageInTheBackOfAClosedShape) {
+  const char* text = R"(
+materials: {glass: {type: fresnel, ior: 1.5}}
+surfaces: [{type: box, min: [-1, -1, -1], max: [1, 1, 0], material: glass, facing: inward}]
+lights: [{type: point, position: [0, 0, 1], flux: 1000}]
+detectors:
+  - {name: up, position: [0.5, 0, 0.5], normal: [0, 0, 1]}
+  - {name: down, position: [0.5, 0, 0.5], normal: [0, 0, -1]}
+simulation: {seed: 3}
+)";
+  const SceneFile f = load_scene_text(text, "box");
+  const double d2 = 0.25 + 0.25, cos = 0.5 / std::sqrt(d2);
+  const double direct = 1000 / (4 * std::numbers::pi) * cos / d2;
+  for (EstimatorKind k : {EstimatorKind::complete, EstimatorKind::backward}) {
+    const RunResult r = testing::run(f, k, 20000);
+    EXPECT_NEAR(r.detectors[0].pol.mean, direct, 1e-9 * direct) << estimator_name(k);
+    EXPECT_EQ(r.detectors[1].pol.mean, 0) << estimator_name(k);
+    EXPECT_EQ(r.detectors[1].scalar.mean, 0) << estimator_name(k);
+  }
+}
+
+}  // namespace
+}  // namespace stokeslux
