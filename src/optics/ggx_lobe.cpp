@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/stokes.h"
+#include "optics/interaction.h"
 
 namespace stokeslux {
 
@@ -42,9 +42,9 @@ LobeValue GgxLobe::eval(const SurfaceFrame& sf, const Vec3& d_in, const Vec3& d_
   // eq. 7 holds in the microfacet's plane-of-incidence frames (axis d x m, the same for
   // d_in and its mirror image d_out); turn the macro frames into those and back.
   const Vec3 s_micro = plane_of_incidence_axis(d_in, m, sf.tangent);
-  const Mueller into = frame_rotation({d_in, sf.axis(d_in)}, s_micro);
-  const Mueller back = frame_rotation({d_out, s_micro}, sf.axis(d_out));
-  return {k * (back * fresnel_mueller(a) * into), k * a.unpolarized()};
+  const Mueller macro =
+      reframe(fresnel_mueller(a), d_in, s_micro, sf.axis(d_in), d_out, s_micro, sf.axis(d_out));
+  return {k * macro, k * a.unpolarized()};
 }
 
 double GgxLobe::pdf(const SurfaceFrame& sf, const Vec3& dir, const Vec3& next) const {

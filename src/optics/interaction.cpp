@@ -47,6 +47,17 @@ Importance interact_adjoint(const Importance& out, const SurfaceFrame& sf, const
   return in;
 }
 
+Mueller reframe(const Mueller& m, const Vec3& d_in, const Vec3& a_in, const Vec3& b_in,
+                const Vec3& d_out, const Vec3& a_out, const Vec3& b_out) {
+  return frame_rotation({d_out, a_out}, b_out) * m * frame_rotation({d_in, b_in}, a_in);
+}
+
+Stokes pass_through(const Stokes& light, const Frame& frame, const Mueller& m) {
+  Stokes out = light.in_frame(frame.ref);
+  out.L = m * out.L;
+  return out;
+}
+
 double measure(const Importance& w, const Stokes& light) {
   if (w.row[1] == 0 && w.row[2] == 0 && w.row[3] == 0) return w.row[0] * light.L[0];
   const Stokes l = light.in_frame(w.frame.ref);

@@ -57,6 +57,17 @@ inline Importance interact_adjoint(const Importance& out, const Vec3& normal, co
 // (same direction).
 double measure(const Importance& w, const Stokes& light);
 
+// A matrix m that maps components in frame (d_in, a_in) to (d_out, a_out), re-expressed
+// in the frames (d_in, b_in) and (d_out, b_out) (all axes perpendicular to their
+// directions): R(a_out -> b_out) m R(b_in -> a_in). Lobes whose physics lives in frames of
+// their own (a microfacet's plane of incidence) and composed sheets use it.
+Mueller reframe(const Mueller& m, const Vec3& d_in, const Vec3& a_in, const Vec3& b_in,
+                const Vec3& d_out, const Vec3& a_out, const Vec3& b_out);
+
+// Light travelling along frame.dir after an element that preserves its direction and acts
+// by m in `frame` (a shadow ray's sheets): the Stokes vector turned into that frame, then m.
+Stokes pass_through(const Stokes& light, const Frame& frame, const Mueller& m);
+
 // The scalar twin: the intensity factor of polarization-blind transport, the unpolarized
 // reflectance M(0,0) (MODEL.md section 3, "without polarization").
 inline double interact_scalar(double in, const Mueller& m) {

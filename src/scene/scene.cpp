@@ -1,5 +1,7 @@
 #include "scene/scene.h"
 
+#include "optics/interaction.h"
+
 #include <cmath>
 
 namespace stokeslux {
@@ -209,7 +211,7 @@ SegmentTransmission Scene::transmission_through_sheets(const Vec3& from, const V
     const Vec3 axis = sf.axis(light_dir);
     // The crossing's matrix in the segment's frame: R(axis -> ref) M R(ref -> axis).
     const Mueller here =
-        frame_rotation({light_dir, axis}, out.frame.ref) * v.m * frame_rotation(out.frame, axis);
+        reframe(v.m, light_dir, axis, out.frame.ref, light_dir, axis, out.frame.ref);
     // Crossings met from `from` outward come last for light arriving at `from`.
     out.m = light_towards_from ? out.m * here : here * out.m;
     out.scalar *= v.scalar;

@@ -4,7 +4,7 @@
 // retarders) do to light travelling along the segment, as one Mueller matrix in a frame
 // of its own, and its scalar twin. With no sheet on the way it is the identity.
 
-#include "core/stokes.h"
+#include "optics/interaction.h"
 
 namespace stokeslux {
 
@@ -17,12 +17,7 @@ struct SegmentTransmission {
 
   // The light's Stokes vector (travelling along frame.dir) after the segment, expressed in
   // this transmission's frame.
-  Stokes apply(const Stokes& s) const {
-    if (identity) return s;
-    Stokes out = s.in_frame(frame.ref);
-    out.L = m * out.L;
-    return out;
-  }
+  Stokes apply(const Stokes& s) const { return identity ? s : pass_through(s, frame, m); }
 };
 
 }  // namespace stokeslux
