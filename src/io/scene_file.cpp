@@ -541,10 +541,10 @@ class SceneBuilder {
 
   void simulation(const YAML::Node& s, SimulationSettings& rs) {
     const std::string path = "simulation";
-    r_.check_map(
-        s, path,
-        {"histories", "seed", "polarization", "estimator", "roulette_threshold", "roulette_depth",
-         "max_bounces", "target_rel_error", "time_limit", "compare_mirror"});
+    r_.check_map(s, path,
+                 {"histories", "seed", "polarization", "estimator", "roulette_threshold",
+                  "roulette_depth", "specular_chain_depth", "max_bounces", "target_rel_error",
+                  "time_limit", "compare_mirror"});
     if (s["histories"]) {
       rs.histories = r_.integer(s["histories"], join(path, "histories"), 1, std::uint64_t(1) << 53);
       rs.histories_given = true;
@@ -571,6 +571,9 @@ class SceneBuilder {
     if (s["roulette_depth"])
       rs.transport.roulette_depth =
           static_cast<int>(r_.integer(s["roulette_depth"], join(path, "roulette_depth"), 0, 1000));
+    if (s["specular_chain_depth"])
+      rs.transport.specular_chain_depth = static_cast<int>(
+          r_.integer(s["specular_chain_depth"], join(path, "specular_chain_depth"), 0, 4));
     if (s["max_bounces"])
       rs.transport.max_bounces =
           static_cast<int>(r_.integer(s["max_bounces"], join(path, "max_bounces"), 1, 1000000));

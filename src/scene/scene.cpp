@@ -33,6 +33,30 @@ LightPoint Scene::sample_light_point(double u_light, double u1, double u2) const
   return p;
 }
 
+double Scene::area_flux() const {
+  double sum = 0;
+  for (const Light& l : lights)
+    if (l.has_area()) sum += l.flux;
+  return sum;
+}
+
+LightPoint Scene::sample_area_light_point(double u_light, double u1, double u2) const {
+  const double total = area_flux();
+  double target = u_light * total;
+  int pick = -1;
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    if (!lights[i].has_area()) continue;
+    pick = static_cast<int>(i);
+    target -= lights[i].flux;
+    if (target < 0) break;
+  }
+  LightPoint p;
+  p.light = pick;
+  p.point = lights[pick].sample_point(u1, u2);
+  p.pdf_area = lights[pick].flux / total / lights[pick].area();
+  return p;
+}
+
 void Scene::set_mirror_model(double reflectance) {
   mirror_materials.clear();
   for (const Material& m : materials) {
@@ -76,10 +100,6 @@ void Scene::build() {
   has_sheets = false;
   for (const Material& m : materials)
     has_sheets = has_sheets || m.has_null();
-  bool point_like = false;
-  for (const Light& l : lights)
-    point_like = point_like || !l.has_area();
-  if (!point_like) return;
   auto specular = [&](int m) { return m >= 0 && materials[m].has_delta_reflection(); };
   for (std::size_t i = 0; i < primitives.size(); ++i) {
     const Primitive& p = primitives[i];

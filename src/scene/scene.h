@@ -54,7 +54,7 @@ struct Scene {
   std::vector<Primitive> primitives;
   std::vector<TriangleMesh> meshes;
   std::shared_ptr<const MeshAccelerator> accelerator;  // built by build() when there are meshes
-  std::vector<MirrorFacet> mirrors;  // built by build() when some light is point-like
+  std::vector<MirrorFacet> mirrors;  // planar facets with a delta reflection, built by build()
   bool has_sheets = false;           // some material has a null (direction-preserving) lobe
 
   // Distance along `ray` to facet f within (0, t_max), kInfinity if the ray misses it.
@@ -75,6 +75,11 @@ struct Scene {
   // The area density sample_light_point() has at a point of light `i`.
   double light_pdf_area(int i) const { return light_choice(i) / lights[i].area(); }
   double light_choice(int i) const { return lights[i].flux / total_flux(); }
+  // The flux of the area lights alone, and a point on one of them chosen in proportion to
+  // it (pdf_area per square metre, the choice included): the mirror-image connections'
+  // own light sampling.
+  double area_flux() const;
+  LightPoint sample_area_light_point(double u_light, double u1, double u2) const;
 
   // Nearest hit along the ray beyond t_min, skipping primitive `skip` (the planar
   // primitive or triangle the ray leaves, which it cannot hit again; -1 for none).
@@ -98,6 +103,10 @@ struct Scene {
   }
   SegmentTransmission transmission_through_sheets(const Vec3& from, const Vec3& to, int skip,
                                                   bool light_towards_from) const;
+  // Whether primitive `p` (as in Hit::primitive) is flat: analytic rects and discs, triangles.
+  bool planar(int p) const {
+    return p >= static_cast<int>(primitives.size()) || primitives[p].planar();
+  }
   // The surface a path hits absorbs (ends the path) there: material-less bodies, and the
   // back of closed shapes whose material does not transmit.
   bool absorbs(const Hit& h) const {

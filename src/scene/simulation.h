@@ -25,6 +25,11 @@ struct TransportOptions {
   // ... but only from this many reflections on: weak early reflections (4 % off glass)
   // often lead to strong sources, and rouletting them would multiply their variance.
   int roulette_depth = 3;
+  // Light reaching a detector or a non-delta vertex of a backward path through a chain of
+  // at most this many planar specular reflections is connected by mirror images (area and
+  // point-like lights; point-like ones always through at least one); longer chains are
+  // found by hitting the light. 0: area lights only by hitting.
+  int specular_chain_depth = 0;
   int max_bounces = 1000;  // safety stop for lossless scenes; counted as `truncated`
   // A third, scalar transport on the same paths: every Fresnel lobe replaced by a
   // polarization-neutral mirror of constant reflectance (Scene::mirror_materials), the

@@ -20,8 +20,8 @@ void BackwardEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& cou
         counters);
     score.direct = options_.polarized ? score.pol : score.scalar;
     // Point-like lights seen in specular facets (not direct light).
-    walker_.connect_via_mirrors(det.position, -1, det.normal, detector_response(det.normal), score,
-                                ratio, counters);
+    walker_.connect_via_mirrors(det.position, -1, det.normal, detector_response(det.normal), rng,
+                                score, ratio, counters);
     // The walk: a cosine-weighted direction, weight cos / pdf = pi.
     WalkState s;
     s.origin = det.position;
@@ -30,6 +30,7 @@ void BackwardEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& cou
     s.scalar = kPi;
     s.pdf = dot(s.dir, det.normal) / kPi;
     s.from_detector = true;
+    s.chain = 0;  // the detector connected by images
     s.mirror_ratio = ratio;
     walker_.walk(s, rng, score, counters);
     scores.pol[k] += score.pol;

@@ -16,7 +16,10 @@ void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters&
       ++counters.leaked;
       return;
     }
-    if (hit.light >= 0 && hit.front) {
+    // A short chain of planar specular reflections since the last connecting point belongs
+    // to the mirror images (BackwardWalker::connect_via_mirrors), not to this hit.
+    const bool by_images = s.chain >= 1 && s.chain <= options_.specular_chain_depth;
+    if (hit.light >= 0 && hit.front && !by_images) {
       // The walk found a light; next-event estimation could have found it too unless the
       // last direction came from a delta lobe. Thin sheets on the way are crossed by both
       // strategies, so the light's density is measured from the last other vertex.
@@ -61,6 +64,12 @@ void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters&
       // (direct or not) stay those of the last real vertex.
       s.travelled += hit.t;
     } else {
+      if (!smp.delta())
+        s.chain = 0;  // this vertex connected by images itself
+      else if (s.chain >= 0 && smp.flags & kReflection && scene_.planar(hit.primitive))
+        ++s.chain;
+      else
+        s.chain = -1;
       s.delta = smp.delta();
       s.pdf = smp.delta() ? 0 : m.pdf(sf, s.dir, smp.direction);
       s.travelled = 0;

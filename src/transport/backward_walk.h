@@ -26,7 +26,12 @@ struct WalkState {
   bool from_detector = false;  // the first segment: what it finds is direct light
   double travelled = 0;        // distance since the last vertex that was not a thin sheet
                                // (the light's density for MIS is measured from there)
-  double mirror_ratio = 0;     // the mirror model's importance / the scalar one (0: off)
+  // Planar specular reflections since the last point that connected by mirror images (a
+  // detector or a non-delta vertex); -1 once anything else (refraction, a curved mirror)
+  // intervened. An area light hit with 1 <= chain <= specular_chain_depth is skipped: the
+  // images counted that path.
+  int chain = -1;
+  double mirror_ratio = 0;  // the mirror model's importance / the scalar one (0: off)
 };
 
 struct WalkScore {
@@ -61,11 +66,29 @@ class BackwardWalker {
   void connect_to_sampled_light(const Vec3& x, int primitive, const Vec3& n, Response&& response,
                                 Pdf&& pdf_of, Rng& rng, WalkScore& score, double mirror_ratio,
                                 PathCounters& counters) const;
+  // Mirror images: light reaching x through chains of 1 to specular_chain_depth planar
+  // specular facets (point-like lights: at least 1), each chain found by reflecting the
+  // light's point through the facets' planes, every leg's visibility checked.
   template <class Response>
   void connect_via_mirrors(const Vec3& x, int primitive, const Vec3& n, Response&& response,
-                           WalkScore& score, double mirror_ratio, PathCounters& counters) const;
+                           Rng& rng, WalkScore& score, double mirror_ratio,
+                           PathCounters& counters) const;
+
+  static constexpr int kMaxChain = 4;
 
  private:
+  struct ImageTarget {
+    Vec3 point;
+    int light = -1;
+    double pdf_area = 0;  // area lights: the density of the sampled point
+  };
+  template <class Visit>
+  void for_each_chain(int k, int primitive, Visit&& visit) const;
+  template <class Response>
+  void connect_chain(const Vec3& x, int primitive, const Vec3& n, Response&& response,
+                     const ImageTarget& target, const int* chain, int k, WalkScore& score,
+                     double mirror_ratio, PathCounters& counters) const;
+
   const Scene& scene_;
   TransportOptions options_;
 };
@@ -91,7 +114,7 @@ void BackwardWalker::connect_to_light(const Vec3& x, int primitive, const Vec3& 
                                       double mirror_ratio, PathCounters& counters) const {
   connect_to_sampled_light(x, primitive, n, response, pdf_of, rng, score, mirror_ratio, counters);
   if (!scene_.mirrors.empty())
-    connect_via_mirrors(x, primitive, n, response, score, mirror_ratio, counters);
+    connect_via_mirrors(x, primitive, n, response, rng, score, mirror_ratio, counters);
 }
 
 template <class Response, class Pdf>
@@ -131,54 +154,132 @@ void BackwardWalker::connect_to_sampled_light(const Vec3& x, int primitive, cons
 
 template <class Response>
 void BackwardWalker::connect_via_mirrors(const Vec3& x, int primitive, const Vec3& n,
-                                         Response&& response, WalkScore& score, double mirror_ratio,
-                                         PathCounters& counters) const {
+                                         Response&& response, Rng& rng, WalkScore& score,
+                                         double mirror_ratio, PathCounters& counters) const {
+  if (scene_.mirrors.empty()) return;
+  const int depth = options_.specular_chain_depth;
+  ImageTarget target;
+  // Point-like lights, each of them: no path can hit one, so images are their only route
+  // through specular facets, always at least one deep.
   for (std::size_t li = 0; li < scene_.lights.size(); ++li) {
     const Light& light = scene_.lights[li];
     if (light.has_area()) continue;
-    const Vec3& L = light.center;
-    for (const MirrorFacet& f : scene_.mirrors) {
-      if (f.primitive == primitive) continue;
-      const double side_x = dot(x - f.point, f.normal), side_l = dot(L - f.point, f.normal);
-      if (side_x * side_l <= 0) continue;        // a reflection needs both on the same side
-      if (f.front_only && side_x < 0) continue;  // the back of a closed shape absorbs
-      const Vec3 image = L - 2 * side_l * f.normal;
-      const Vec3 to_image = image - x;
-      const double D = length(to_image);
-      const Ray ray{x, to_image / D};
-      const double t = scene_.mirror_distance(f, ray, D);
-      if (t == kInfinity) continue;
-      const Vec3 m = x + t * ray.dir;
-      const Vec3 w1 = -ray.dir;               // the reflected light's direction, towards x
-      const Vec3 w0 = reflect(w1, f.normal);  // the light's direction before the mirror
-      const double intensity = light.flux * light.emission_kernel(w0);
-      if (intensity <= 0) continue;
-      Importance imp;
-      double imp_scalar = 0;
-      response(w1, imp, imp_scalar);
-      if (imp.row[0] == 0 && imp_scalar == 0) continue;
-      counters.shadow_rays += 2;
-      // Light runs L -> m -> x; each leg passes thin sheets with their matrices.
-      const SegmentTransmission to_x = scene_.transmission(x, m, primitive, true);
-      if (to_x.blocked) continue;
-      const SegmentTransmission to_m = scene_.transmission(m, L, f.primitive, true);
-      if (to_m.blocked) continue;
-      ++counters.contributions;
-      const SurfaceFrame sf = SurfaceFrame::from_normal(f.normal);
-      const LobeValue lobe = scene_.materials[f.material].delta_reflection(sf, w0);
-      const double g = std::fabs(dot(w1, n)) / (D * D);
-      if (options_.polarized) {
-        const Stokes at_mirror = to_m.apply(light.emitted(w0, intensity));
-        score.pol += measure(imp, to_x.apply(interact(at_mirror, sf, w1, lobe.m))) * g;
-      }
-      if (options_.scalar) {
-        const double sc = imp_scalar * lobe.scalar * to_m.scalar * to_x.scalar * intensity * g;
-        score.scalar += sc;
-        if (mirror_ratio > 0)
-          score.mirror +=
-              sc * mirror_ratio * scene_.mirror_factor_reflection(f.material, dot(w0, f.normal));
-      }
+    target = {light.center, static_cast<int>(li), 0};
+    for (int k = 1; k <= std::max(depth, 1); ++k)
+      for_each_chain(k, primitive, [&](const int* chain) {
+        connect_chain(x, primitive, n, response, target, chain, k, score, mirror_ratio, counters);
+      });
+  }
+  // Area lights: one sampled point for every chain, which then owns those paths (the walks
+  // skip them: WalkState::chain).
+  if (depth >= 1 && scene_.area_flux() > 0) {
+    const LightPoint lp =
+        scene_.sample_area_light_point(rng.uniform(), rng.uniform(), rng.uniform());
+    target = {lp.point, lp.light, lp.pdf_area};
+    for (int k = 1; k <= depth; ++k)
+      for_each_chain(k, primitive, [&](const int* chain) {
+        connect_chain(x, primitive, n, response, target, chain, k, score, mirror_ratio, counters);
+      });
+  }
+}
+
+template <class Visit>
+void BackwardWalker::for_each_chain(int k, int primitive, Visit&& visit) const {
+  // Facet sequences f_1 ... f_k (f_1 nearest the vertex), no facet twice in a row.
+  const int count = static_cast<int>(scene_.mirrors.size());
+  int chain[kMaxChain] = {};
+  int level = 0;
+  chain[0] = -1;
+  while (level >= 0) {
+    if (++chain[level] >= count) {
+      --level;
+      continue;
     }
+    const MirrorFacet& f = scene_.mirrors[chain[level]];
+    if (level == 0 ? f.primitive == primitive : chain[level] == chain[level - 1]) continue;
+    if (level + 1 == k) {
+      visit(chain);
+    } else {
+      ++level;
+      chain[level] = -1;
+    }
+  }
+}
+
+template <class Response>
+void BackwardWalker::connect_chain(const Vec3& x, int primitive, const Vec3& n, Response&& response,
+                                   const ImageTarget& target, const int* chain, int k,
+                                   WalkScore& score, double mirror_ratio,
+                                   PathCounters& counters) const {
+  const Light& light = scene_.lights[target.light];
+  // The light's images through f_k, ..., f_1; the unfolded path runs straight from x to the
+  // last one, meeting each facet within its bounds on the way.
+  Vec3 image[kMaxChain + 1];
+  image[k] = target.point;
+  for (int j = k; j >= 1; --j) {
+    const MirrorFacet& f = scene_.mirrors[chain[j - 1]];
+    image[j - 1] = image[j] - 2 * dot(image[j] - f.point, f.normal) * f.normal;
+  }
+  Vec3 at[kMaxChain + 2];  // x, the reflection points, the light
+  at[0] = x;
+  for (int j = 1; j <= k; ++j) {
+    const MirrorFacet& f = scene_.mirrors[chain[j - 1]];
+    const double side = dot(at[j - 1] - f.point, f.normal);
+    if (side == 0 || (f.front_only && side < 0)) return;  // the back of a closed shape absorbs
+    const Vec3 to = image[j - 1] - at[j - 1];
+    const double d = length(to);
+    const Ray ray{at[j - 1], to / d};
+    const double t = scene_.mirror_distance(f, ray, d);
+    if (t == kInfinity) return;
+    at[j] = ray.origin + t * ray.dir;
+  }
+  at[k + 1] = target.point;
+  const double D = length(image[0] - x);                 // the unfolded length of the path
+  const Vec3 w_light = normalize(at[k] - target.point);  // leaving the light
+  const Vec3 w_x = normalize(x - at[1]);                 // arriving at x
+  double amount, g = std::fabs(dot(w_x, n)) / (D * D);
+  if (light.has_area()) {
+    const double cos_light = dot(w_light, light.normal);
+    if (cos_light <= 0) return;
+    amount = light.radiance();
+    g *= cos_light / target.pdf_area;
+  } else {
+    amount = light.flux * light.emission_kernel(w_light);
+  }
+  if (amount <= 0) return;
+  Importance imp;
+  double imp_scalar = 0;
+  response(w_x, imp, imp_scalar);
+  if (imp.row[0] == 0 && imp_scalar == 0) return;
+  // From the light along the chain: each leg passes thin sheets with their matrices, each
+  // facet reflects by its delta lobes.
+  counters.shadow_rays += k + 1;
+  const SegmentTransmission first =
+      scene_.transmission(at[k], target.point, scene_.mirrors[chain[k - 1]].primitive, true);
+  if (first.blocked) return;
+  Stokes light_stokes = first.apply(light.emitted(w_light, amount));
+  double scalar = first.scalar, factor = 1;
+  Vec3 d_in = w_light;
+  for (int j = k; j >= 1; --j) {
+    const MirrorFacet& f = scene_.mirrors[chain[j - 1]];
+    const int receiver = j >= 2 ? scene_.mirrors[chain[j - 2]].primitive : primitive;
+    const SegmentTransmission leg = scene_.transmission(at[j - 1], at[j], receiver, true);
+    if (leg.blocked) return;
+    const Vec3 d_out = normalize(at[j - 1] - at[j]);
+    const SurfaceFrame sf = SurfaceFrame::from_normal(f.normal);
+    const LobeValue lobe = scene_.materials[f.material].delta_reflection(sf, d_in);
+    if (options_.polarized) light_stokes = leg.apply(interact(light_stokes, sf, d_out, lobe.m));
+    scalar *= lobe.scalar * leg.scalar;
+    if (mirror_ratio > 0)
+      factor *= scene_.mirror_factor_reflection(f.material, dot(d_in, f.normal));
+    d_in = d_out;
+  }
+  ++counters.contributions;
+  if (options_.polarized) score.pol += measure(imp, light_stokes) * g;
+  if (options_.scalar) {
+    const double sc = imp_scalar * scalar * amount * g;
+    score.scalar += sc;
+    score.mirror += sc * mirror_ratio * factor;
   }
 }
 

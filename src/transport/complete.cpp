@@ -14,9 +14,9 @@ void CompleteEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& cou
   for (std::size_t k = 0; k < scene_.detectors.size(); ++k) {
     const PointDetector& det = scene_.detectors[k];
     if (!scene_.mirrors.empty()) {
-      // Point-like lights seen in a planar specular facet: no walk can hit them.
+      // Mirror images: lights seen through chains of planar specular facets.
       WalkScore image;
-      walker_.connect_via_mirrors(det.position, -1, det.normal, detector_response(det.normal),
+      walker_.connect_via_mirrors(det.position, -1, det.normal, detector_response(det.normal), rng,
                                   image, options_.mirror_model ? 1.0 : 0.0, counters);
       scores.pol[k] += image.pol;
       scores.scalar[k] += image.scalar;
@@ -51,6 +51,8 @@ void CompleteEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& cou
           s.pol = interact_adjoint(imp, sf, -smp.direction, m.share[j] * smp.weight);
         s.scalar = imp_scalar * (m.share[j] * smp.scalar_weight);
         s.delta = true;
+        // The detector connected by images: a planar reflection is the chain's first link.
+        s.chain = flags & kReflection && scene_.planar(hit.primitive) ? 1 : -1;
         if (options_.mirror_model)
           s.mirror_ratio = scene_.mirror_factor(hit.material, j, dot(dir, sf.n));
         WalkScore score;

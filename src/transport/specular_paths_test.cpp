@@ -145,3 +145,59 @@ TEST(SpecularPaths, TwoPlatesWithParallelPlanesOfIncidence) {
 
 }  // namespace
 }  // namespace stokeslux
+
+namespace stokeslux {
+namespace {
+
+// The periscope: an isotropic point light, two 45-degree Fresnel plates (n = 1.5) and a
+// detector that sees the light only through both (a black wall hides the direct path).
+// With mirror-image chains of two (specular_chain_depth: 2) complete and backward find it
+// exactly: E_pol = I (R_s^2 + R_p^2) / 2 / d^2 for parallel planes of incidence,
+// I R_s R_p / d^2 for crossed ones, E_scalar = I ((R_s + R_p) / 2)^2 / d^2 for both, d the
+// unfolded length 4 m. With chains of one the light is out of reach.
+TEST(SpecularPaths, PeriscopeOfTwoPlatesThroughMirrorImageChains) {
+  const double s = 1 / std::sqrt(2.0);
+  const FresnelAmplitudes a = fresnel_amplitudes(1.5, s);
+  const double I = 1000 / (4 * std::numbers::pi), d2 = 16;
+  struct Case {
+    const char* plate_b;
+    const char* detector;
+    const char* wall;
+    double pol;
+  };
+  const Case cases[] = {
+      {"center: [1, 0, 1], u: [0, 0.2, 0], v: [0.1414, 0, -0.1414]",
+       "position: [1, 0, -1], normal: [0, 0, 1]",
+       "center: [0.5, 0, -0.05], u: [0, 1, 0], v: [0, 0, 0.95]",
+       0.5 * (a.Rs() * a.Rs() + a.Rp() * a.Rp())},
+      {"center: [1, 0, 1], u: [0, 0, 0.2], v: [0.1414, 0.1414, 0]",
+       "position: [1, 2, 1], normal: [0, -1, 0]",
+       "center: [0.05, 1, 1.5], u: [0.55, 0, 0], v: [0, 0, 1.5]", a.Rs() * a.Rp()},
+  };
+  for (const Case& c : cases) {
+    const std::string text = fmt::format(R"(
+materials: {{glass: {{type: fresnel, ior: 1.5}}, black: {{type: lambert, reflectance: 0}}}}
+surfaces:
+  - {{type: rect, center: [0, 0, 1], u: [0, 0.2, 0], v: [0.1414, 0, -0.1414], material: glass}}
+  - {{type: rect, {}, material: glass}}
+  - {{type: rect, {}, material: black}}
+lights: [{{type: point, position: [0, 0, 2], flux: 1000}}]
+detectors: [{{name: d, {}}}]
+simulation: {{seed: 2, specular_chain_depth: 2}}
+)",
+                                         c.plate_b, c.wall, c.detector);
+    const SceneFile f = load_scene_text(text, "periscope");
+    for (EstimatorKind k : {EstimatorKind::complete, EstimatorKind::backward}) {
+      const RunResult r = testing::run(f, k, 2000);
+      const DetectorResult& d = r.detectors[0];
+      EXPECT_NEAR(d.pol.mean, I * c.pol / d2, 1e-9 * I / d2) << estimator_name(k);
+      EXPECT_NEAR(d.scalar.mean, I * std::pow(a.unpolarized(), 2) / d2, 1e-9 * I / d2);
+    }
+    const SceneFile one =
+        load_scene_text(text, "periscope", {{"simulation.specular_chain_depth", "1"}});
+    EXPECT_EQ(testing::run(one, EstimatorKind::complete, 2000).detectors[0].pol.mean, 0);
+  }
+}
+
+}  // namespace
+}  // namespace stokeslux
