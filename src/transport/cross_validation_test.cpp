@@ -81,3 +81,47 @@ TEST(CrossValidation, CompleteFindsTheIndirectLightTheLocalEstimateMissesAtAEqua
 
 }  // namespace
 }  // namespace stokeslux
+
+namespace stokeslux {
+namespace {
+
+// Mirror-image chains (specular_chain_depth K) repartition the specular paths between
+// connections and hits without changing what is counted: complete with K = 0, 1, 2 and
+// backward with K = 1 agree at all nine paper-room points, polarized, scalar and dE.
+TEST(CrossValidation, MirrorImageChainsOfEveryDepthAgree) {
+  for (const char* a : {"0.6", "1"}) {
+    struct Run {
+      EstimatorKind kind;
+      const char* depth;
+      std::uint64_t histories;
+    };
+    const Run runs[] = {{EstimatorKind::complete, "0", 100000},
+                        {EstimatorKind::complete, "1", 20000},
+                        {EstimatorKind::complete, "2", 6000},
+                        {EstimatorKind::backward, "1", 20000}};
+    std::vector<RunResult> results;
+    for (const Run& r : runs)
+      results.push_back(
+          testing::run(testing::paper_room({{"materials.wall.specular_fraction", a},
+                                            {"simulation.specular_chain_depth", r.depth},
+                                            {"simulation.seed", "21"}}),
+                       r.kind, r.histories));
+    for (std::size_t x = 0; x < results.size(); ++x)
+      for (std::size_t y = x + 1; y < results.size(); ++y)
+        for (std::size_t i = 0; i < 9; ++i) {
+          const DetectorResult& p = results[x].detectors[i];
+          const DetectorResult& q = results[y].detectors[i];
+          const std::string what =
+              std::string("a = ") + a + ", runs " + std::to_string(x) + " and " + std::to_string(y);
+          EXPECT_NEAR(p.pol.mean, q.pol.mean, 4 * std::hypot(p.pol.err, q.pol.err)) << what;
+          EXPECT_NEAR(p.scalar.mean, q.scalar.mean, 4 * std::hypot(p.scalar.err, q.scalar.err))
+              << what;
+          EXPECT_NEAR(p.diff.mean, q.diff.mean, 4 * std::hypot(p.diff.err, q.diff.err)) << what;
+        }
+    // The chains are worth it: at the centre, K = 1 has a smaller error with fewer histories.
+    EXPECT_LT(results[1].detectors[4].pol.err, results[0].detectors[4].pol.err);
+  }
+}
+
+}  // namespace
+}  // namespace stokeslux

@@ -183,3 +183,30 @@ simulation: {seed: 9}
 
 }  // namespace
 }  // namespace stokeslux
+
+namespace stokeslux {
+namespace {
+
+// Mirror-image chains through triangles: the paper room as a 12-triangle mesh at a = 1
+// with specular_chain_depth 1 and 2 gives the analytic box's results.
+TEST(Mesh, MirrorImageChainsThroughTrianglesMatchTheAnalyticBox) {
+  const fs::path obj = write_obj("cube_chains.obj", cube_obj());
+  for (const char* k : {"1", "2"}) {
+    const std::vector<Override> o = {{"materials.wall.specular_fraction", "1"},
+                                     {"simulation.specular_chain_depth", k}};
+    const SceneFile analytic = testing::paper_room(o);
+    const SceneFile mesh = load_scene_text(mesh_room(obj), "mesh_room.yaml", o);
+    const RunResult a = run(analytic, EstimatorKind::complete, 10000);
+    const RunResult b = run(mesh, EstimatorKind::complete, 10000);
+    for (int i = 0; i < 9; ++i) {
+      const DetectorResult& x = a.detectors[i];
+      const DetectorResult& y = b.detectors[i];
+      EXPECT_NEAR(x.pol.mean, y.pol.mean, 4 * std::hypot(x.pol.err, y.pol.err)) << k << " " << i;
+      EXPECT_NEAR(x.scalar.mean, y.scalar.mean, 4 * std::hypot(x.scalar.err, y.scalar.err));
+      EXPECT_NEAR(x.diff.mean, y.diff.mean, 4 * std::hypot(x.diff.err, y.diff.err));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace stokeslux

@@ -201,3 +201,35 @@ simulation: {{seed: 2, specular_chain_depth: 2}}
 
 }  // namespace
 }  // namespace stokeslux
+
+namespace stokeslux {
+namespace {
+
+// Sheets and images composed: a point light above a window pane, a mirror floor below it,
+// a detector facing the floor. The light reaches it only through the pane and the mirror:
+// E = I T(t) R cos / D^2, D the unfolded distance, T the pane's transmittance at the
+// angle t (polarized: (T_s + T_p) / 2, scalar: (1 - R_u) / (1 + R_u)).
+TEST(SpecularPaths, LightThroughAPaneSeenInAMirror) {
+  const char* text = R"(
+materials: {pane: {type: thin_dielectric, ior: 1.52}, chrome: {type: mirror, reflectance: 0.8}}
+surfaces:
+  - {type: rect, center: [0, 0, 1.5], u: [3, 0, 0], v: [0, 3, 0], material: pane}
+  - {type: rect, center: [0, 0, 0], u: [3, 0, 0], v: [0, 3, 0], material: chrome}
+lights: [{type: point, position: [0, 0, 2], flux: 1000}]
+detectors: [{name: d, position: [1, 0, 1], normal: [0, 0, -1]}]
+simulation: {seed: 4}
+)";
+  const SceneFile f = load_scene_text(text, "pane_mirror");
+  const double D2 = 10, c = 3 / std::sqrt(10.0), I = 1000 / (4 * std::numbers::pi);
+  const FresnelAmplitudes a = fresnel_amplitudes(1.52, c);  // the pane is crossed at t
+  auto pane = [](double R) { return (1 - R) / (1 + R); };
+  const double t_pol = 0.5 * (pane(a.Rs()) + pane(a.Rp())), t_scalar = pane(a.unpolarized());
+  for (EstimatorKind k : {EstimatorKind::complete, EstimatorKind::backward}) {
+    const RunResult r = testing::run(f, k, 2000);
+    EXPECT_NEAR(r.detectors[0].pol.mean, I * t_pol * 0.8 * c / D2, 1e-9 * I) << estimator_name(k);
+    EXPECT_NEAR(r.detectors[0].scalar.mean, I * t_scalar * 0.8 * c / D2, 1e-9 * I);
+  }
+}
+
+}  // namespace
+}  // namespace stokeslux
