@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <fmt/format.h>
@@ -66,6 +67,43 @@ Override floor_grid(int nx, int ny) {
   return {"detectors", list + "]"};
 }
 
+// Wall time to reach relative error `target` on E_pol at every detector (the run's own
+// stopping rule, checked between rounds), capped at `cap` seconds; negative if not reached.
+double time_to_target(const SceneFile& f, EstimatorKind kind, double target, double cap) {
+  RunSettings s;
+  s.simulation = f.settings;
+  s.simulation.estimator = kind;
+  s.simulation.histories_given = false;
+  s.simulation.target_rel_error = target;
+  s.simulation.time_limit = cap;
+  s.threads = 0;
+  const RunResult r = run_simulation(f.scene, s);
+  return r.stop_reason == StopReason::target_rel_error ? r.seconds : -r.seconds;
+}
+
+void print_time_to_target(const std::string& scene, int repeats) {
+  fmt::print("time to 0.1 % at all nine points (E_pol), median of {}, all threads\n", repeats);
+  fmt::print("{:<6} {:<10} {:>3} {:>12}\n", "a", "estimator", "K", "seconds");
+  const std::tuple<EstimatorKind, const char*> runs[] = {{EstimatorKind::complete, "0"},
+                                                         {EstimatorKind::complete, "1"},
+                                                         {EstimatorKind::complete, "2"},
+                                                         {EstimatorKind::backward, "1"},
+                                                         {EstimatorKind::backward, "2"}};
+  for (const char* a : {"0", "0.6", "1"})
+    for (const auto& [kind, depth] : runs) {
+      const SceneFile f = load_scene_file(scene, {{"materials.wall.specular_fraction", a},
+                                                  {"simulation.specular_chain_depth", depth},
+                                                  kNoMirror});
+      std::vector<double> t;
+      for (int i = 0; i < repeats; ++i)
+        t.push_back(time_to_target(f, kind, 0.001, 120));
+      const double m = median(t);
+      fmt::print("{:<6} {:<10} {:>3} {:>12}\n", a, estimator_name(kind), depth,
+                 m >= 0 ? fmt::format("{:.3g}", m) : fmt::format("> {:.3g}", -m));
+    }
+  fmt::print("\n");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -74,7 +112,14 @@ int main(int argc, char** argv) {
   double seconds = 4;
   app.add_option("--scene", scene, "the paper room scene");
   app.add_option("--seconds", seconds, "wall time per measurement")->check(CLI::PositiveNumber);
+  bool only_target = false;
+  app.add_flag("--time-to-target", only_target,
+               "only the time to 0.1 % per a, estimator and specular_chain_depth");
   CLI11_PARSE(app, argc, argv);
+  if (only_target) {
+    print_time_to_target(scene, 3);
+    return 0;
+  }
   const int cores = omp_get_num_procs();
   fmt::print("stokeslux benchmark: {} s per measurement, {} threads unless stated\n\n", seconds,
              cores);
