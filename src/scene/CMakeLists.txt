@@ -1,5 +1,5 @@
 add_library(stokeslux_scene STATIC shapes.cpp scene.cpp simulation.cpp lights.cpp photometry.cpp
-                                  mesh.cpp mesh_accelerator.cpp)
+                                  mesh.cpp mesh_accelerator.cpp mirror_plane.cpp)
 find_package(embree 3 REQUIRED)
 target_link_libraries(stokeslux_scene PUBLIC stokeslux_optics PRIVATE embree)
 

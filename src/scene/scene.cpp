@@ -100,45 +100,26 @@ void Scene::build() {
   has_sheets = false;
   for (const Material& m : materials)
     has_sheets = has_sheets || m.has_null();
-  auto specular = [&](int m) { return m >= 0 && materials[m].has_delta_reflection(); };
-  for (std::size_t i = 0; i < primitives.size(); ++i) {
-    const Primitive& p = primitives[i];
-    if (p.planar() && specular(p.material))
-      mirrors.push_back({static_cast<int>(i),
-                         p.material,
-                         p.center,
-                         p.normal,
-                         {},
-                         {},
-                         {},
-                         false,
-                         !p.two_sided && !materials[p.material].transmits()});
+  std::vector<bool> specular, transmits;
+  for (const Material& m : materials) {
+    specular.push_back(m.has_delta_reflection());
+    transmits.push_back(m.transmits());
   }
-  long global = 0;
-  for (const TriangleMesh& m : meshes)
-    for (std::size_t t = 0; t < m.triangles.size(); ++t, ++global)
-      if (specular(m.materials[t])) {
-        const auto& tri = m.triangles[t];
-        mirrors.push_back({static_cast<int>(primitives.size() + global), m.materials[t],
-                           m.vertices[tri[0]], m.normals[t], m.vertices[tri[0]], m.vertices[tri[1]],
-                           m.vertices[tri[2]], true});
-      }
+  mirrors = build_mirror_planes(primitives, meshes, specular, transmits);
 }
 
-double Scene::mirror_distance(const MirrorFacet& f, const Ray& ray, double t_max) const {
-  if (!f.triangle) return hit_distance(primitives[f.primitive], ray, 1e-9, t_max);
-  // Moller-Trumbore in double precision.
-  const Vec3 e1 = f.b - f.a, e2 = f.c - f.a, p = cross(ray.dir, e2);
-  const double det = dot(e1, p);
-  if (det == 0) return kInfinity;
-  const Vec3 s = ray.origin - f.a;
-  const double u = dot(s, p) / det;
-  if (u < 0 || u > 1) return kInfinity;
-  const Vec3 q = cross(s, e1);
-  const double v = dot(ray.dir, q) / det;
-  if (v < 0 || u + v > 1) return kInfinity;
-  const double t = dot(e2, q) / det;
-  return t > 1e-9 && t < t_max ? t : kInfinity;
+double Scene::mirror_distance(const MirrorPlane& f, const Ray& ray, double t_max,
+                              int& primitive) const {
+  if (f.primitive >= 0) {
+    primitive = f.primitive;
+    return hit_distance(primitives[f.primitive], ray, 1e-9, t_max);
+  }
+  const double denom = dot(ray.dir, f.normal);
+  if (denom == 0) return kInfinity;
+  const double t = dot(f.point - ray.origin, f.normal) / denom;
+  if (!(t > 1e-9 && t < t_max)) return kInfinity;
+  primitive = f.triangle_at(ray.origin + t * ray.dir);
+  return primitive < 0 ? kInfinity : t;
 }
 
 Hit Scene::intersect(const Ray& ray, int skip, double t_min) const {

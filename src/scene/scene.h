@@ -13,22 +13,11 @@
 #include "scene/lights.h"
 #include "scene/mesh.h"
 #include "scene/mesh_accelerator.h"
+#include "scene/mirror_plane.h"
 #include "scene/segment_transmission.h"
 #include "scene/shapes.h"
 
 namespace stokeslux {
-
-// A planar surface piece with a delta (specular) lobe: an analytic rect or disc, or a mesh
-// triangle. Point-like lights seen in it are reached by mirror images
-// (transport/backward_walk.h), since no path can hit a point.
-struct MirrorFacet {
-  int primitive = -1;  // as in Hit::primitive
-  int material = -1;
-  Vec3 point, normal;  // a point of the plane and its unit normal
-  Vec3 a, b, c;        // a triangle's corners (mesh facets)
-  bool triangle = false;
-  bool front_only = false;  // the back absorbs (a closed shape's face, not transmitting)
-};
 
 // A point on a light chosen for next-event estimation.
 struct LightPoint {
@@ -54,11 +43,13 @@ struct Scene {
   std::vector<Primitive> primitives;
   std::vector<TriangleMesh> meshes;
   std::shared_ptr<const MeshAccelerator> accelerator;  // built by build() when there are meshes
-  std::vector<MirrorFacet> mirrors;  // planar facets with a delta reflection, built by build()
-  bool has_sheets = false;           // some material has a null (direction-preserving) lobe
+  std::vector<MirrorPlane> mirrors;                    // planar specular surfaces, built by build()
+  bool has_sheets = false;  // some material has a null (direction-preserving) lobe
 
-  // Distance along `ray` to facet f within (0, t_max), kInfinity if the ray misses it.
-  double mirror_distance(const MirrorFacet& f, const Ray& ray, double t_max) const;
+  // Distance along `ray` to mirror plane f within (0, t_max) where the plane's surface is
+  // (inside its rect or disc, or in one of its triangles), kInfinity if none; `primitive`
+  // receives what was hit (as in Hit::primitive).
+  double mirror_distance(const MirrorPlane& f, const Ray& ray, double t_max, int& primitive) const;
 
   // Prepares the ray queries: call once the geometry is complete.
   void build();

@@ -195,8 +195,10 @@ void BackwardWalker::for_each_chain(int k, int primitive, Visit&& visit) const {
       --level;
       continue;
     }
-    const MirrorFacet& f = scene_.mirrors[chain[level]];
-    if (level == 0 ? f.primitive == primitive : chain[level] == chain[level - 1]) continue;
+    const MirrorPlane& f = scene_.mirrors[chain[level]];
+    if (level == 0 ? f.primitive >= 0 && f.primitive == primitive
+                   : chain[level] == chain[level - 1])
+      continue;
     if (level + 1 == k) {
       visit(chain);
     } else {
@@ -217,19 +219,23 @@ void BackwardWalker::connect_chain(const Vec3& x, int primitive, const Vec3& n, 
   Vec3 image[kMaxChain + 1];
   image[k] = target.point;
   for (int j = k; j >= 1; --j) {
-    const MirrorFacet& f = scene_.mirrors[chain[j - 1]];
+    const MirrorPlane& f = scene_.mirrors[chain[j - 1]];
     image[j - 1] = image[j] - 2 * dot(image[j] - f.point, f.normal) * f.normal;
   }
   Vec3 at[kMaxChain + 2];  // x, the reflection points, the light
+  int hit[kMaxChain + 1];  // the primitive of each reflection point
   at[0] = x;
+  hit[0] = primitive;
   for (int j = 1; j <= k; ++j) {
-    const MirrorFacet& f = scene_.mirrors[chain[j - 1]];
+    const MirrorPlane& f = scene_.mirrors[chain[j - 1]];
     const double side = dot(at[j - 1] - f.point, f.normal);
-    if (side == 0 || (f.front_only && side < 0)) return;  // the back of a closed shape absorbs
+    // On the plane itself (a vertex of it, to the grouping's 1e-7) there is no reflection;
+    // the back of a closed shape absorbs.
+    if (std::fabs(side) < 1e-6 || (f.front_only && side < 0)) return;
     const Vec3 to = image[j - 1] - at[j - 1];
     const double d = length(to);
     const Ray ray{at[j - 1], to / d};
-    const double t = scene_.mirror_distance(f, ray, d);
+    const double t = scene_.mirror_distance(f, ray, d, hit[j]);
     if (t == kInfinity) return;
     at[j] = ray.origin + t * ray.dir;
   }
@@ -254,16 +260,14 @@ void BackwardWalker::connect_chain(const Vec3& x, int primitive, const Vec3& n, 
   // From the light along the chain: each leg passes thin sheets with their matrices, each
   // facet reflects by its delta lobes.
   counters.shadow_rays += k + 1;
-  const SegmentTransmission first =
-      scene_.transmission(at[k], target.point, scene_.mirrors[chain[k - 1]].primitive, true);
+  const SegmentTransmission first = scene_.transmission(at[k], target.point, hit[k], true);
   if (first.blocked) return;
   Stokes light_stokes = first.apply(light.emitted(w_light, amount));
   double scalar = first.scalar, factor = 1;
   Vec3 d_in = w_light;
   for (int j = k; j >= 1; --j) {
-    const MirrorFacet& f = scene_.mirrors[chain[j - 1]];
-    const int receiver = j >= 2 ? scene_.mirrors[chain[j - 2]].primitive : primitive;
-    const SegmentTransmission leg = scene_.transmission(at[j - 1], at[j], receiver, true);
+    const MirrorPlane& f = scene_.mirrors[chain[j - 1]];
+    const SegmentTransmission leg = scene_.transmission(at[j - 1], at[j], hit[j - 1], true);
     if (leg.blocked) return;
     const Vec3 d_out = normalize(at[j - 1] - at[j]);
     const SurfaceFrame sf = SurfaceFrame::from_normal(f.normal);

@@ -210,3 +210,55 @@ TEST(Mesh, MirrorImageChainsThroughTrianglesMatchTheAnalyticBox) {
 
 }  // namespace
 }  // namespace stokeslux
+
+namespace stokeslux {
+namespace {
+
+// A glossy floor of 3,200 triangles is one mirror plane to the image connections: a point
+// light seen in it gives exactly what the same floor as one rect gives.
+TEST(Mesh, ManyCoplanarGlossyTrianglesAreOneMirrorPlane) {
+  const int n = 40;
+  std::string obj = "g floor\n";
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j)
+      obj += fmt::format("v {} {} 0\n", -2 + 4.0 * i / n, -2 + 4.0 * j / n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const int a = i * (n + 1) + j + 1, b = a + n + 1;
+      obj += fmt::format("f {} {} {}\nf {} {} {}\n", a, b, b + 1, a, b + 1, a + 1);
+    }
+  const fs::path path = write_obj("glossy_floor.obj", obj);
+  const std::string scene = R"(
+materials: {glass: {type: fresnel, ior: 1.5}}
+surfaces: [FLOOR]
+lights: [{type: point, position: [0.3, -0.2, 1], flux: 1000}]
+detectors:
+  - {name: a, position: [0.5, 0.4, 0.7], normal: [0, 0, -1]}
+  - {name: b, position: [-1.1, 0.9, 0.3], normal: [0.3, 0, -1]}
+simulation: {seed: 2}
+)";
+  auto with = [&](const std::string& floor) {
+    std::string s = scene;
+    return s.replace(s.find("FLOOR"), 5, floor);
+  };
+  const SceneFile mesh = load_scene_text(
+      with(fmt::format("{{type: mesh, file: {}, material: glass}}", path.string())), "mesh_floor");
+  const SceneFile rect = load_scene_text(
+      with("{type: rect, center: [0, 0, 0], u: [2, 0, 0], v: [0, 2, 0], material: glass}"), "rect");
+  ASSERT_EQ(mesh.scene.meshes[0].triangles.size(), 3200u);
+  EXPECT_EQ(mesh.scene.mirrors.size(), 1u);
+  for (EstimatorKind k : {EstimatorKind::complete, EstimatorKind::backward}) {
+    const RunResult a = run(mesh, k, 2000);
+    const RunResult b = run(rect, k, 2000);
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_GT(b.detectors[i].pol.mean, 0);
+      EXPECT_NEAR(a.detectors[i].pol.mean, b.detectors[i].pol.mean, 1e-9 * b.detectors[i].pol.mean)
+          << estimator_name(k) << " " << i;
+      EXPECT_NEAR(a.detectors[i].scalar.mean, b.detectors[i].scalar.mean,
+                  1e-9 * b.detectors[i].scalar.mean);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace stokeslux
