@@ -108,16 +108,9 @@ TEST(CrossValidation, MirrorImageChainsOfEveryDepthAgree) {
                        r.kind, r.histories));
     for (std::size_t x = 0; x < results.size(); ++x)
       for (std::size_t y = x + 1; y < results.size(); ++y)
-        for (std::size_t i = 0; i < 9; ++i) {
-          const DetectorResult& p = results[x].detectors[i];
-          const DetectorResult& q = results[y].detectors[i];
-          const std::string what =
-              std::string("a = ") + a + ", runs " + std::to_string(x) + " and " + std::to_string(y);
-          EXPECT_NEAR(p.pol.mean, q.pol.mean, 4 * std::hypot(p.pol.err, q.pol.err)) << what;
-          EXPECT_NEAR(p.scalar.mean, q.scalar.mean, 4 * std::hypot(p.scalar.err, q.scalar.err))
-              << what;
-          EXPECT_NEAR(p.diff.mean, q.diff.mean, 4 * std::hypot(p.diff.err, q.diff.err)) << what;
-        }
+        testing::expect_agreement(
+            results[x], results[y],
+            std::string("a = ") + a + ", runs " + std::to_string(x) + " and " + std::to_string(y));
     // The chains are worth it: at the centre, K = 1 has a smaller error with fewer histories.
     EXPECT_LT(results[1].detectors[4].pol.err, results[0].detectors[4].pol.err);
   }

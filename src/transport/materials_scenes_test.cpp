@@ -303,14 +303,9 @@ simulation: {seed: 10}
   const SceneFile f = load_scene_text(text, "lens");
   const RunResult c = testing::run(f, EstimatorKind::complete, 200000);
   const RunResult b = testing::run(f, EstimatorKind::backward, 200000);
-  for (int i = 0; i < 2; ++i) {
-    const DetectorResult& x = c.detectors[i];
-    const DetectorResult& y = b.detectors[i];
-    EXPECT_NEAR(x.pol.mean, y.pol.mean, 4 * std::hypot(x.pol.err, y.pol.err)) << i;
-    EXPECT_NEAR(x.scalar.mean, y.scalar.mean, 4 * std::hypot(x.scalar.err, y.scalar.err)) << i;
-    EXPECT_NEAR(x.diff.mean, y.diff.mean, 4 * std::hypot(x.diff.err, y.diff.err)) << i;
-    EXPECT_LT(x.pol.err, 0.05 * x.pol.mean);
-  }
+  testing::expect_agreement(c, b, "lens");
+  for (int i = 0; i < 2; ++i)
+    EXPECT_LT(c.detectors[i].pol.err, 0.05 * c.detectors[i].pol.mean);
   // Without the ball the focus would get the disc's direct light; the ball concentrates it.
   const double direct = testing::disc_illuminance(1000 / (kPi * kPi * 0.04), 0.2, 1.45, 0);
   EXPECT_GT(c.detectors[0].pol.mean, 2 * direct);

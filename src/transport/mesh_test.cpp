@@ -149,10 +149,7 @@ detectors:
   - {name: b, position: [0.8, 0, 0], normal: [0, 0, 1]}
 simulation: {seed: 9}
 )";
-  auto with = [&](const std::string& slab) {
-    std::string s = scene;
-    return s.replace(s.find("SLAB"), 4, slab);
-  };
+  auto with = [&](const std::string& slab) { return testing::replaced(scene, "SLAB", slab); };
   const SceneFile box = load_scene_text(
       with("{type: box, min: [-3, -3, 0.4], max: [3, 3, 0.6], material: glass, facing: outward}"),
       "box");
@@ -196,15 +193,8 @@ TEST(Mesh, MirrorImageChainsThroughTrianglesMatchTheAnalyticBox) {
                                      {"simulation.specular_chain_depth", k}};
     const SceneFile analytic = testing::paper_room(o);
     const SceneFile mesh = load_scene_text(mesh_room(obj), "mesh_room.yaml", o);
-    const RunResult a = run(analytic, EstimatorKind::complete, 10000);
-    const RunResult b = run(mesh, EstimatorKind::complete, 10000);
-    for (int i = 0; i < 9; ++i) {
-      const DetectorResult& x = a.detectors[i];
-      const DetectorResult& y = b.detectors[i];
-      EXPECT_NEAR(x.pol.mean, y.pol.mean, 4 * std::hypot(x.pol.err, y.pol.err)) << k << " " << i;
-      EXPECT_NEAR(x.scalar.mean, y.scalar.mean, 4 * std::hypot(x.scalar.err, y.scalar.err));
-      EXPECT_NEAR(x.diff.mean, y.diff.mean, 4 * std::hypot(x.diff.err, y.diff.err));
-    }
+    testing::expect_agreement(run(analytic, EstimatorKind::complete, 10000),
+                              run(mesh, EstimatorKind::complete, 10000), std::string("K = ") + k);
   }
 }
 
@@ -237,10 +227,7 @@ detectors:
   - {name: b, position: [-1.1, 0.9, 0.3], normal: [0.3, 0, -1]}
 simulation: {seed: 2}
 )";
-  auto with = [&](const std::string& floor) {
-    std::string s = scene;
-    return s.replace(s.find("FLOOR"), 5, floor);
-  };
+  auto with = [&](const std::string& floor) { return testing::replaced(scene, "FLOOR", floor); };
   const SceneFile mesh = load_scene_text(
       with(fmt::format("{{type: mesh, file: {}, material: glass}}", path.string())), "mesh_floor");
   const SceneFile rect = load_scene_text(

@@ -1,6 +1,8 @@
 #pragma once
 // Scenes and helpers shared by the transport tests.
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -79,6 +81,26 @@ inline double integrate_disc(const Vec3& c, const Vec3& n, double r,
     }
   }
   return sum * (r / nr) * (2 * kPi / nphi);
+}
+
+// `text` with its first `key` replaced by `value` (scene templates).
+inline std::string replaced(std::string text, const std::string& key, const std::string& value) {
+  return text.replace(text.find(key), key.size(), value);
+}
+
+// Two estimates of the same light: at every detector E_pol, E_scalar and dE agree within 4
+// combined standard errors.
+inline void expect_agreement(const RunResult& a, const RunResult& b, const std::string& what) {
+  ASSERT_EQ(a.detectors.size(), b.detectors.size()) << what;
+  for (std::size_t i = 0; i < a.detectors.size(); ++i) {
+    const DetectorResult& x = a.detectors[i];
+    const DetectorResult& y = b.detectors[i];
+    EXPECT_NEAR(x.pol.mean, y.pol.mean, 4 * std::hypot(x.pol.err, y.pol.err)) << what << " " << i;
+    EXPECT_NEAR(x.scalar.mean, y.scalar.mean, 4 * std::hypot(x.scalar.err, y.scalar.err))
+        << what << " " << i;
+    EXPECT_NEAR(x.diff.mean, y.diff.mean, 4 * std::hypot(x.diff.err, y.diff.err))
+        << what << " " << i;
+  }
 }
 
 }  // namespace stokeslux::testing
