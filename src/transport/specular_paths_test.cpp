@@ -233,3 +233,62 @@ simulation: {seed: 4}
 
 }  // namespace
 }  // namespace stokeslux
+
+namespace stokeslux {
+namespace {
+
+// The periscope with a Lambertian disc light (radius 0.05 m, facing down) instead of the
+// point: the reference integrates over the disc, each point's light carried through both
+// plates by the Fresnel matrices along its own unfolded path.
+TEST(SpecularPaths, PeriscopeWithADiscLight) {
+  const char* text = R"(
+materials: {glass: {type: fresnel, ior: 1.5}, black: {type: lambert, reflectance: 0}}
+surfaces:
+  - {type: rect, center: [0, 0, 1], u: [0, 0.2, 0], v: [0.1414, 0, -0.1414], material: glass}
+  - {type: rect, center: [1, 0, 1], u: [0, 0.2, 0], v: [0.1414, 0, -0.1414], material: glass}
+  - {type: rect, center: [0.5, 0, -0.05], u: [0, 1, 0], v: [0, 0, 0.95], material: black}
+lights: [{type: disc, center: [0, 0, 2], normal: [0, 0, -1], radius: 0.05, flux: 1000}]
+detectors: [{name: d, position: [1, 0, -1], normal: [0, 0, 1]}]
+simulation: {seed: 6, specular_chain_depth: 2}
+)";
+  const SceneFile f = load_scene_text(text, "disc_periscope");
+  const Light& light = f.scene.lights[0];
+  const Vec3 n = normalize(Vec3{-1, 0, -1}), pa{0, 0, 1}, pb{1, 0, 1}, x{1, 0, -1};
+  auto mirror = [&](const Vec3& p, const Vec3& o) { return p - 2 * dot(p - o, n) * n; };
+  auto reference = [&](bool polarized) {
+    return testing::integrate_disc({0, 0, 2}, {0, 0, -1}, 0.05, [&](const Vec3& y) {
+      const Vec3 ya = mirror(y, pa), yab = mirror(ya, pb);
+      // The unfolded path x -> plate B -> plate A -> y.
+      const Vec3 d1 = normalize(yab - x);
+      const Vec3 mb = x + dot(pb - x, n) / dot(d1, n) * d1;
+      const Vec3 d2 = normalize(ya - mb);
+      const Vec3 ma = mb + dot(pa - mb, n) / dot(d2, n) * d2;
+      const Vec3 w0 = normalize(ma - y), w1 = normalize(mb - ma), w2 = normalize(x - mb);
+      const double D2 = length_squared(yab - x);
+      double t;
+      if (polarized) {
+        Stokes s = light.emitted(w0, 1);
+        s = interact(s, n, w1, fresnel_mueller(1.5, std::fabs(dot(w0, n))));
+        s = interact(s, n, w2, fresnel_mueller(1.5, std::fabs(dot(w1, n))));
+        t = s.L[0];
+      } else {
+        t = fresnel_amplitudes(1.5, std::fabs(dot(w0, n))).unpolarized() *
+            fresnel_amplitudes(1.5, std::fabs(dot(w1, n))).unpolarized();
+      }
+      // Radiance times the light's and the detector's cosines over the unfolded distance^2.
+      return light.radiance() * t * dot(w0, light.normal) * -w2.z / D2;
+    });
+  };
+  const double pol = reference(true), scalar = reference(false);
+  for (EstimatorKind k : {EstimatorKind::complete, EstimatorKind::backward}) {
+    const RunResult r = testing::run(f, k, 20000);
+    const DetectorResult& d = r.detectors[0];
+    EXPECT_NEAR(d.pol.mean, pol, 4 * d.pol.err + 1e-6 * pol) << estimator_name(k);
+    EXPECT_NEAR(d.scalar.mean, scalar, 4 * d.scalar.err + 1e-6 * scalar) << estimator_name(k);
+    EXPECT_LT(d.pol.err, 0.01 * pol);
+    EXPECT_GT(pol / scalar, 1.5);  // parallel planes: polarization raises it by about 69 %
+  }
+}
+
+}  // namespace
+}  // namespace stokeslux
