@@ -10,12 +10,6 @@ Stokes interact(const Stokes& in, const SurfaceFrame& sf, const Vec3& d_out, con
   return out;
 }
 
-double interact_intensity(const Stokes& in, const SurfaceFrame& sf, const Mueller& m) {
-  if (m(0, 1) == 0 && m(0, 2) == 0 && m(0, 3) == 0) return m(0, 0) * in.L[0];
-  const Stokes local = in.in_frame(sf.axis(in.frame.dir));
-  return m(0, 0) * local.L[0] + m(0, 1) * local.L[1] + m(0, 2) * local.L[2] + m(0, 3) * local.L[3];
-}
-
 Importance interact_adjoint(const Importance& out, const SurfaceFrame& sf, const Vec3& d_in,
                             const Mueller& m) {
   Importance in;

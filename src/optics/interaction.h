@@ -27,10 +27,6 @@ inline Stokes interact(const Stokes& in, const Vec3& normal, const Vec3& d_out, 
   return interact(in, SurfaceFrame::from_normal(normal), d_out, m);
 }
 
-// L0 of interact(...) alone, as a detector reads it: only row 0 of m is needed, and the
-// frame rotation is skipped when that row ignores polarization (a depolarizing lobe).
-double interact_intensity(const Stokes& in, const SurfaceFrame& sf, const Mueller& m);
-
 // Importance: the adjoint of a Stokes vector, for paths traced from the detector back
 // towards the lights (MODEL.md eq. 5 read right to left). `row` is the first row of the
 // path's transfer matrix: the detector's reading is row . L for light of Stokes vector L
@@ -67,11 +63,5 @@ Mueller reframe(const Mueller& m, const Vec3& d_in, const Vec3& a_in, const Vec3
 // Light travelling along frame.dir after an element that preserves its direction and acts
 // by m in `frame` (a shadow ray's sheets): the Stokes vector turned into that frame, then m.
 Stokes pass_through(const Stokes& light, const Frame& frame, const Mueller& m);
-
-// The scalar twin: the intensity factor of polarization-blind transport, the unpolarized
-// reflectance M(0,0) (MODEL.md section 3, "without polarization").
-inline double interact_scalar(double in, const Mueller& m) {
-  return m(0, 0) * in;
-}
 
 }  // namespace stokeslux

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "optics/fresnel.h"
+#include "optics/material.h"
 #include "optics/test_support.h"
 
 namespace stokeslux {
@@ -65,8 +66,11 @@ TEST(Interaction, NormalIncidenceNeedsNoPlaneOfIncidence) {
 }
 
 TEST(Interaction, ScalarTwinIsTheUnpolarizedReflectance) {
-  const Mueller m = fresnel_mueller(1.5, std::cos(1.0));
-  EXPECT_EQ(interact_scalar(2.0, m), 2.0 * fresnel_amplitudes(1.5, std::cos(1.0)).unpolarized());
+  // A lobe's scalar twin: for Fresnel reflection the unpolarized reflectance.
+  const SurfaceFrame sf = SurfaceFrame::from_normal({0, 0, 1});
+  const Vec3 d_in{std::sin(1.0), 0, -std::cos(1.0)};
+  EXPECT_DOUBLE_EQ(Material::fresnel(1.5).delta_reflection(sf, d_in).scalar,
+                   fresnel_amplitudes(1.5, std::cos(1.0)).unpolarized());
 }
 
 }  // namespace

@@ -27,9 +27,9 @@ TwoBounces reflect_twice(const Vec3& n1, const Vec3& n2) {
     const double cos_i = -dot(light.frame.dir, n);
     EXPECT_NEAR(cos_i, std::sqrt(0.5), 1e-15);  // 45 degrees each time
     const Vec3 d_out = reflect(light.frame.dir, n);
-    const Mueller m = testing::first_delta(glass, SurfaceFrame::from_normal(n), light.frame.dir).m;
-    light = interact(light, n, d_out, m);
-    scalar = interact_scalar(scalar, m);
+    const LobeValue v = testing::first_delta(glass, SurfaceFrame::from_normal(n), light.frame.dir);
+    light = interact(light, n, d_out, v.m);
+    scalar *= v.scalar;
   }
   return {light.intensity(), scalar};
 }
