@@ -106,6 +106,7 @@ void Scene::build() {
     transmits.push_back(m.transmits());
   }
   mirrors = build_mirror_planes(primitives, meshes, specular, transmits);
+  mirror_tree.build(mirrors, primitives);
 }
 
 double Scene::mirror_distance(const MirrorPlane& f, const Ray& ray, double t_max,

@@ -14,6 +14,7 @@
 #include "scene/mesh.h"
 #include "scene/mesh_accelerator.h"
 #include "scene/mirror_plane.h"
+#include "scene/mirror_tree.h"
 #include "scene/segment_transmission.h"
 #include "scene/shapes.h"
 
@@ -44,6 +45,7 @@ struct Scene {
   std::vector<TriangleMesh> meshes;
   std::shared_ptr<const MeshAccelerator> accelerator;  // built by build() when there are meshes
   std::vector<MirrorPlane> mirrors;                    // planar specular surfaces, built by build()
+  MirrorTree mirror_tree;   // over `mirrors`, for one-reflection point-light images
   bool has_sheets = false;  // some material has a null (direction-preserving) lobe
 
   // Distance along `ray` to mirror plane f within (0, t_max) where the plane's surface is

@@ -165,7 +165,20 @@ void BackwardWalker::connect_via_mirrors(const Vec3& x, int primitive, const Vec
     const Light& light = scene_.lights[li];
     if (light.has_area()) continue;
     target = {light.center, static_cast<int>(li), 0};
-    for (int k = 1; k <= std::max(depth, 1); ++k)
+    // One reflection: only the planes whose normals can be the half vector (the tree; every
+    // plane when there is none).
+    auto one = [&](const int* chain) {
+      connect_chain(x, primitive, n, response, target, chain, 1, score, mirror_ratio, counters);
+    };
+    if (scene_.mirror_tree.empty()) {
+      for_each_chain(1, primitive, one);
+    } else {
+      scene_.mirror_tree.for_each_candidate(x, light.center, [&](int plane) {
+        const MirrorPlane& f = scene_.mirrors[plane];
+        if (f.primitive < 0 || f.primitive != primitive) one(&plane);
+      });
+    }
+    for (int k = 2; k <= depth; ++k)
       for_each_chain(k, primitive, [&](const int* chain) {
         connect_chain(x, primitive, n, response, target, chain, k, score, mirror_ratio, counters);
       });

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -244,6 +245,63 @@ simulation: {seed: 2}
       EXPECT_NEAR(a.detectors[i].scalar.mean, b.detectors[i].scalar.mean,
                   1e-9 * b.detectors[i].scalar.mean);
     }
+  }
+}
+
+}  // namespace
+}  // namespace stokeslux
+
+namespace stokeslux {
+namespace {
+
+// A glossy curved mesh (a UV sphere of silver) on a matte floor under a point light: the
+// tree of normal cones hands the one-reflection image connections only the triangles that
+// can show the light, and the results are those of trying every triangle.
+TEST(Mesh, NormalConeTreeFindsEveryCurvedMirrorImage) {
+  const int rings = 16, segments = 40;
+  std::string obj = "g ball\n";
+  for (int i = 0; i <= rings; ++i)
+    for (int j = 0; j < segments; ++j) {
+      const double t = std::numbers::pi * i / rings, p = 2 * std::numbers::pi * j / segments;
+      obj += fmt::format("v {} {} {}\n", 0.3 * std::sin(t) * std::cos(p),
+                         0.3 * std::sin(t) * std::sin(p), 0.5 + 0.3 * std::cos(t));
+    }
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < segments; ++j) {
+      const int a = i * segments + j + 1, b = i * segments + (j + 1) % segments + 1;
+      const int c = a + segments, d = b + segments;
+      if (i > 0) obj += fmt::format("f {} {} {}\n", a, c, b);
+      if (i < rings - 1) obj += fmt::format("f {} {} {}\n", b, c, d);
+    }
+  const fs::path path = write_obj("glossy_ball.obj", obj);
+  const std::string text = fmt::format(R"(
+materials: {{silver: {{type: fresnel, ior: silver}}, floor: {{type: lambert, reflectance: 0.5}}}}
+surfaces:
+  - {{type: mesh, file: {}, material: silver}}
+  - {{type: rect, center: [0, 0, 0], u: [2, 0, 0], v: [0, 2, 0], material: floor}}
+lights: [{{type: point, position: [0.4, 0.2, 1.5], flux: 1000}}]
+detectors:
+  - {{name: a, position: [-0.5, 0.1, 0], normal: [0, 0, 1]}}
+  - {{name: b, position: [0.2, -0.6, 0], normal: [0, 0, 1]}}
+  - {{name: c, position: [0.8, 0.4, 0.6], normal: [-1, 0, 0]}}
+simulation: {{seed: 5}}
+)",
+                                       path.string());
+  const SceneFile with_tree = load_scene_text(text, "ball");
+  ASSERT_FALSE(with_tree.scene.mirror_tree.empty());
+  EXPECT_GT(with_tree.scene.mirrors.size(), 1000u);
+  SceneFile every = with_tree;
+  every.scene.mirror_tree = MirrorTree{};
+  for (EstimatorKind k : {EstimatorKind::complete, EstimatorKind::backward}) {
+    const RunResult a = run(with_tree, k, 300);
+    const RunResult b = run(every, k, 300);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(a.detectors[i].pol.mean, b.detectors[i].pol.mean, 1e-12 * b.detectors[i].pol.mean)
+          << estimator_name(k) << " " << i;
+      EXPECT_NEAR(a.detectors[i].scalar.mean, b.detectors[i].scalar.mean,
+                  1e-12 * b.detectors[i].scalar.mean);
+    }
+    EXPECT_GT(b.detectors[2].pol.mean, 0);
   }
 }
 

@@ -1,0 +1,69 @@
+#pragma once
+// A bounding-volume hierarchy over the mirror planes with cones of normals, for the
+// one-reflection mirror-image connections of point-like lights: a plane can show light
+// from L to x only where its normal is the half vector of the directions to x and to L,
+// so a node whose normals all stay further from every half vector its bounding sphere
+// allows cannot contribute and is skipped with everything under it. A glossy curved mesh
+// of 10^4 triangles then costs a few dozen candidates per connection instead of 10^4.
+//
+// The bound: for points p within a sphere (c, r), the unit direction to x differs from the
+// one from c by at most 2 r / |x - c| (and to L by 2 r / |L - c|), so u + v moves by at most
+// e, the sum, and the half vector turns by at most asin(e / |u0 + v0|). All in cosines.
+
+#include <vector>
+
+#include "scene/mirror_plane.h"
+
+namespace stokeslux {
+
+class MirrorTree {
+ public:
+  void build(const std::vector<MirrorPlane>& planes, const std::vector<Primitive>& primitives);
+  bool empty() const { return nodes_.empty(); }
+
+  // Calls visit(plane index) for every plane that may reflect light from L to x.
+  template <class Visit>
+  void for_each_candidate(const Vec3& x, const Vec3& L, Visit&& visit) const;
+
+ private:
+  struct Node {
+    Vec3 center;
+    double radius = 0;
+    Vec3 axis;  // normals (as lines: n and -n alike) lie within the cone about it
+    double cos_cone = 1, sin_cone = 0;
+    int left = -1, right = -1;
+    int first = 0, count = 0;  // leaves: order_[first, first + count)
+  };
+  bool may_reflect(const Node& n, const Vec3& x, const Vec3& L) const;
+  int build_node(std::vector<int>& items, int lo, int hi);
+
+  std::vector<Node> nodes_;
+  std::vector<int> order_;
+  std::vector<Vec3> centers_, normals_;
+  std::vector<double> radii_;
+};
+
+template <class Visit>
+void MirrorTree::for_each_candidate(const Vec3& x, const Vec3& L, Visit&& visit) const {
+  if (nodes_.empty()) return;
+  int stack[64];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& n = nodes_[stack[--top]];
+    if (!may_reflect(n, x, L)) continue;
+    if (n.left < 0) {
+      for (int i = n.first; i < n.first + n.count; ++i)
+        visit(order_[i]);
+    } else if (top + 2 <= 64) {
+      stack[top++] = n.left;
+      stack[top++] = n.right;
+    } else {
+      // Deeper than any balanced tree of 2^60 planes: visit everything below instead.
+      for (int i = n.first; i < n.first + n.count; ++i)
+        visit(order_[i]);
+    }
+  }
+}
+
+}  // namespace stokeslux
