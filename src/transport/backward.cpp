@@ -20,8 +20,9 @@ void BackwardEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& cou
         counters);
     score.direct = options_.polarized ? score.pol : score.scalar;
     // Point-like lights seen in specular facets (not direct light).
-    walker_.connect_via_mirrors(det.position, -1, det.normal, detector_response(det.normal), rng,
-                                score, ratio, counters);
+    if (walker_.uses_images())
+      walker_.connect_via_mirrors(det.position, -1, det.normal, detector_response(det.normal), rng,
+                                  score, ratio, counters);
     // The walk: a cosine-weighted direction, weight cos / pdf = pi.
     WalkState s;
     s.origin = det.position;

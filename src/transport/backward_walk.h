@@ -42,7 +42,18 @@ struct WalkScore {
 class BackwardWalker {
  public:
   BackwardWalker(const Scene& scene, const TransportOptions& options)
-      : scene_(scene), options_(options) {}
+      : scene_(scene), options_(options), images_(needs_images(scene, options)) {}
+
+  // Whether mirror-image connections can find anything: specular planes, and point-like
+  // lights or chains to area lights. Checked once, not at every vertex.
+  bool uses_images() const { return images_; }
+  static bool needs_images(const Scene& scene, const TransportOptions& options) {
+    if (scene.mirrors.empty()) return false;
+    if (options.specular_chain_depth >= 1) return true;
+    for (const Light& l : scene.lights)
+      if (!l.has_area()) return true;
+    return false;
+  }
 
   // Follows the path from `s` to its end, adding what it finds.
   void walk(WalkState s, Rng& rng, WalkScore& score, PathCounters& counters) const;
@@ -91,6 +102,7 @@ class BackwardWalker {
 
   const Scene& scene_;
   TransportOptions options_;
+  bool images_ = false;
 };
 
 // A detector's response to light arriving along d_in: it reads intensity, from the side
@@ -113,8 +125,7 @@ void BackwardWalker::connect_to_light(const Vec3& x, int primitive, const Vec3& 
                                       Response&& response, Pdf&& pdf_of, Rng& rng, WalkScore& score,
                                       double mirror_ratio, PathCounters& counters) const {
   connect_to_sampled_light(x, primitive, n, response, pdf_of, rng, score, mirror_ratio, counters);
-  if (!scene_.mirrors.empty())
-    connect_via_mirrors(x, primitive, n, response, rng, score, mirror_ratio, counters);
+  if (images_) connect_via_mirrors(x, primitive, n, response, rng, score, mirror_ratio, counters);
 }
 
 template <class Response, class Pdf>

@@ -13,7 +13,7 @@ void CompleteEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& cou
   scores.local_scalar = scores.scalar;
   for (std::size_t k = 0; k < scene_.detectors.size(); ++k) {
     const PointDetector& det = scene_.detectors[k];
-    if (!scene_.mirrors.empty()) {
+    if (walker_.uses_images()) {
       // Mirror images: lights seen through chains of planar specular facets.
       WalkScore image;
       walker_.connect_via_mirrors(det.position, -1, det.normal, detector_response(det.normal), rng,
