@@ -103,6 +103,22 @@ struct BadCase {
   const char* message;   // expected somewhere in it
 };
 
+// Each case's overrides make `text` fail with a message that starts at c.location and
+// contains c.message.
+template <std::size_t N>
+void expect_bad_cases(const char* text, const char* name, const BadCase (&cases)[N]) {
+  for (const BadCase& c : cases) {
+    try {
+      load_scene_text(text, name, c.overrides);
+      ADD_FAILURE() << c.what << ": no error";
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_EQ(m.rfind(c.location, 0), 0u) << c.what << ": " << m;
+      EXPECT_NE(m.find(c.message), std::string::npos) << c.what << ": " << m;
+    }
+  }
+}
+
 TEST(SceneFile, EveryBadInputNamesFileLineAndColumn) {
   const BadCase cases[] = {
       {"unknown key",
@@ -164,16 +180,7 @@ TEST(SceneFile, EveryBadInputNamesFileLineAndColumn) {
        "--set surfaces.9.radius=1",
        "out of range"},
   };
-  for (const BadCase& c : cases) {
-    try {
-      load_scene_text(kGood, "good.yaml", c.overrides);
-      ADD_FAILURE() << c.what << ": no error";
-    } catch (const InputError& e) {
-      const std::string m = e.what();
-      EXPECT_EQ(m.rfind(c.location, 0), 0u) << c.what << ": " << m;
-      EXPECT_NE(m.find(c.message), std::string::npos) << c.what << ": " << m;
-    }
-  }
+  expect_bad_cases(kGood, "good.yaml", cases);
 }
 
 // Errors inside the file itself carry file:line:column (1-based).
@@ -319,16 +326,7 @@ TEST(SceneFile, BadOpticalValuesNameFileLineAndColumn) {
        "--set materials.pane",
        "absorptance"},
   };
-  for (const BadCase& c : cases) {
-    try {
-      load_scene_text(kOptics, "optics.yaml", c.overrides);
-      ADD_FAILURE() << c.what << ": no error";
-    } catch (const InputError& e) {
-      const std::string m = e.what();
-      EXPECT_EQ(m.rfind(c.location, 0), 0u) << c.what << ": " << m;
-      EXPECT_NE(m.find(c.message), std::string::npos) << c.what << ": " << m;
-    }
-  }
+  expect_bad_cases(kOptics, "optics.yaml", cases);
   // In the file: the position of the offending value.
   std::string text = kOptics;
   text.replace(text.find("ior: aluminium"), 14, "ior: bronze");
