@@ -83,22 +83,24 @@ double time_to_target(const SceneFile& f, EstimatorKind kind, double target, dou
 
 void print_time_to_target(const std::string& scene, int repeats) {
   fmt::print("time to 0.1 % at all nine points (E_pol), median of {}, all threads\n", repeats);
-  fmt::print("{:<6} {:<10} {:>3} {:>12}\n", "a", "estimator", "K", "seconds");
-  const std::tuple<EstimatorKind, const char*> runs[] = {{EstimatorKind::complete, "0"},
-                                                         {EstimatorKind::complete, "1"},
-                                                         {EstimatorKind::complete, "2"},
-                                                         {EstimatorKind::backward, "1"},
-                                                         {EstimatorKind::backward, "2"}};
+  fmt::print("{:<6} {:<10} {:>3} {:>7} {:>12}\n", "a", "estimator", "K", "split", "seconds");
+  const std::tuple<EstimatorKind, const char*, const char*> runs[] = {
+      {EstimatorKind::complete, "0", "1"},    {EstimatorKind::complete, "0", "auto"},
+      {EstimatorKind::complete, "1", "1"},    {EstimatorKind::complete, "1", "auto"},
+      {EstimatorKind::complete, "2", "auto"}, {EstimatorKind::backward, "1", "-"},
+      {EstimatorKind::backward, "2", "-"}};
   for (const char* a : {"0", "0.6", "1"})
-    for (const auto& [kind, depth] : runs) {
-      const SceneFile f = load_scene_file(scene, {{"materials.wall.specular_fraction", a},
-                                                  {"simulation.specular_chain_depth", depth},
-                                                  kNoMirror});
+    for (const auto& [kind, depth, split] : runs) {
+      std::vector<Override> o = {{"materials.wall.specular_fraction", a},
+                                 {"simulation.specular_chain_depth", depth},
+                                 kNoMirror};
+      if (kind == EstimatorKind::complete) o.push_back({"simulation.specular_split", split});
+      const SceneFile f = load_scene_file(scene, o);
       std::vector<double> t;
       for (int i = 0; i < repeats; ++i)
         t.push_back(time_to_target(f, kind, 0.001, 120));
       const double m = median(t);
-      fmt::print("{:<6} {:<10} {:>3} {:>12}\n", a, estimator_name(kind), depth,
+      fmt::print("{:<6} {:<10} {:>3} {:>7} {:>12}\n", a, estimator_name(kind), depth, split,
                  m >= 0 ? fmt::format("{:.3g}", m) : fmt::format("> {:.3g}", -m));
     }
   fmt::print("\n");

@@ -65,6 +65,11 @@ std::string results_table(const Scene& scene, const RunResult& r) {
       r.threads == 1 ? "" : "s", estimator_name(r.settings.estimator),
       polarization_name(r.settings.polarization), r.settings.seed, r.counters.collisions,
       r.counters.shadow_rays, r.counters.contributions, r.counters.leaked);
+  if (!r.specular_split.empty()) {
+    const auto [lo, hi] = std::minmax_element(r.specular_split.begin(), r.specular_split.end());
+    s += *lo == *hi ? fmt::format("; specular-part passes per history {:.3g}", *lo)
+                    : fmt::format("; specular-part passes per history {:.3g} to {:.3g}", *lo, *hi);
+  }
   if (r.stop_reason == StopReason::target_rel_error)
     s += fmt::format("; stopped at the target relative error {:.3g} %",
                      100 * r.settings.target_rel_error);

@@ -36,6 +36,7 @@ nlohmann::ordered_json results_to_json(const Scene& scene, const RunResult& r,
                    {"contributions", r.counters.contributions},
                    {"leaked", r.counters.leaked},
                    {"truncated", r.counters.truncated}};
+  if (!r.specular_split.empty()) j["specular_split"] = r.specular_split;
   nlohmann::ordered_json dets = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < r.detectors.size(); ++i) {
     const DetectorResult& d = r.detectors[i];

@@ -374,6 +374,7 @@ class SceneBuilder {
 
   // Six one-sided rectangles whose normals face into (inward) or out of the box.
   static void add_box(Scene& scene, const Vec3& lo, const Vec3& hi, int material, bool inward) {
+    scene.boxes.push_back({lo, hi, static_cast<int>(scene.primitives.size())});
     const Vec3 c = 0.5 * (lo + hi), h = 0.5 * (hi - lo);
     const Vec3 e[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     for (int a = 0; a < 3; ++a) {
@@ -543,8 +544,8 @@ class SceneBuilder {
     const std::string path = "simulation";
     r_.check_map(s, path,
                  {"histories", "seed", "polarization", "estimator", "roulette_threshold",
-                  "roulette_depth", "specular_chain_depth", "max_bounces", "target_rel_error",
-                  "time_limit", "compare_mirror"});
+                  "roulette_depth", "specular_chain_depth", "specular_split", "max_bounces",
+                  "target_rel_error", "time_limit", "compare_mirror"});
     if (s["histories"]) {
       rs.histories = r_.integer(s["histories"], join(path, "histories"), 1, std::uint64_t(1) << 53);
       rs.histories_given = true;
@@ -574,6 +575,12 @@ class SceneBuilder {
     if (s["specular_chain_depth"])
       rs.transport.specular_chain_depth = static_cast<int>(
           r_.integer(s["specular_chain_depth"], join(path, "specular_chain_depth"), 0, 4));
+    if (s["specular_split"]) {
+      const YAML::Node& n = s["specular_split"];
+      const bool is_auto = n.IsScalar() && n.Scalar() == "auto";
+      rs.transport.specular_split =
+          is_auto ? 0 : r_.in_range(n, join(path, "specular_split"), 1.0 / 64, 64);
+    }
     if (s["max_bounces"])
       rs.transport.max_bounces =
           static_cast<int>(r_.integer(s["max_bounces"], join(path, "max_bounces"), 1, 1000000));

@@ -16,6 +16,24 @@ namespace {
 
 constexpr std::uint64_t kChunk = 1024;         // histories per chunk
 constexpr std::uint64_t kChunksPerRound = 64;  // chunks between progress reports and checks
+constexpr std::uint64_t kPilotChunks = 8;      // the first round: estimators balance from it
+
+// The chunks of the next round. The first is a short pilot. Without a target, then fixed
+// rounds (a progress report each). With one, each later round aims at the histories the
+// errors so far predict (error ~ 1 / sqrt(n)) plus 10 %, at least 1/16 of those done (so
+// the stopping rule is checked a bounded number of times) and at most as many as done
+// (a wrong prediction costs at most a doubling, and progress keeps coming).
+std::uint64_t next_round_chunks(std::uint64_t done_chunks, double rel_error, double target) {
+  if (done_chunks == 0) return kPilotChunks;
+  if (target <= 0) return kChunksPerRound;
+  const double predicted =
+      rel_error > 0 ? static_cast<double>(done_chunks) * (rel_error / target) * (rel_error / target)
+                    : 0;
+  const double wanted = 1.1 * (predicted - static_cast<double>(done_chunks));
+  const std::uint64_t least = std::max<std::uint64_t>(1, done_chunks / 16);
+  if (!(wanted > static_cast<double>(least))) return least;
+  return std::min(done_chunks, static_cast<std::uint64_t>(std::ceil(wanted)));
+}
 
 Estimate estimate(const SampleSum& s, std::uint64_t n) {
   return {s.mean(n), s.standard_error(n)};
@@ -94,9 +112,8 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
 
   std::vector<DetectorTally> total(n_tally);
   PathCounters counters;
-  std::vector<std::vector<DetectorTally>> chunk_tallies(kChunksPerRound,
-                                                        std::vector<DetectorTally>(n_tally));
-  std::vector<PathCounters> chunk_counters(kChunksPerRound);
+  std::vector<std::vector<DetectorTally>> chunk_tallies;
+  std::vector<PathCounters> chunk_counters;
   std::vector<HistoryScores> scratch(threads, HistoryScores(n_det));
 
   const std::uint64_t max_n = sim.max_histories();
@@ -104,9 +121,14 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   std::uint64_t done = 0;  // histories merged so far: always a prefix of 0, 1, 2, ...
   StopReason reason = StopReason::histories;
   double rel_error = 0;
-  for (std::uint64_t round_start = 0; round_start < n_chunks; round_start += kChunksPerRound) {
-    const auto in_round =
-        static_cast<std::int64_t>(std::min(kChunksPerRound, n_chunks - round_start));
+  std::uint64_t round_size = 0;
+  for (std::uint64_t round_start = 0; round_start < n_chunks; round_start += round_size) {
+    round_size = next_round_chunks(round_start, rel_error, sim.target_rel_error);
+    const auto in_round = static_cast<std::int64_t>(std::min(round_size, n_chunks - round_start));
+    if (chunk_tallies.size() < static_cast<std::size_t>(in_round)) {
+      chunk_tallies.resize(in_round, std::vector<DetectorTally>(n_tally));
+      chunk_counters.resize(in_round);
+    }
     // Threads take chunks in index order and finish every chunk they take, so whatever
     // the time limit stops, the chunks done form a prefix of the round.
     std::atomic<std::int64_t> next{0};
@@ -151,6 +173,9 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
       reason = StopReason::target_rel_error;
       break;
     }
+    // Between rounds, while no thread traces: the estimator may rebalance its work from
+    // the tallies so far (a deterministic function of them: reproducibility holds).
+    if (round_start == 0) estimator->balance(total, done, counters);
   }
 
   RunResult r;
@@ -160,6 +185,7 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   r.settings = sim;
   r.stop_reason = reason;
   r.counters = counters;
+  r.specular_split = estimator->specular_split();
   r.has_local_part = local != LocalPart::none;
   for (std::size_t k = 0; k < n_det; ++k) {
     const DetectorTally& t = total[k];

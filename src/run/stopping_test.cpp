@@ -33,8 +33,9 @@ TEST(Stopping, TargetRelativeErrorStopsWithEveryDetectorBelowIt) {
   EXPECT_EQ(r.stop_reason, StopReason::target_rel_error);
   for (const DetectorResult& d : r.detectors)
     EXPECT_LT(relative_error(d, true), target);
-  // It did not run far past the target: one round of chunks is 65536 histories.
-  const RunResult shorter = run({{"simulation.histories", std::to_string(r.histories - 65536)},
+  // It did not run far past the target: the rounds aim at the histories the errors so far
+  // predict, so three quarters of them (the same first histories) fall short of it.
+  const RunResult shorter = run({{"simulation.histories", std::to_string(r.histories * 3 / 4)},
                                  {"simulation.estimator", "complete"}});
   double worst = 0;
   for (const DetectorResult& d : shorter.detectors)

@@ -39,8 +39,14 @@ struct PathCounters {
   std::uint64_t contributions = 0;  // scores added to a detector (shadow rays that passed, hits)
   std::uint64_t leaked = 0;         // rays that left the scene without hitting anything
   std::uint64_t truncated = 0;      // histories stopped by the bounce limit (a bias if not 0)
+  // The work (rays cast: collisions plus shadow rays) of complete's two parts, and the
+  // specular-part passes made, for balancing them (CompleteEstimator::balance).
+  std::uint64_t local_work = 0, split_work = 0, split_passes = 0;
 
   void merge(const PathCounters& o) {
+    local_work += o.local_work;
+    split_work += o.split_work;
+    split_passes += o.split_passes;
     collisions += o.collisions;
     shadow_rays += o.shadow_rays;
     contributions += o.contributions;
@@ -77,6 +83,8 @@ struct RunResult {
     return has_local_part && settings.estimator != EstimatorKind::local;
   }
   PathCounters counters;
+  // complete: the specular-part passes per history at each detector (specular_split).
+  std::vector<double> specular_split;
 };
 
 }  // namespace stokeslux

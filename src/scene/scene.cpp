@@ -171,7 +171,16 @@ bool Scene::occluded(const Vec3& from, const Vec3& to, int skip) const {
   const Ray ray{from, delta / dist};
   // The end point usually lies on a surface (a detector on the floor): stop just short.
   const double t_max = dist * (1 - 1e-9);
+  std::size_t box = 0;
   for (std::size_t i = 0; i < primitives.size(); ++i) {
+    if (box < boxes.size() && static_cast<int>(i) == boxes[box].first) {
+      if (boxes[box].holds(from) && boxes[box].holds(to)) {
+        i += 5;  // the loop's ++i passes the sixth face
+        ++box;
+        continue;
+      }
+      ++box;
+    }
     if (static_cast<int>(i) == skip && primitives[i].planar()) continue;
     if (hit_distance(primitives[i], ray, 1e-9, t_max) != kInfinity) return true;
   }

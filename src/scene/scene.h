@@ -4,6 +4,7 @@
 // queries. Analytic primitives are searched linearly and exactly (rooms have a few dozen);
 // triangles go through Embree (scene/mesh_accelerator.h).
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,6 +30,19 @@ struct LightPoint {
   bool delta = false;   // a point-like light: no area, nothing to hit
 };
 
+// An axis-aligned box whose six faces are the primitives first to first + 5. No segment
+// between two points of a closed convex body crosses its surface, so a shadow ray with
+// both ends in the box (a room and what lies in it) skips the six faces.
+struct BoxFaces {
+  Vec3 lo, hi;
+  int first = 0;
+  bool holds(const Vec3& p) const {
+    const double eps = 1e-7 * (1 + std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z}));
+    return p.x >= lo.x - eps && p.x <= hi.x + eps && p.y >= lo.y - eps && p.y <= hi.y + eps &&
+           p.z >= lo.z - eps && p.z <= hi.z + eps;
+  }
+};
+
 struct Scene {
   std::vector<Material> materials;
   // The mirror model's materials, index for index: each Fresnel lobe replaced by a constant
@@ -42,6 +56,7 @@ struct Scene {
   double mirror_factor_reflection(int m, double cos_i) const;
   std::vector<std::string> material_names;
   std::vector<Primitive> primitives;
+  std::vector<BoxFaces> boxes;  // in increasing order of `first`
   std::vector<TriangleMesh> meshes;
   std::shared_ptr<const MeshAccelerator> accelerator;  // built by build() when there are meshes
   std::vector<MirrorPlane> mirrors;                    // planar specular surfaces, built by build()

@@ -29,7 +29,11 @@ struct TransportOptions {
   // at most this many planar specular reflections is connected by mirror images (area and
   // point-like lights; point-like ones always through at least one); longer chains are
   // found by hitting the light. 0: area lights only by hitting.
-  int specular_chain_depth = 0;
+  int specular_chain_depth = 1;
+  // complete: specular-part passes (detector walks) per history and detector, each scoring
+  // 1 / split of its result; a fraction is a probability. 0: balanced per detector from the
+  // pilot round's variances and costs (CompleteEstimator::balance).
+  double specular_split = 0;
   int max_bounces = 1000;  // safety stop for lossless scenes; counted as `truncated`
   // A third, scalar transport on the same paths: every Fresnel lobe replaced by a
   // polarization-neutral mirror of constant reflectance (Scene::mirror_materials), the

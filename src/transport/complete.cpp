@@ -1,16 +1,68 @@
 #include "transport/complete.h"
 
+#include <algorithm>
+#include <cmath>
 #include <numbers>
 
 #include "core/sampling.h"
 
 namespace stokeslux {
 
+namespace {
+// The range of balanced splits: below 1/16 a detector's specular part would rest on too few
+// passes for its error to be estimated well; above 8 the pilot's variances are not trusted.
+constexpr double kMinSplit = 1.0 / 16, kMaxSplit = 8;
+
+// Splits that reach a common relative error at every detector at the least work, for one
+// quantity whose per-detector relative per-history variances are a (local part) and b (the
+// specular part at one pass, whose squared relative mean is m). The run stops when every
+// detector's relative error is below a target e: that takes n = x / e^2 histories with
+// x >= a_k + v_k(s_k) for all k, at a cost per history of c_local + c_split sum_k s_k. The
+// specular part's variance at s passes is v(s) = b / s for whole s, and (b + m) / s - m for
+// a probability s < 1 (a pass scores 1 / s or nothing: its squared mean counts too). For a
+// given x each detector takes the fewest passes that meet it; the x of least total cost
+// x (c_local + c_split sum s_k) is found on a fine logarithmic grid (deterministic, and the
+// cost is flat near it). Empty when nothing constrains.
+std::vector<double> balanced_splits(const std::vector<double>& a, const std::vector<double>& b,
+                                    const std::vector<double>& m, double c_local, double c_split) {
+  double x_min = 0;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    x_min = std::max(x_min, a[k] + b[k] / kMaxSplit);
+  if (!(x_min > 0)) return {};
+  const auto splits_for = [&](double x, std::vector<double>& s) {
+    double sum = 0;
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      const double room = x - a[k];
+      double sk = kMinSplit;
+      if (b[k] > 0) sk = (b[k] + m[k]) / (room + m[k]);
+      if (sk > 1) sk = std::ceil(b[k] / room);
+      s[k] = std::clamp(sk, kMinSplit, kMaxSplit);
+      sum += s[k];
+    }
+    return x * (c_local + c_split * sum);
+  };
+  std::vector<double> s(a.size()), best;
+  double best_cost = kInfinity;
+  for (int i = 0; i <= 400; ++i) {
+    const double cost = splits_for(x_min * std::pow(10.0, i / 100.0), s);
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = s;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
 void CompleteEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& counters) const {
-  constexpr double kPi = std::numbers::pi;
+  const std::uint64_t work0 = counters.collisions + counters.shadow_rays;
+  std::uint64_t work_split = 0;
   local_.trace(rng, scores, counters);
   scores.local_pol = scores.pol;
   scores.local_scalar = scores.scalar;
+  std::fill(scores.split_pol.begin(), scores.split_pol.end(), 0.0);
+  std::fill(scores.split_scalar.begin(), scores.split_scalar.end(), 0.0);
   for (std::size_t k = 0; k < scene_.detectors.size(); ++k) {
     const PointDetector& det = scene_.detectors[k];
     if (walker_.uses_images()) {
@@ -22,52 +74,118 @@ void CompleteEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& cou
       scores.scalar[k] += image.scalar;
       scores.mirror[k] += image.mirror;
     }
-    const Vec3 dir = sample_cosine_hemisphere(det.normal, rng.uniform(), rng.uniform());
-    // The detector's importance for light arriving along -dir; cos / pdf = pi.
-    Importance imp{{kPi, 0, 0, 0}, make_frame(-dir, det.normal)};
-    double imp_scalar = kPi;
-    Vec3 origin = det.position;
-    int prim = -1;
-    // Thin sheets in front of the detector are passed with their matrices (the local
-    // estimate's shadow rays pass them too); the first other surface ends the search.
-    for (int crossing = 0; crossing < 64; ++crossing) {
-      const Hit hit = scene_.intersect({origin, dir}, prim);
-      if (!hit.found() || scene_.absorbs(hit)) break;
-      const Material& m = scene_.materials[hit.material];
-      if (!m.has_delta() && !m.has_null()) break;
-      ++counters.collisions;
-      const SurfaceFrame sf = hit.surface();
-      for (int j = 0; j < m.count; ++j) {
-        const unsigned flags = m.lobe_flags(j);
-        if (m.share[j] <= 0 || !(flags & kDelta) || (flags & kNull)) continue;
-        // Forced delta lobe (reflection or refraction): its share times its own matrix.
-        const BxdfSample smp = m.sample_lobe(j, sf, dir, 0, 0, TransportMode::radiance);
-        if (smp.scalar_weight <= 0 && smp.weight(0, 0) <= 0) continue;
-        WalkState s;
-        s.origin = hit.point;
-        s.primitive = hit.primitive;
-        s.dir = smp.direction;
-        if (options_.polarized)
-          s.pol = interact_adjoint(imp, sf, -smp.direction, m.share[j] * smp.weight);
-        s.scalar = imp_scalar * (m.share[j] * smp.scalar_weight);
-        s.delta = true;
-        // The detector connected by images: a planar reflection is the chain's first link.
-        s.chain = flags & kReflection && scene_.planar(hit.primitive) ? 1 : -1;
-        if (options_.mirror_model)
-          s.mirror_ratio = scene_.mirror_factor(hit.material, j, dot(dir, sf.n));
-        WalkScore score;
-        walker_.walk(s, rng, score, counters);
-        scores.pol[k] += score.pol;
-        scores.scalar[k] += score.scalar;
-        scores.mirror[k] += score.mirror;
-      }
-      if (!m.has_null()) break;
-      const LobeValue through = m.null_transmission(sf, -dir);
-      if (options_.polarized) imp = interact_adjoint(imp, sf, -dir, through.m);
-      imp_scalar *= through.scalar;
-      origin = hit.point;
-      prim = hit.primitive;
+    // split_k passes: the whole part, a fraction of it with that probability. Without a
+    // delta or null lobe in the scene the part is empty: no pass.
+    if (!specular_part_) continue;
+    const double s = split_[k];
+    const double whole = std::floor(s);
+    const int passes = static_cast<int>(whole) + (s > whole && rng.uniform() < s - whole ? 1 : 0);
+    const std::uint64_t before = counters.collisions + counters.shadow_rays;
+    for (int pass = 0; pass < passes; ++pass)
+      specular_pass(k, 1 / s, rng, scores, counters);
+    work_split += counters.collisions + counters.shadow_rays - before;
+    counters.split_passes += passes;
+  }
+  counters.split_work += work_split;
+  counters.local_work += counters.collisions + counters.shadow_rays - work0 - work_split;
+}
+
+void CompleteEstimator::specular_pass(std::size_t k, double weight, Rng& rng, HistoryScores& scores,
+                                      PathCounters& counters) const {
+  constexpr double kPi = std::numbers::pi;
+  const PointDetector& det = scene_.detectors[k];
+  const Vec3 dir = sample_cosine_hemisphere(det.normal, rng.uniform(), rng.uniform());
+  // The detector's importance for light arriving along -dir; cos / pdf = pi.
+  Importance imp{{kPi, 0, 0, 0}, make_frame(-dir, det.normal)};
+  double imp_scalar = kPi;
+  Vec3 origin = det.position;
+  int prim = -1;
+  // Thin sheets in front of the detector are passed with their matrices (the local
+  // estimate's shadow rays pass them too); the first other surface ends the search.
+  for (int crossing = 0; crossing < 64; ++crossing) {
+    const Hit hit = scene_.intersect({origin, dir}, prim);
+    if (!hit.found() || scene_.absorbs(hit)) break;
+    const Material& m = scene_.materials[hit.material];
+    if (!m.has_delta() && !m.has_null()) break;
+    ++counters.collisions;
+    const SurfaceFrame sf = hit.surface();
+    for (int j = 0; j < m.count; ++j) {
+      const unsigned flags = m.lobe_flags(j);
+      if (m.share[j] <= 0 || !(flags & kDelta) || (flags & kNull)) continue;
+      // Forced delta lobe (reflection or refraction): its share times its own matrix.
+      const BxdfSample smp = m.sample_lobe(j, sf, dir, 0, 0, TransportMode::radiance);
+      if (smp.scalar_weight <= 0 && smp.weight(0, 0) <= 0) continue;
+      WalkState s;
+      s.origin = hit.point;
+      s.primitive = hit.primitive;
+      s.dir = smp.direction;
+      if (options_.polarized)
+        s.pol = interact_adjoint(imp, sf, -smp.direction, m.share[j] * smp.weight);
+      s.scalar = imp_scalar * (m.share[j] * smp.scalar_weight);
+      s.delta = true;
+      // The detector connected by images: a planar reflection is the chain's first link.
+      s.chain = flags & kReflection && scene_.planar(hit.primitive) ? 1 : -1;
+      if (options_.mirror_model)
+        s.mirror_ratio = scene_.mirror_factor(hit.material, j, dot(dir, sf.n));
+      WalkScore score;
+      walker_.walk(s, rng, score, counters);
+      scores.pol[k] += weight * score.pol;
+      scores.scalar[k] += weight * score.scalar;
+      scores.split_pol[k] += weight * score.pol;
+      scores.split_scalar[k] += weight * score.scalar;
+      scores.mirror[k] += weight * score.mirror;
     }
+    if (!m.has_null()) break;
+    const LobeValue through = m.null_transmission(sf, -dir);
+    if (options_.polarized) imp = interact_adjoint(imp, sf, -dir, through.m);
+    imp_scalar *= through.scalar;
+    origin = hit.point;
+    prim = hit.primitive;
+  }
+}
+
+void CompleteEstimator::balance(const std::vector<DetectorTally>& tallies, std::uint64_t n,
+                                const PathCounters& counters) {
+  if (options_.specular_split > 0 || n < 2 || counters.split_passes == 0) return;
+  const double c_local = static_cast<double>(counters.local_work) / static_cast<double>(n);
+  const double c_split =
+      static_cast<double>(counters.split_work) / static_cast<double>(counters.split_passes);
+  // Balanced for the primary quantity (E_pol, else E_scalar). dE, what users read, has
+  // most of its variance in the specular part where walls are glossy: fewer passes than
+  // one must not more than double its per-history variance there, whatever E_pol gains.
+  // The rest is the local part and the mirror images, which are not split.
+  const std::size_t n_det = split_.size();
+  std::vector<double> a(n_det, 0), b(n_det, 0), m(n_det, 0), floor(n_det, kMinSplit);
+  const auto parts = [n](const SampleSum& total, const SampleSum& rest, const SampleSum& split,
+                         double& a_k, double& b_k, double& m_k) {
+    // A quantity known to better than its own size counts; one lost in its noise (or zero,
+    // as dE without specular surfaces) does not steer the balance.
+    const double mean = std::fabs(total.mean(n));
+    if (!(mean > 0) || total.standard_error(n) > 0.5 * mean) return false;
+    const auto rel_variance = [&](const SampleSum& x) {
+      const double r = x.standard_error(n) / mean;
+      return r * r * static_cast<double>(n);
+    };
+    a_k = rel_variance(rest);
+    b_k = rel_variance(split);
+    m_k = split.mean(n) / mean * (split.mean(n) / mean);
+    return true;
+  };
+  for (std::size_t k = 0; k < n_det; ++k) {
+    const DetectorTally& t = tallies[k];
+    parts(options_.polarized ? t.pol : t.scalar, t.rest, t.split, a[k], b[k], m[k]);
+    if (!(options_.polarized && options_.scalar) || t.split_diff.sum2 == 0) continue;
+    // (b + m) / s - m = 2 b at s = (b + m) / (2 b + m). A dE the pilot could not yet
+    // measure rests on rare paths: those keep every pass.
+    double ad = 0, bd = 0, md = 0;
+    floor[k] = parts(t.diff, t.rest_diff, t.split_diff, ad, bd, md) && bd > 0
+                   ? (bd + md) / (2 * bd + md)
+                   : 1.0;
+  }
+  const std::vector<double> balanced = balanced_splits(a, b, m, c_local, c_split);
+  for (std::size_t k = 0; k < n_det; ++k) {
+    const double s = balanced.empty() ? kMinSplit : balanced[k];
+    split_[k] = std::clamp(std::max(s, floor[k]), kMinSplit, kMaxSplit);
   }
 }
 

@@ -14,6 +14,17 @@
 // are passed with their matrices, as the local estimate's shadow rays pass them. A walk
 // whose first hit is a light or a surface without a delta lobe adds nothing: those paths
 // belong to the local estimate.
+//
+// Balance: the specular part costs far more per history than the local part where walls
+// are glossy (a walk per detector and lobe), while its variance is often the smaller. Per
+// detector k it is made split_k times per history (a fraction: with that probability),
+// each pass scoring 1 / split_k of its result, so every history stays unbiased. With
+// specular_split 0 (auto) split_k minimises the variance per unit of work,
+// split_k = sqrt((V_S / c_S) / (V_L / c_L)) (V: per-history variances of the specular and
+// local parts at detector k, c: their work in rays cast), from the pilot round.
+
+#include <algorithm>
+#include <vector>
 
 #include "scene/scene.h"
 #include "transport/backward_walk.h"
@@ -25,15 +36,33 @@ namespace stokeslux {
 class CompleteEstimator : public Estimator {
  public:
   CompleteEstimator(const Scene& scene, const TransportOptions& options)
-      : scene_(scene), options_(options), local_(scene, options), walker_(scene, options) {}
+      : scene_(scene),
+        options_(options),
+        local_(scene, options),
+        walker_(scene, options),
+        split_(scene.detectors.size(), options.specular_split > 0 ? options.specular_split : 1),
+        specular_part_(
+            std::any_of(scene.materials.begin(), scene.materials.end(),
+                        [](const Material& m) { return m.has_delta() || m.has_null(); })) {}
   // scores.local_* receive the local-estimate part alone.
   void trace(Rng& rng, HistoryScores& scores, PathCounters& counters) const override;
+  void balance(const std::vector<DetectorTally>& tallies, std::uint64_t n,
+               const PathCounters& counters) override;
+  std::vector<double> specular_split() const override {
+    return specular_part_ ? split_ : std::vector<double>{};
+  }
 
  private:
+  // The forced walks of one pass for detector k, added to scores with factor `weight`.
+  void specular_pass(std::size_t k, double weight, Rng& rng, HistoryScores& scores,
+                     PathCounters& counters) const;
+
   const Scene& scene_;
   TransportOptions options_;
   LocalEstimator local_;
   BackwardWalker walker_;
+  std::vector<double> split_;  // passes per history, per detector
+  bool specular_part_;         // some material has a delta or null lobe
 };
 
 }  // namespace stokeslux

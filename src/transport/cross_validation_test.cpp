@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "transport/test_scenes.h"
@@ -86,7 +87,7 @@ namespace stokeslux {
 namespace {
 
 // Mirror-image chains (specular_chain_depth K) repartition the specular paths between
-// connections and hits without changing what is counted: complete with K = 0, 1, 2 and
+// connections and hits without changing what is counted: complete with K = 0, 1, 2, 3 and
 // backward with K = 1 agree at all nine paper-room points, polarized, scalar and dE.
 TEST(CrossValidation, MirrorImageChainsOfEveryDepthAgree) {
   for (const char* a : {"0.6", "1"}) {
@@ -98,6 +99,7 @@ TEST(CrossValidation, MirrorImageChainsOfEveryDepthAgree) {
     const Run runs[] = {{EstimatorKind::complete, "0", 100000},
                         {EstimatorKind::complete, "1", 20000},
                         {EstimatorKind::complete, "2", 6000},
+                        {EstimatorKind::complete, "3", 3000},
                         {EstimatorKind::backward, "1", 20000}};
     std::vector<RunResult> results;
     for (const Run& r : runs)
@@ -114,6 +116,46 @@ TEST(CrossValidation, MirrorImageChainsOfEveryDepthAgree) {
     // The chains are worth it: at the centre, K = 1 has a smaller error with fewer histories.
     EXPECT_LT(results[1].detectors[4].pol.err, results[0].detectors[4].pol.err);
   }
+}
+
+// The specular part of complete made a fraction of the histories (a probability) or
+// several times per history scores 1 / split of each pass: every split gives the same
+// answer within the errors, at all nine points, polarized, scalar and dE, and the balance
+// chosen from the pilot round gives the local part the work where it is the noisier part
+// (a = 0.3) and the specular part where that is (a = 1).
+TEST(CrossValidation, EverySpecularSplitGivesTheSameAnswer) {
+  for (const char* a : {"0.6", "1"}) {
+    std::vector<RunResult> results;
+    for (const char* split : {"1", "0.25", "3", "auto"})
+      results.push_back(run(paper_room({{"materials.wall.specular_fraction", a},
+                                        {"simulation.specular_split", split},
+                                        {"simulation.seed", "23"}}),
+                            EstimatorKind::complete, 40000));
+    for (std::size_t x = 1; x < results.size(); ++x)
+      testing::expect_agreement(results[0], results[x],
+                                std::string("a = ") + a + ", split run " + std::to_string(x));
+    EXPECT_EQ(results[1].specular_split, std::vector<double>(9, 0.25));
+    EXPECT_EQ(results[2].specular_split, std::vector<double>(9, 3.0));
+  }
+}
+
+TEST(CrossValidation, BalancedSplitFollowsWhereTheVarianceIs) {
+  const auto balanced = [](const char* a, const char* polarization) {
+    return run(paper_room({{"materials.wall.specular_fraction", a},
+                           {"simulation.polarization", polarization}}),
+               EstimatorKind::complete, 8192)
+        .specular_split;
+  };
+  // E_pol alone: the local part is the noisier at a = 0.6, the specular part at a = 1.
+  for (double s : balanced("0.6", "on"))
+    EXPECT_LT(s, 0.45);
+  const std::vector<double> pure = balanced("1", "on");
+  EXPECT_GT(*std::max_element(pure.begin(), pure.end()), 1.5);
+  // With dE reported, at least half the passes remain (dE lives in the specular part).
+  for (double s : balanced("0.6", "both"))
+    EXPECT_GE(s, 0.45);
+  // The paper's diffuse room has no specular part to balance (and none to report).
+  EXPECT_TRUE(balanced("0", "both").empty());
 }
 
 }  // namespace

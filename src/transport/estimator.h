@@ -2,10 +2,14 @@
 // The interface every estimator implements: trace one history and score every detector.
 // One virtual call per history (not per collision).
 
+#include <cstdint>
+#include <vector>
+
 #include "core/rng.h"
 #include "scene/results.h"
 #include "scene/simulation.h"
 #include "transport/history.h"
+#include "transport/tally.h"
 
 namespace stokeslux {
 
@@ -15,6 +19,16 @@ class Estimator {
   // Adds one history's scores to `scores` (cleared by the caller), drawing from `rng`, the
   // history's own stream.
   virtual void trace(Rng& rng, HistoryScores& scores, PathCounters& counters) const = 0;
+  // Called once, after the pilot round and while no thread traces, with the tallies and
+  // counters of the first n histories: an estimator may rebalance its work from them (a
+  // deterministic function of them, so runs stay reproducible). Every history stays
+  // unbiased whatever it chooses, and the histories stay independent, so the errors hold.
+  virtual void balance(const std::vector<DetectorTally>& tallies, std::uint64_t n,
+                       const PathCounters& counters) {
+    (void)tallies, (void)n, (void)counters;
+  }
+  // complete: the specular-part passes per history and detector; empty for the others.
+  virtual std::vector<double> specular_split() const { return {}; }
 };
 
 }  // namespace stokeslux

@@ -14,6 +14,8 @@ struct HistoryScores {
   // The pure local estimate's share of pol and scalar, for estimators that contain it as a
   // part (complete); the local estimator itself leaves these alone.
   std::vector<double> local_pol, local_scalar;
+  // complete: the share of its split specular passes (CompleteEstimator), for balancing.
+  std::vector<double> split_pol, split_scalar;
 
   explicit HistoryScores(std::size_t detectors)
       : pol(detectors),
@@ -21,8 +23,11 @@ struct HistoryScores {
         direct(detectors),
         mirror(detectors),
         local_pol(detectors),
-        local_scalar(detectors) {}
-  // Estimators overwrite local_* whole when they use them, so only the sums are cleared.
+        local_scalar(detectors),
+        split_pol(detectors),
+        split_scalar(detectors) {}
+  // Estimators overwrite local_* and split_* whole when they use them, so only the sums are
+  // cleared.
   void clear() {
     std::fill(pol.begin(), pol.end(), 0.0);
     std::fill(scalar.begin(), scalar.end(), 0.0);

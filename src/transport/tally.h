@@ -22,7 +22,10 @@ enum class LocalPart {
 struct DetectorTally {
   SampleSum pol, scalar, diff, direct, indirect;
   SampleSum local_pol, local_scalar, missed;  // missed: what the local estimate misses
-  SampleSum mirror, angular;                  // the mirror model, and E_scalar - E_mirror
+  // complete's split specular passes (`split`) and the rest of the score, of the primary
+  // quantity and of dE, for balancing the two (CompleteEstimator::balance).
+  SampleSum split, rest, split_diff, rest_diff;
+  SampleSum mirror, angular;  // the mirror model, and E_scalar - E_mirror
 
   void merge(const DetectorTally& o) {
     pol.merge(o.pol);
@@ -33,6 +36,10 @@ struct DetectorTally {
     local_pol.merge(o.local_pol);
     local_scalar.merge(o.local_scalar);
     missed.merge(o.missed);
+    split.merge(o.split);
+    rest.merge(o.rest);
+    split_diff.merge(o.split_diff);
+    rest_diff.merge(o.rest_diff);
     mirror.merge(o.mirror);
     angular.merge(o.angular);
   }
@@ -69,6 +76,14 @@ inline void add_history(const HistoryScores& h, std::vector<DetectorTally>& tall
       t.local_pol.add(lp[i]);
       t.local_scalar.add(ls[i]);
       t.missed.add(primary[i] - (polarized ? lp[i] : ls[i]));
+    }
+    if (local == LocalPart::separate) {
+      const double sp = polarized ? h.split_pol[i] : h.split_scalar[i];
+      const double sd = h.split_pol[i] - h.split_scalar[i];
+      t.split.add(sp);
+      t.rest.add(primary[i] - sp);
+      t.split_diff.add(sd);
+      t.rest_diff.add(h.pol[i] - h.scalar[i] - sd);
     }
   }
 }
