@@ -31,11 +31,10 @@ nlohmann::ordered_json results_to_json(const Scene& scene, const RunResult& r,
   if (r.settings.time_limit > 0) j["time_limit"] = r.settings.time_limit;
   if (t.mirror_model) j["mirror_reflectance"] = r.settings.compare_mirror;
   j["histories_per_second"] = r.seconds > 0 ? static_cast<double>(r.histories) / r.seconds : 0.0;
-  j["counters"] = {{"collisions", r.counters.collisions},
-                   {"shadow_rays", r.counters.shadow_rays},
-                   {"contributions", r.counters.contributions},
-                   {"leaked", r.counters.leaked},
-                   {"truncated", r.counters.truncated}};
+  j["counters"] = {
+      {"collisions", r.counters.collisions},       {"shadow_rays", r.counters.shadow_rays},
+      {"contributions", r.counters.contributions}, {"leaked", r.counters.leaked},
+      {"truncated", r.counters.truncated},         {"mirror_tree_nodes", r.counters.mirror_nodes}};
   if (!r.specular_split.empty()) j["specular_split"] = r.specular_split;
   nlohmann::ordered_json dets = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < r.detectors.size(); ++i) {

@@ -104,16 +104,49 @@ int MirrorTree::build_node(std::vector<int>& items, int lo, int hi) {
 }
 
 bool MirrorTree::may_reflect(const Node& n, const Vec3& x, const Vec3& L) const {
-  const Vec3 to_x = x - n.center, to_l = L - n.center;
-  const double dx = length(to_x), dl = length(to_l);
-  if (dx <= n.radius || dl <= n.radius) return true;  // no bound from inside the sphere
-  const Vec3 sum = to_x / dx + to_l / dl;
-  const double len = length(sum);
-  const double q = 2 * n.radius * (1 / dx + 1 / dl) / len;  // sin of the half vector's spread
-  if (q >= 1) return true;                                  // the half vector is not bounded
-  // |cos| of the line angle between the half vector and the axis against cos(cone + spread).
-  const double c = std::fabs(dot(sum, n.axis)) / len;
-  return c >= n.cos_cone * std::sqrt(1 - q * q) - n.sin_cone * q;
+  const Vec3& center = n.center;
+  const Vec3& axis = n.axis;
+  const double radius = n.radius;
+  const Vec3 to_x = x - center, to_l = L - center;
+  const double r2 = radius * radius;
+  const double dx2 = length_squared(to_x), dl2 = length_squared(to_l);
+  if (dx2 <= r2 || dl2 <= r2) return true;  // no bound from inside the sphere
+  const double inv_dx = 1 / std::sqrt(dx2), inv_dl = 1 / std::sqrt(dl2);
+  const Vec3 u = to_x * inv_dx, v = to_l * inv_dl;
+  // e bounds how far u + v (and u - v) move over the node's points: from the points of a
+  // sphere of radius r, the direction to a point at distance d turns by at most
+  // b = asin(r / d), a chord of 2 sin(b / 2) = (r / d) / cos(b / 2), at most 1.0353 r / d
+  // while r / d <= 1/2 (cos(b / 2) >= cos 15 degrees).
+  const auto chord = [](double s) {
+    return s <= 0.5 ? 1.0353 * s : std::sqrt(std::max(0.0, 2 - 2 * std::sqrt(1 - s * s)));
+  };
+  const double e = chord(radius * inv_dx) + chord(radius * inv_dl);
+  const Vec3 sum = u + v;
+  const double len2 = length_squared(sum);
+  // The half vector (u + v) / |u + v| turns by at most asin(q), q = e / |u + v|, over the
+  // node: a plane can reflect only if its normal is within the cone's angle plus that of
+  // the half vector. All in cosines, the normals taken as lines (n and -n alike), and
+  // multiplied through by |u + v| (no division).
+  if (e * e < len2) {
+    const double c = std::fabs(dot(sum, axis));
+    if (c < n.cos_cone * std::sqrt(len2 - e * e) - n.sin_cone * e) return false;
+  }
+  const double len = std::sqrt(len2);
+  // Same side: a plane with normal m reflects only if x and L lie on the same side of it,
+  // (m.u)(m.v) > 0, that is |m.(u + v)| > |m.(u - v)|. With u + v short (x and L seen in
+  // nearly opposite directions, where the half-vector bound fails) m must be nearly
+  // perpendicular to u - v. Skip when even the cone's normal closest to that perpendicular
+  // keeps |m.(u - v)| above any |m.(u + v)|. |u - v|^2 = 4 - |u + v|^2 for unit u, v.
+  const double len_d = std::sqrt(std::max(0.0, 4 - len2));
+  if (len_d > 0) {
+    const Vec3 diff = u - v;
+    const double cos_phi = std::min(1.0, std::fabs(dot(diff, axis)) / len_d);
+    const double sin_phi = std::sqrt(std::max(0.0, 1 - cos_phi * cos_phi));
+    // The smallest |cos| between a normal of the cone and u - v: cos(min(phi + cone, 90°)).
+    const double least = std::max(0.0, cos_phi * n.cos_cone - sin_phi * n.sin_cone);
+    if (len_d * least - e > len + e) return false;
+  }
+  return true;
 }
 
 }  // namespace stokeslux

@@ -6,9 +6,11 @@
 // allows cannot contribute and is skipped with everything under it. A glossy curved mesh
 // of 10^4 triangles then costs a few dozen candidates per connection instead of 10^4.
 //
-// The bound: for points p within a sphere (c, r), the unit direction to x differs from the
-// one from c by at most 2 r / |x - c| (and to L by 2 r / |L - c|), so u + v moves by at most
-// e, the sum, and the half vector turns by at most asin(e / |u0 + v0|). All in cosines.
+// The bound: for points p within a sphere (c, r), the unit direction to x turns from the
+// one from c by at most asin(r / |x - c|) (and to L likewise), so u + v moves by at most e,
+// the sum of the two chords, and the half vector turns by at most asin(e / |u0 + v0|). All
+// in cosines. Where u + v is short (x and L on nearly opposite sides), a plane must have x
+// and L on the same side of it: a second bound (mirror_tree.cpp) culls those.
 
 #include <vector>
 
@@ -21,9 +23,10 @@ class MirrorTree {
   void build(const std::vector<MirrorPlane>& planes, const std::vector<Primitive>& primitives);
   bool empty() const { return nodes_.empty(); }
 
-  // Calls visit(plane index) for every plane that may reflect light from L to x.
+  // Calls visit(plane index) for every plane that may reflect light from L to x; returns
+  // the number of nodes tested (work, for balancing estimators).
   template <class Visit>
-  void for_each_candidate(const Vec3& x, const Vec3& L, Visit&& visit) const;
+  long for_each_candidate(const Vec3& x, const Vec3& L, Visit&& visit) const;
 
  private:
   struct Node {
@@ -44,13 +47,15 @@ class MirrorTree {
 };
 
 template <class Visit>
-void MirrorTree::for_each_candidate(const Vec3& x, const Vec3& L, Visit&& visit) const {
-  if (nodes_.empty()) return;
+long MirrorTree::for_each_candidate(const Vec3& x, const Vec3& L, Visit&& visit) const {
+  if (nodes_.empty()) return 0;
   int stack[64];
   int top = 0;
+  long tested = 0;
   stack[top++] = 0;
   while (top > 0) {
     const Node& n = nodes_[stack[--top]];
+    ++tested;
     if (!may_reflect(n, x, L)) continue;
     if (n.left < 0) {
       for (int i = n.first; i < n.first + n.count; ++i)
@@ -64,6 +69,7 @@ void MirrorTree::for_each_candidate(const Vec3& x, const Vec3& L, Visit&& visit)
         visit(order_[i]);
     }
   }
+  return tested;
 }
 
 }  // namespace stokeslux

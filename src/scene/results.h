@@ -42,8 +42,10 @@ struct PathCounters {
   // The work (rays cast: collisions plus shadow rays) of complete's two parts, and the
   // specular-part passes made, for balancing them (CompleteEstimator::balance).
   std::uint64_t local_work = 0, split_work = 0, split_passes = 0;
+  std::uint64_t mirror_nodes = 0;  // mirror-tree nodes tested (MirrorTree::for_each_candidate)
 
   void merge(const PathCounters& o) {
+    mirror_nodes += o.mirror_nodes;
     local_work += o.local_work;
     split_work += o.split_work;
     split_passes += o.split_passes;

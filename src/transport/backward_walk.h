@@ -79,11 +79,14 @@ class BackwardWalker {
                                 PathCounters& counters) const;
   // Mirror images: light reaching x through chains of 1 to specular_chain_depth planar
   // specular facets (point-like lights: at least 1), each chain found by reflecting the
-  // light's point through the facets' planes, every leg's visibility checked.
+  // light's point through the facets' planes, every leg's visibility checked. The part of
+  // the point-like lights draws no random number: at a fixed point (a detector) it is a
+  // constant, computed once.
+  enum class Images { all, point_lights, area_lights };
   template <class Response>
   void connect_via_mirrors(const Vec3& x, int primitive, const Vec3& n, Response&& response,
-                           Rng& rng, WalkScore& score, double mirror_ratio,
-                           PathCounters& counters) const;
+                           Rng& rng, WalkScore& score, double mirror_ratio, PathCounters& counters,
+                           Images which = Images::all) const;
 
   static constexpr int kMaxChain = 4;
 
@@ -166,29 +169,33 @@ void BackwardWalker::connect_to_sampled_light(const Vec3& x, int primitive, cons
 template <class Response>
 void BackwardWalker::connect_via_mirrors(const Vec3& x, int primitive, const Vec3& n,
                                          Response&& response, Rng& rng, WalkScore& score,
-                                         double mirror_ratio, PathCounters& counters) const {
+                                         double mirror_ratio, PathCounters& counters,
+                                         Images which) const {
   if (scene_.mirrors.empty()) return;
   const int depth = options_.specular_chain_depth;
   ImageTarget target;
-  // Point-like lights, each of them: no path can hit one, so images are their only route
-  // through specular facets, always at least one deep.
-  for (std::size_t li = 0; li < scene_.lights.size(); ++li) {
-    const Light& light = scene_.lights[li];
-    if (light.has_area()) continue;
-    target = {light.center, static_cast<int>(li), 0};
-    // One reflection: only the planes whose normals can be the half vector (the tree; every
-    // plane when there is none).
+  // One reflection: only the planes whose normals can be the half vector between the
+  // directions to x and to the light's point (the tree; every plane when there is none).
+  const auto one_reflection = [&](const ImageTarget& t) {
     auto one = [&](const int* chain) {
-      connect_chain(x, primitive, n, response, target, chain, 1, score, mirror_ratio, counters);
+      connect_chain(x, primitive, n, response, t, chain, 1, score, mirror_ratio, counters);
     };
     if (scene_.mirror_tree.empty()) {
       for_each_chain(1, primitive, one);
     } else {
-      scene_.mirror_tree.for_each_candidate(x, light.center, [&](int plane) {
+      counters.mirror_nodes += scene_.mirror_tree.for_each_candidate(x, t.point, [&](int plane) {
         const MirrorPlane& f = scene_.mirrors[plane];
         if (f.primitive < 0 || f.primitive != primitive) one(&plane);
       });
     }
+  };
+  // Point-like lights, each of them: no path can hit one, so images are their only route
+  // through specular facets, always at least one deep.
+  for (std::size_t li = 0; li < scene_.lights.size() && which != Images::area_lights; ++li) {
+    const Light& light = scene_.lights[li];
+    if (light.has_area()) continue;
+    target = {light.center, static_cast<int>(li), 0};
+    one_reflection(target);
     for (int k = 2; k <= depth; ++k)
       for_each_chain(k, primitive, [&](const int* chain) {
         connect_chain(x, primitive, n, response, target, chain, k, score, mirror_ratio, counters);
@@ -196,11 +203,12 @@ void BackwardWalker::connect_via_mirrors(const Vec3& x, int primitive, const Vec
   }
   // Area lights: one sampled point for every chain, which then owns those paths (the walks
   // skip them: WalkState::chain).
-  if (depth >= 1 && scene_.area_flux() > 0) {
+  if (depth >= 1 && scene_.area_flux() > 0 && which != Images::point_lights) {
     const LightPoint lp =
         scene_.sample_area_light_point(rng.uniform(), rng.uniform(), rng.uniform());
     target = {lp.point, lp.light, lp.pdf_area};
-    for (int k = 1; k <= depth; ++k)
+    one_reflection(target);
+    for (int k = 2; k <= depth; ++k)
       for_each_chain(k, primitive, [&](const int* chain) {
         connect_chain(x, primitive, n, response, target, chain, k, score, mirror_ratio, counters);
       });

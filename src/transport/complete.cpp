@@ -12,6 +12,8 @@ namespace {
 // The range of balanced splits: below 1/16 a detector's specular part would rest on too few
 // passes for its error to be estimated well; above 8 the pilot's variances are not trusted.
 constexpr double kMinSplit = 1.0 / 16, kMaxSplit = 8;
+// The least split of a detector whose dE the pilot could not measure (see balance()).
+constexpr double kRarePathSplit = 1;
 
 // Splits that reach a common relative error at every detector at the least work, for one
 // quantity whose per-detector relative per-history variances are a (local part) and b (the
@@ -53,10 +55,37 @@ std::vector<double> balanced_splits(const std::vector<double>& a, const std::vec
   return best;
 }
 
+// The work done so far, in rays cast: collisions, shadow rays, and mirror-tree node tests at
+// about a third of a ray each (measured with perf on a glossy 10^4-triangle ball: 40 ns a
+// node test, 135 ns a ray). Counts, not clocks: the balance stays reproducible.
+std::uint64_t work(const PathCounters& c) {
+  return c.collisions + c.shadow_rays + c.mirror_nodes / 3;
+}
+
 }  // namespace
 
+CompleteEstimator::CompleteEstimator(const Scene& scene, const TransportOptions& options)
+    : scene_(scene),
+      options_(options),
+      local_(scene, options),
+      walker_(scene, options),
+      split_(scene.detectors.size(), options.specular_split > 0 ? options.specular_split : 1),
+      specular_part_(std::any_of(scene.materials.begin(), scene.materials.end(),
+                                 [](const Material& m) { return m.has_delta() || m.has_null(); })),
+      point_images_(scene.detectors.size()) {
+  if (!walker_.uses_images()) return;
+  Rng unused(0, 0);
+  PathCounters counters;
+  for (std::size_t k = 0; k < scene.detectors.size(); ++k) {
+    const PointDetector& det = scene.detectors[k];
+    walker_.connect_via_mirrors(det.position, -1, det.normal, detector_response(det.normal), unused,
+                                point_images_[k], options.mirror_model ? 1.0 : 0.0, counters,
+                                BackwardWalker::Images::point_lights);
+  }
+}
+
 void CompleteEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& counters) const {
-  const std::uint64_t work0 = counters.collisions + counters.shadow_rays;
+  const std::uint64_t work0 = work(counters);
   std::uint64_t work_split = 0;
   local_.trace(rng, scores, counters);
   scores.local_pol = scores.pol;
@@ -66,10 +95,12 @@ void CompleteEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& cou
   for (std::size_t k = 0; k < scene_.detectors.size(); ++k) {
     const PointDetector& det = scene_.detectors[k];
     if (walker_.uses_images()) {
-      // Mirror images: lights seen through chains of planar specular facets.
-      WalkScore image;
+      // Mirror images: lights seen through chains of planar specular facets; those of the
+      // point-like lights are the constant computed once.
+      WalkScore image = point_images_[k];
       walker_.connect_via_mirrors(det.position, -1, det.normal, detector_response(det.normal), rng,
-                                  image, options_.mirror_model ? 1.0 : 0.0, counters);
+                                  image, options_.mirror_model ? 1.0 : 0.0, counters,
+                                  BackwardWalker::Images::area_lights);
       scores.pol[k] += image.pol;
       scores.scalar[k] += image.scalar;
       scores.mirror[k] += image.mirror;
@@ -80,14 +111,14 @@ void CompleteEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& cou
     const double s = split_[k];
     const double whole = std::floor(s);
     const int passes = static_cast<int>(whole) + (s > whole && rng.uniform() < s - whole ? 1 : 0);
-    const std::uint64_t before = counters.collisions + counters.shadow_rays;
+    const std::uint64_t before = work(counters);
     for (int pass = 0; pass < passes; ++pass)
       specular_pass(k, 1 / s, rng, scores, counters);
-    work_split += counters.collisions + counters.shadow_rays - before;
+    work_split += work(counters) - before;
     counters.split_passes += passes;
   }
   counters.split_work += work_split;
-  counters.local_work += counters.collisions + counters.shadow_rays - work0 - work_split;
+  counters.local_work += work(counters) - work0 - work_split;
 }
 
 void CompleteEstimator::specular_pass(std::size_t k, double weight, Rng& rng, HistoryScores& scores,
@@ -176,11 +207,12 @@ void CompleteEstimator::balance(const std::vector<DetectorTally>& tallies, std::
     parts(options_.polarized ? t.pol : t.scalar, t.rest, t.split, a[k], b[k], m[k]);
     if (!(options_.polarized && options_.scalar) || t.split_diff.sum2 == 0) continue;
     // (b + m) / s - m = 2 b at s = (b + m) / (2 b + m). A dE the pilot could not yet
-    // measure rests on rare paths: those keep every pass.
+    // measure rests on rare paths (a light hit after several reflections): those keep
+    // every pass, or its error would rest on too few of them.
     double ad = 0, bd = 0, md = 0;
     floor[k] = parts(t.diff, t.rest_diff, t.split_diff, ad, bd, md) && bd > 0
                    ? (bd + md) / (2 * bd + md)
-                   : 1.0;
+                   : kRarePathSplit;
   }
   const std::vector<double> balanced = balanced_splits(a, b, m, c_local, c_split);
   for (std::size_t k = 0; k < n_det; ++k) {

@@ -23,7 +23,6 @@
 // split_k = sqrt((V_S / c_S) / (V_L / c_L)) (V: per-history variances of the specular and
 // local parts at detector k, c: their work in rays cast), from the pilot round.
 
-#include <algorithm>
 #include <vector>
 
 #include "scene/scene.h"
@@ -35,15 +34,7 @@ namespace stokeslux {
 
 class CompleteEstimator : public Estimator {
  public:
-  CompleteEstimator(const Scene& scene, const TransportOptions& options)
-      : scene_(scene),
-        options_(options),
-        local_(scene, options),
-        walker_(scene, options),
-        split_(scene.detectors.size(), options.specular_split > 0 ? options.specular_split : 1),
-        specular_part_(
-            std::any_of(scene.materials.begin(), scene.materials.end(),
-                        [](const Material& m) { return m.has_delta() || m.has_null(); })) {}
+  CompleteEstimator(const Scene& scene, const TransportOptions& options);
   // scores.local_* receive the local-estimate part alone.
   void trace(Rng& rng, HistoryScores& scores, PathCounters& counters) const override;
   void balance(const std::vector<DetectorTally>& tallies, std::uint64_t n,
@@ -63,6 +54,9 @@ class CompleteEstimator : public Estimator {
   BackwardWalker walker_;
   std::vector<double> split_;  // passes per history, per detector
   bool specular_part_;         // some material has a delta or null lobe
+  // The point-like lights seen at each detector through mirror images: no random number
+  // is drawn for them, so they are a constant of the run.
+  std::vector<WalkScore> point_images_;
 };
 
 }  // namespace stokeslux
