@@ -205,7 +205,12 @@ void CompleteEstimator::balance(const std::vector<DetectorTally>& tallies, std::
   for (std::size_t k = 0; k < n_det; ++k) {
     const DetectorTally& t = tallies[k];
     parts(options_.polarized ? t.pol : t.scalar, t.rest, t.split, a[k], b[k], m[k]);
-    if (!(options_.polarized && options_.scalar) || t.split_diff.sum2 == 0) continue;
+    if (!(options_.polarized && options_.scalar)) continue;
+    // No dE to protect where the pilot bounds it (4 standard errors) below a millionth of
+    // the illuminance: rounding, not polarization (one reflection, or no specular path).
+    const double e = std::fabs((options_.polarized ? t.pol : t.scalar).mean(n));
+    const double d = t.split_diff.mean(n), d_err = t.split_diff.standard_error(n);
+    if (std::fabs(d) + 4 * d_err < 1e-6 * e) continue;
     // (b + m) / s - m = 2 b at s = (b + m) / (2 b + m). A dE the pilot could not yet
     // measure rests on rare paths (a light hit after several reflections): those keep
     // every pass, or its error would rest on too few of them.

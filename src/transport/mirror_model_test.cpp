@@ -81,8 +81,10 @@ TEST(MirrorModel, AgreesWithASeparateRunOfTheMirrorMaterial) {
         "{type: mix, specular: mirror, specular_fraction: 0.6, specular_reflectance: 0.5, "
         "diffuse_reflectance: 0.5}"},
        {"simulation.seed", "4"}});
-  const RunResult a = run(ride, EstimatorKind::complete, 100000);
-  const RunResult b = run(alone, EstimatorKind::complete, 100000);
+  // The mirror material's specular part is its strong one: the balance gives it several
+  // passes per history (specular_split), so fewer histories reach the same errors.
+  const RunResult a = run(ride, EstimatorKind::complete, 30000);
+  const RunResult b = run(alone, EstimatorKind::complete, 30000);
   for (std::size_t i = 0; i < a.detectors.size(); ++i) {
     const Estimate &x = a.detectors[i].mirror, &y = b.detectors[i].scalar;
     EXPECT_NEAR(x.mean, y.mean, 4 * std::hypot(x.err, y.err)) << i;
