@@ -52,7 +52,6 @@ class SceneBuilder {
           "finds it",
           estimator_name(est), list));
     }
-    out.warnings = warnings_;
     if (out.settings.transport.mirror_model) {
       if (!out.settings.transport.scalar)
         r_.fail(root["simulation"], "simulation.compare_mirror",
@@ -60,10 +59,36 @@ class SceneBuilder {
       out.scene.set_mirror_model(out.settings.compare_mirror);
     }
     out.scene.build();
+    limit_chain_depth(out);
+    out.warnings = warnings_;
     return out;
   }
 
  private:
+  // Chains of k >= 2 planar reflections are tried over every sequence of mirror planes,
+  // P (P - 1)^(k - 1) of them at each vertex: a curved glossy mesh (one plane per
+  // triangle) would make a run hang. The depth is lowered to the largest whose chains stay
+  // within kMaxChains, and said; single reflections go through the mirror tree and stay.
+  void limit_chain_depth(SceneFile& out) {
+    constexpr double kMaxChains = 1e5;
+    int& depth = out.settings.transport.specular_chain_depth;
+    const double planes = static_cast<double>(out.scene.mirrors.size());
+    double chains = planes;
+    int fits = std::min(depth, 1);
+    for (int k = 2; k <= depth; ++k) {
+      chains *= planes - 1;
+      if (chains > kMaxChains) break;
+      fits = k;
+    }
+    if (fits == depth) return;
+    warnings_.push_back(fmt::format(
+        "simulation.specular_chain_depth {} lowered to {}: the scene's {} mirror planes make "
+        "{:.3g} chains of {} reflections at every vertex; longer chains reach area lights only "
+        "by hitting them, and point-like lights not at all (estimator: direct finds them)",
+        depth, fits, out.scene.mirrors.size(), chains, fits + 1));
+    depth = fits;
+  }
+
   void materials(const YAML::Node& node, Scene& scene) {
     const std::string path = "materials";
     materials_ = &scene.materials;

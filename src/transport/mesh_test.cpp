@@ -305,5 +305,34 @@ simulation: {{seed: 5}}
   }
 }
 
+// Chains of two or more reflections are tried over every sequence of mirror planes: a
+// curved glossy mesh of 400 triangles would make 160,000 chains of two at every vertex.
+// The depth asked for is lowered and the run says so; a glossy box keeps it.
+TEST(Mesh, ChainDepthIsLoweredWhereCurvedMeshesWouldMakeTooManyChains) {
+  std::string obj;
+  for (int i = 0; i <= 20; ++i)
+    for (int j = 0; j <= 20; ++j)  // a bumpy sheet: no two triangles coplanar
+      obj += fmt::format("v {} {} {}\n", 0.1 + 0.04 * i, 0.1 + 0.04 * j,
+                         0.3 + 0.01 * std::sin(1.3 * i + 0.7 * j * j));
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 10; ++j) {
+      const int a = i * 21 + j + 1;
+      obj += fmt::format("f {} {} {}\nf {} {} {}\n", a, a + 21, a + 1, a + 1, a + 21, a + 22);
+    }
+  const fs::path path = write_obj("bumpy.obj", obj);
+  std::string text = testing::kPaperRoom;
+  text.replace(
+      text.find("surfaces:\n"), 10,
+      fmt::format("surfaces:\n  - {{type: mesh, file: {}, material: wall}}\n", path.string()));
+  const SceneFile f = load_scene_text(text, "bumpy", {{"simulation.specular_chain_depth", "3"}});
+  EXPECT_GE(f.scene.mirrors.size(), 400u);
+  EXPECT_EQ(f.settings.transport.specular_chain_depth, 1);
+  ASSERT_FALSE(f.warnings.empty());
+  EXPECT_NE(f.warnings.back().find("specular_chain_depth 3 lowered to 1"), std::string::npos);
+  const SceneFile box = testing::paper_room({{"simulation.specular_chain_depth", "3"}});
+  EXPECT_EQ(box.settings.transport.specular_chain_depth, 3);
+  EXPECT_TRUE(box.warnings.empty());
+}
+
 }  // namespace
 }  // namespace stokeslux
