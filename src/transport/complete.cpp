@@ -62,6 +62,19 @@ std::uint64_t work(const PathCounters& c) {
   return c.collisions + c.shadow_rays + c.mirror_nodes / 3;
 }
 
+// Whether some surface (a primitive or a mesh triangle) has a delta or null lobe: without
+// one the specular part is empty. Materials no surface uses do not count.
+bool has_specular_surface(const Scene& scene) {
+  const auto specular = [&](int m) {
+    return m >= 0 && (scene.materials[m].has_delta() || scene.materials[m].has_null());
+  };
+  for (const Primitive& p : scene.primitives)
+    if (specular(p.material)) return true;
+  for (const TriangleMesh& mesh : scene.meshes)
+    if (std::any_of(mesh.materials.begin(), mesh.materials.end(), specular)) return true;
+  return false;
+}
+
 }  // namespace
 
 CompleteEstimator::CompleteEstimator(const Scene& scene, const TransportOptions& options)
@@ -70,8 +83,7 @@ CompleteEstimator::CompleteEstimator(const Scene& scene, const TransportOptions&
       local_(scene, options),
       walker_(scene, options),
       split_(scene.detectors.size(), options.specular_split > 0 ? options.specular_split : 1),
-      specular_part_(std::any_of(scene.materials.begin(), scene.materials.end(),
-                                 [](const Material& m) { return m.has_delta() || m.has_null(); })),
+      specular_part_(has_specular_surface(scene)),
       point_images_(scene.detectors.size()) {
   if (!walker_.uses_images()) return;
   Rng unused(0, 0);
