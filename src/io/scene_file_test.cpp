@@ -119,6 +119,16 @@ void expect_bad_cases(const char* text, const char* name, const BadCase (&cases)
   }
 }
 
+TEST(SceneFile, SpecularSplitIsAutoOrAPassCount) {
+  EXPECT_EQ(load_scene_text(kGood, "good.yaml").settings.transport.specular_split, 0);
+  EXPECT_EQ(load_scene_text(kGood, "good.yaml", {{"simulation.specular_split", "auto"}})
+                .settings.transport.specular_split,
+            0);
+  EXPECT_EQ(load_scene_text(kGood, "good.yaml", {{"simulation.specular_split", "0.25"}})
+                .settings.transport.specular_split,
+            0.25);
+}
+
 TEST(SceneFile, EveryBadInputNamesFileLineAndColumn) {
   const BadCase cases[] = {
       {"unknown key",
@@ -175,6 +185,22 @@ TEST(SceneFile, EveryBadInputNamesFileLineAndColumn) {
        {{"simulation.estimator", "exact"}},
        "--set simulation.estimator=exact",
        "local, complete, backward, direct"},
+      {"split of zero",
+       {{"simulation.specular_split", "0"}},
+       "--set simulation.specular_split=0",
+       "must be in"},
+      {"split too large",
+       {{"simulation.specular_split", "100"}},
+       "--set simulation.specular_split=100",
+       "must be in"},
+      {"split not a number",
+       {{"simulation.specular_split", "many"}},
+       "--set simulation.specular_split=many",
+       "expected a number"},
+      {"chain depth too large",
+       {{"simulation.specular_chain_depth", "5"}},
+       "--set simulation.specular_chain_depth=5",
+       "must be in"},
       {"out of range index",
        {{"surfaces.9.radius", "1"}},
        "--set surfaces.9.radius=1",
