@@ -149,4 +149,47 @@ bool MirrorTree::may_reflect(const Node& n, const Vec3& x, const Vec3& L) const 
   return true;
 }
 
+bool MirrorTree::prepare_points(const std::vector<Vec3>& points, std::size_t max_entries) {
+  point_cones_.clear();
+  if (nodes_.empty() || points.empty() || points.size() * nodes_.size() > max_entries) return false;
+  point_cones_.resize(points.size() * nodes_.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (std::size_t k = 0; k < nodes_.size(); ++k) {
+      const Node& n = nodes_[k];
+      DirectionCone& c = point_cones_[i * nodes_.size() + k];
+      const Vec3 from = n.center - points[i];
+      const double d = length(from);
+      if (d <= n.radius) continue;  // the point inside the node's sphere: unbounded
+      // Light from L arrives at the node's points within asin(r / d) of w; reflection in a
+      // plane is an isometry, and planes whose normals (as lines) are within theta of the
+      // axis turn a reflected direction by at most 2 theta: within 2 theta + asin(r / d)
+      // of w reflected in the axis.
+      const Vec3 w = from / d;
+      const double theta = std::atan2(n.sin_cone, n.cos_cone);
+      const double spread = 2 * theta + std::asin(std::min(1.0, n.radius / d)) + 1e-9;
+      if (spread >= std::numbers::pi) continue;
+      c.axis = normalize(w - 2 * dot(w, n.axis) * n.axis);
+      c.angle = spread;
+      c.cos_cone = std::cos(spread);
+      c.sin_cone = std::sin(spread);
+    }
+  return true;
+}
+
+bool MirrorTree::may_reach(const Node& n, const DirectionCone& c, const Vec3& x) const {
+  if (c.cos_cone <= -1) return true;
+  const Vec3 to_x = x - n.center;
+  const double d2 = length_squared(to_x), r2 = n.radius * n.radius;
+  if (d2 <= r2) return true;
+  // From the node's points x lies within asin(r / d) of its direction from the centre:
+  // reachable only if that direction is within the cone's angle plus asin(r / d) of the
+  // axis. cos(a + b) = cos a cos b - sin a sin b, multiplied through by d.
+  // Past 180 degrees every direction is reachable (only a cone wider than 90 degrees can
+  // get there, since asin(r / d) <= 90 degrees).
+  if (c.angle >= std::numbers::pi / 2 &&
+      c.angle + std::asin(n.radius / std::sqrt(d2)) >= std::numbers::pi)
+    return true;
+  return dot(to_x, c.axis) >= c.cos_cone * std::sqrt(d2 - r2) - c.sin_cone * n.radius;
+}
+
 }  // namespace stokeslux

@@ -24,9 +24,18 @@ class MirrorTree {
   bool empty() const { return nodes_.empty(); }
 
   // Calls visit(plane index) for every plane that may reflect light from L to x; returns
-  // the number of nodes tested (work, for balancing estimators).
+  // the number of nodes tested (work, for balancing estimators). With `fixed` the index
+  // of a point given to prepare_points() (L must be that point), the tighter cones of
+  // reflected directions are used.
   template <class Visit>
-  long for_each_candidate(const Vec3& x, const Vec3& L, Visit&& visit) const;
+  long for_each_candidate(const Vec3& x, const Vec3& L, Visit&& visit, int fixed = -1) const;
+
+  // For light points that do not move (point-like lights): per node, the cone of the
+  // directions in which its planes can reflect light from the point. A plane reflects
+  // light from L to x only along such a direction, so the test at x has one spread (that
+  // of x's direction over the node) instead of two. Skipped (false) when it would take
+  // more than `max_entries` node-point pairs.
+  bool prepare_points(const std::vector<Vec3>& points, std::size_t max_entries = 4000000);
 
  private:
   struct Node {
@@ -38,25 +47,36 @@ class MirrorTree {
     int first = 0, count = 0;  // leaves: order_[first, first + count)
   };
   bool may_reflect(const Node& n, const Vec3& x, const Vec3& L) const;
+  // The reflected directions of node k for a fixed point: within the cone about `axis`
+  // (cos_cone <= -1: unbounded).
+  struct DirectionCone {
+    Vec3 axis;
+    double angle = 0, cos_cone = -1, sin_cone = 0;
+  };
+  bool may_reach(const Node& n, const DirectionCone& c, const Vec3& x) const;
   int build_node(std::vector<int>& items, int lo, int hi);
 
   std::vector<Node> nodes_;
   std::vector<int> order_;
   std::vector<Vec3> centers_, normals_;
   std::vector<double> radii_;
+  std::vector<DirectionCone> point_cones_;  // point i, node k at [i * nodes_.size() + k]
 };
 
 template <class Visit>
-long MirrorTree::for_each_candidate(const Vec3& x, const Vec3& L, Visit&& visit) const {
+long MirrorTree::for_each_candidate(const Vec3& x, const Vec3& L, Visit&& visit, int fixed) const {
   if (nodes_.empty()) return 0;
+  const DirectionCone* cones =
+      fixed >= 0 && !point_cones_.empty() ? &point_cones_[fixed * nodes_.size()] : nullptr;
   int stack[64];
   int top = 0;
   long tested = 0;
   stack[top++] = 0;
   while (top > 0) {
-    const Node& n = nodes_[stack[--top]];
+    const int k = stack[--top];
+    const Node& n = nodes_[k];
     ++tested;
-    if (!may_reflect(n, x, L)) continue;
+    if (cones ? !may_reach(n, cones[k], x) : !may_reflect(n, x, L)) continue;
     if (n.left < 0) {
       for (int i = n.first; i < n.first + n.count; ++i)
         visit(order_[i]);

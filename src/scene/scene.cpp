@@ -107,6 +107,15 @@ void Scene::build() {
   }
   mirrors = build_mirror_planes(primitives, meshes, specular, transmits);
   mirror_tree.build(mirrors, primitives);
+  // Point-like lights do not move: their reflected-direction cones are prepared once.
+  std::vector<Vec3> fixed;
+  mirror_point_slot.assign(lights.size(), -1);
+  for (std::size_t i = 0; i < lights.size(); ++i)
+    if (!lights[i].has_area()) {
+      mirror_point_slot[i] = static_cast<int>(fixed.size());
+      fixed.push_back(lights[i].center);
+    }
+  if (!mirror_tree.prepare_points(fixed)) mirror_point_slot.assign(lights.size(), -1);
 }
 
 double Scene::mirror_distance(const MirrorPlane& f, const Ray& ray, double t_max,

@@ -60,7 +60,9 @@ struct Scene {
   std::vector<TriangleMesh> meshes;
   std::shared_ptr<const MeshAccelerator> accelerator;  // built by build() when there are meshes
   std::vector<MirrorPlane> mirrors;                    // planar specular surfaces, built by build()
-  MirrorTree mirror_tree;   // over `mirrors`, for one-reflection point-light images
+  MirrorTree mirror_tree;  // over `mirrors`, for one-reflection point-light images
+  // Per light, its point's index in the tree's prepared points (-1: area light, or none).
+  std::vector<int> mirror_point_slot;
   bool has_sheets = false;  // some material has a null (direction-preserving) lobe
 
   // Distance along `ray` to mirror plane f within (0, t_max) where the plane's surface is

@@ -176,17 +176,20 @@ void BackwardWalker::connect_via_mirrors(const Vec3& x, int primitive, const Vec
   ImageTarget target;
   // One reflection: only the planes whose normals can be the half vector between the
   // directions to x and to the light's point (the tree; every plane when there is none).
-  const auto one_reflection = [&](const ImageTarget& t) {
+  const auto one_reflection = [&](const ImageTarget& t, int fixed) {
     auto one = [&](const int* chain) {
       connect_chain(x, primitive, n, response, t, chain, 1, score, mirror_ratio, counters);
     };
     if (scene_.mirror_tree.empty()) {
       for_each_chain(1, primitive, one);
     } else {
-      counters.mirror_nodes += scene_.mirror_tree.for_each_candidate(x, t.point, [&](int plane) {
-        const MirrorPlane& f = scene_.mirrors[plane];
-        if (f.primitive < 0 || f.primitive != primitive) one(&plane);
-      });
+      counters.mirror_nodes += scene_.mirror_tree.for_each_candidate(
+          x, t.point,
+          [&](int plane) {
+            const MirrorPlane& f = scene_.mirrors[plane];
+            if (f.primitive < 0 || f.primitive != primitive) one(&plane);
+          },
+          fixed);
     }
   };
   // Point-like lights, each of them: no path can hit one, so images are their only route
@@ -195,7 +198,8 @@ void BackwardWalker::connect_via_mirrors(const Vec3& x, int primitive, const Vec
     const Light& light = scene_.lights[li];
     if (light.has_area()) continue;
     target = {light.center, static_cast<int>(li), 0};
-    one_reflection(target);
+    one_reflection(target,
+                   li < scene_.mirror_point_slot.size() ? scene_.mirror_point_slot[li] : -1);
     for (int k = 2; k <= depth; ++k)
       for_each_chain(k, primitive, [&](const int* chain) {
         connect_chain(x, primitive, n, response, target, chain, k, score, mirror_ratio, counters);
@@ -207,7 +211,7 @@ void BackwardWalker::connect_via_mirrors(const Vec3& x, int primitive, const Vec
     const LightPoint lp =
         scene_.sample_area_light_point(rng.uniform(), rng.uniform(), rng.uniform());
     target = {lp.point, lp.light, lp.pdf_area};
-    one_reflection(target);
+    one_reflection(target, -1);
     for (int k = 2; k <= depth; ++k)
       for_each_chain(k, primitive, [&](const int* chain) {
         connect_chain(x, primitive, n, response, target, chain, k, score, mirror_ratio, counters);
