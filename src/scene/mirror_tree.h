@@ -34,8 +34,8 @@ class MirrorTree {
   // directions in which its planes can reflect light from the point. A plane reflects
   // light from L to x only along such a direction, so the test at x has one spread (that
   // of x's direction over the node) instead of two. Skipped (false) when it would take
-  // more than `max_entries` node-point pairs.
-  bool prepare_points(const std::vector<Vec3>& points, std::size_t max_entries = 4000000);
+  // more than `max_entries` node-point pairs (56 bytes each).
+  bool prepare_points(const std::vector<Vec3>& points, std::size_t max_entries = 1000000);
 
  private:
   struct Node {
