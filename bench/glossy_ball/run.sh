@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# The glossy-mesh benchmark: histories per second of `complete` with the ball silver and
-# matte, alternated five times on one thread, medians and their ratio. Builds in Release.
+# The glossy-mesh benchmark: `complete` with the ball silver and matte, alternated five
+# times on one thread; medians of histories per second and of the figure of merit of the
+# worst floor point (FOM = 1 / (R^2 T), R its relative error of E_pol), and their ratios.
+# Builds in Release.
 set -euo pipefail
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 ROOT="$HERE/../.."
@@ -9,14 +11,25 @@ BUILD_DIR="${BUILD_DIR:-$ROOT/build}"
 install_missing_packages
 build_stokeslux "$BUILD_DIR" >/dev/null
 [ -f "$HERE/ball.obj" ] || python3 "$HERE/make_ball.py"
-rate() {
-  "$BUILD_DIR/src/cli/stokeslux" run "$HERE/ball_$1.yaml" --threads 1 2>&1 |
-    sed -nE 's/.*histories in .* \(([0-9.e+]+) histories\/s\).*/\1/p'
-}
-python3 - "$(for i in 1 2 3 4 5; do echo "$(rate silver) $(rate matte)"; done)" <<'PY'
-import statistics, sys
-rows = [tuple(map(float, l.split())) for l in sys.argv[1].splitlines()]
-s = statistics.median(r[0] for r in rows)
-m = statistics.median(r[1] for r in rows)
-print(f"glossy silver ball: {s:.3g} histories/s; matte: {m:.3g}; matte / silver = {m / s:.2f}")
+OUT="$(mktemp -d)"
+trap 'rm -rf "$OUT"' EXIT
+for i in 1 2 3 4 5; do
+  for m in silver matte; do
+    "$BUILD_DIR/src/cli/stokeslux" run "$HERE/ball_$m.yaml" --threads 1 \
+      --out "$OUT/${m}_$i.json" >/dev/null 2>&1
+  done
+done
+python3 - "$OUT" <<'PY'
+import glob, json, statistics, sys
+def figures(m):
+    rate, fom = [], []
+    for f in glob.glob(f"{sys.argv[1]}/{m}_*.json"):
+        d = json.load(open(f))
+        worst = max(x["E_pol_err"] / x["E_pol"] for x in d["detectors"])
+        rate.append(d["histories"] / d["seconds"])
+        fom.append(1 / (worst * worst * d["seconds"]))
+    return statistics.median(rate), statistics.median(fom)
+(rs, fs), (rm, fm) = figures("silver"), figures("matte")
+print(f"histories/s: silver {rs:.3g}, matte {rm:.3g}, matte / silver {rm / rs:.2f}")
+print(f"FOM of the worst point: silver {fs:.3g}, matte {fm:.3g}, matte / silver {fm / fs:.2f}")
 PY

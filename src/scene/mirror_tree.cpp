@@ -83,7 +83,7 @@ int MirrorTree::build_node(std::vector<int>& items, int lo, int hi) {
   node.sin_cone = std::sin(std::min(cone + 1e-9, std::numbers::pi / 2));
   node.first = lo;
   node.count = hi - lo;
-  if (hi - lo > 4) {
+  if (hi - lo > 1) {
     // Split at the median along the widest extent of the centres.
     Vec3 lo_b{1e300, 1e300, 1e300}, hi_b{-1e300, -1e300, -1e300};
     for (int i = lo; i < hi; ++i) {
@@ -157,6 +157,8 @@ bool MirrorTree::prepare_points(const std::vector<Vec3>& points, std::size_t max
     for (std::size_t k = 0; k < nodes_.size(); ++k) {
       const Node& n = nodes_[k];
       DirectionCone& c = point_cones_[i * nodes_.size() + k];
+      c.center = n.center;
+      c.radius = n.radius;
       const Vec3 from = n.center - points[i];
       const double d = length(from);
       if (d <= n.radius) continue;  // the point inside the node's sphere: unbounded
@@ -169,27 +171,25 @@ bool MirrorTree::prepare_points(const std::vector<Vec3>& points, std::size_t max
       const double spread = 2 * theta + std::asin(std::min(1.0, n.radius / d)) + 1e-9;
       if (spread >= std::numbers::pi) continue;
       c.axis = normalize(w - 2 * dot(w, n.axis) * n.axis);
-      c.angle = spread;
+      c.wide_sin2 = spread >= std::numbers::pi / 2 ? std::sin(spread) * std::sin(spread) : 2.0;
       c.cos_cone = std::cos(spread);
       c.sin_cone = std::sin(spread);
     }
   return true;
 }
 
-bool MirrorTree::may_reach(const Node& n, const DirectionCone& c, const Vec3& x) const {
+bool MirrorTree::may_reach(const DirectionCone& c, const Vec3& x) {
   if (c.cos_cone <= -1) return true;
-  const Vec3 to_x = x - n.center;
-  const double d2 = length_squared(to_x), r2 = n.radius * n.radius;
+  const Vec3 to_x = x - c.center;
+  const double d2 = length_squared(to_x), r2 = c.radius * c.radius;
   if (d2 <= r2) return true;
   // From the node's points x lies within asin(r / d) of its direction from the centre:
   // reachable only if that direction is within the cone's angle plus asin(r / d) of the
   // axis. cos(a + b) = cos a cos b - sin a sin b, multiplied through by d.
-  // Past 180 degrees every direction is reachable (only a cone wider than 90 degrees can
-  // get there, since asin(r / d) <= 90 degrees).
-  if (c.angle >= std::numbers::pi / 2 &&
-      c.angle + std::asin(n.radius / std::sqrt(d2)) >= std::numbers::pi)
-    return true;
-  return dot(to_x, c.axis) >= c.cos_cone * std::sqrt(d2 - r2) - c.sin_cone * n.radius;
+  // Past 180 degrees every direction is reachable: a + asin(r / d) >= pi, only for a cone
+  // wider than 90 degrees, where it reads r^2 >= d^2 sin^2(pi - a).
+  if (r2 >= d2 * c.wide_sin2) return true;
+  return dot(to_x, c.axis) >= c.cos_cone * std::sqrt(d2 - r2) - c.sin_cone * c.radius;
 }
 
 }  // namespace stokeslux

@@ -49,11 +49,15 @@ class MirrorTree {
   bool may_reflect(const Node& n, const Vec3& x, const Vec3& L) const;
   // The reflected directions of node k for a fixed point: within the cone about `axis`
   // (cos_cone <= -1: unbounded).
+  // The node's sphere is copied in, so that the traversal reads one record per test.
   struct DirectionCone {
+    Vec3 center;
+    double radius = 0;
     Vec3 axis;
-    double angle = 0, cos_cone = -1, sin_cone = 0;
+    double cos_cone = -1, sin_cone = 0;
+    double wide_sin2 = 2;  // sin^2(pi - angle) for a cone wider than 90 degrees, else 2
   };
-  bool may_reach(const Node& n, const DirectionCone& c, const Vec3& x) const;
+  static bool may_reach(const DirectionCone& c, const Vec3& x);
   int build_node(std::vector<int>& items, int lo, int hi);
 
   std::vector<Node> nodes_;
@@ -74,9 +78,9 @@ long MirrorTree::for_each_candidate(const Vec3& x, const Vec3& L, Visit&& visit,
   stack[top++] = 0;
   while (top > 0) {
     const int k = stack[--top];
-    const Node& n = nodes_[k];
     ++tested;
-    if (cones ? !may_reach(n, cones[k], x) : !may_reflect(n, x, L)) continue;
+    if (cones ? !may_reach(cones[k], x) : !may_reflect(nodes_[k], x, L)) continue;
+    const Node& n = nodes_[k];
     if (n.left < 0) {
       for (int i = n.first; i < n.first + n.count; ++i)
         visit(order_[i]);
