@@ -22,7 +22,8 @@ void MirrorTree::build(const std::vector<MirrorPlane>& planes,
   centers_.clear();
   normals_.clear();
   radii_.clear();
-  if (planes.empty()) return;
+  // A few planes are tried faster one by one than through a tree (a box has six).
+  if (planes.size() <= kMinPlanes) return;
   for (const MirrorPlane& p : planes) {
     Vec3 c = p.point;
     double r = 0;

@@ -20,6 +20,7 @@ namespace stokeslux {
 
 class MirrorTree {
  public:
+  static constexpr std::size_t kMinPlanes = 16;  // up to this many, no tree (empty())
   void build(const std::vector<MirrorPlane>& planes, const std::vector<Primitive>& primitives);
   bool empty() const { return nodes_.empty(); }
 
