@@ -399,7 +399,7 @@ class SceneBuilder {
 
   // Six one-sided rectangles whose normals face into (inward) or out of the box.
   static void add_box(Scene& scene, const Vec3& lo, const Vec3& hi, int material, bool inward) {
-    scene.boxes.push_back({lo, hi, static_cast<int>(scene.primitives.size())});
+    scene.boxes.emplace_back(lo, hi, static_cast<int>(scene.primitives.size()));
     const Vec3 c = 0.5 * (lo + hi), h = 0.5 * (hi - lo);
     const Vec3 e[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     for (int a = 0; a < 3; ++a) {

@@ -33,13 +33,18 @@ struct LightPoint {
 // An axis-aligned box whose six faces are the primitives first to first + 5. No segment
 // between two points of a closed convex body crosses its surface, so a shadow ray with
 // both ends in the box (a room and what lies in it) skips the six faces.
+// Points on the faces count as held: the bounds are widened once, by 1e-7 of the box's size.
 struct BoxFaces {
-  Vec3 lo, hi;
+  Vec3 lo, hi;  // widened
   int first = 0;
+  BoxFaces(const Vec3& box_lo, const Vec3& box_hi, int first_face) : first(first_face) {
+    const Vec3 size = box_hi - box_lo;
+    const double eps = 1e-7 * (1 + std::max({size.x, size.y, size.z}));
+    lo = box_lo - Vec3{eps, eps, eps};
+    hi = box_hi + Vec3{eps, eps, eps};
+  }
   bool holds(const Vec3& p) const {
-    const double eps = 1e-7 * (1 + std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z}));
-    return p.x >= lo.x - eps && p.x <= hi.x + eps && p.y >= lo.y - eps && p.y <= hi.y + eps &&
-           p.z >= lo.z - eps && p.z <= hi.z + eps;
+    return p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y && p.z >= lo.z && p.z <= hi.z;
   }
 };
 
