@@ -150,8 +150,10 @@ bool MirrorTree::may_reflect(const Node& n, const Vec3& x, const Vec3& L) const 
   return true;
 }
 
-bool MirrorTree::prepare_points(const std::vector<Vec3>& points, std::size_t max_entries) {
+bool MirrorTree::prepare_points(const std::vector<Vec3>& points, std::size_t max_entries,
+                                const Vec3* lo, const Vec3* hi) {
   point_cones_.clear();
+  grids_.reset();
   if (nodes_.empty() || points.empty() || points.size() * nodes_.size() > max_entries) return false;
   point_cones_.resize(points.size() * nodes_.size());
   for (std::size_t i = 0; i < points.size(); ++i)
@@ -176,13 +178,61 @@ bool MirrorTree::prepare_points(const std::vector<Vec3>& points, std::size_t max
       c.cos_cone = std::cos(spread);
       c.sin_cone = std::sin(spread);
     }
+  if (lo && hi) {
+    const std::size_t cells = std::min<std::size_t>(1 << 18, (1 << 22) / points.size());
+    if (cells >= 64) {
+      grids_ = std::make_shared<Grids>();
+      for (std::size_t i = 0; i < points.size(); ++i)
+        grids_->per_point.push_back(
+            std::make_unique<CandidateGrid>(*lo, *hi, cells, &grids_->budget));
+    }
+  }
   return true;
 }
 
-bool MirrorTree::may_reach(const DirectionCone& c, const Vec3& x) {
+long MirrorTree::collect(int fixed, const Vec3& x, double extra, std::vector<int>& out) const {
+  const DirectionCone* cones = &point_cones_[fixed * nodes_.size()];
+  int stack[64];
+  int top = 0;
+  long tested = 0;
+  stack[top++] = 0;
+  // The traversal of for_each_candidate, in the same order.
+  while (top > 0) {
+    const int k = stack[--top];
+    ++tested;
+    if (!may_reach(cones[k], x, extra)) continue;
+    const Node& n = nodes_[k];
+    if (n.left < 0 || top + 2 > 64) {
+      out.push_back(k);
+    } else {
+      stack[top++] = n.left;
+      stack[top++] = n.right;
+    }
+  }
+  return tested;
+}
+
+const std::vector<int>* MirrorTree::cell_candidates(int fixed, const Vec3& x) const {
+  if (!grids_ || point_cones_.empty()) return nullptr;
+  const CandidateGrid& grid = *grids_->per_point[fixed];
+  const long cell = grid.cell_of(x);
+  if (cell < 0) return nullptr;
+  thread_local std::vector<int> scratch;
+  return &grid.list(
+      cell,
+      [&](std::vector<int>& out) {
+        collect(fixed, grid.cell_center(cell), grid.cell_reach(), out);
+      },
+      scratch);
+}
+
+bool MirrorTree::may_reach(const DirectionCone& c, const Vec3& x, double extra) {
   if (c.cos_cone <= -1) return true;
+  // A point within `extra` of x lies within asin((r + extra) / d) of the direction from the
+  // centre to x, seen from the node's points: the node's sphere widened by extra.
+  const double radius = c.radius + extra;
   const Vec3 to_x = x - c.center;
-  const double d2 = length_squared(to_x), r2 = c.radius * c.radius;
+  const double d2 = length_squared(to_x), r2 = radius * radius;
   if (d2 <= r2) return true;
   // From the node's points x lies within asin(r / d) of its direction from the centre:
   // reachable only if that direction is within the cone's angle plus asin(r / d) of the
@@ -190,7 +240,7 @@ bool MirrorTree::may_reach(const DirectionCone& c, const Vec3& x) {
   // Past 180 degrees every direction is reachable: a + asin(r / d) >= pi, only for a cone
   // wider than 90 degrees, where it reads r^2 >= d^2 sin^2(pi - a).
   if (r2 >= d2 * c.wide_sin2) return true;
-  return dot(to_x, c.axis) >= c.cos_cone * std::sqrt(d2 - r2) - c.sin_cone * c.radius;
+  return dot(to_x, c.axis) >= c.cos_cone * std::sqrt(d2 - r2) - c.sin_cone * radius;
 }
 
 }  // namespace stokeslux

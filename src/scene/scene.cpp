@@ -2,6 +2,7 @@
 
 #include "optics/interaction.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace stokeslux {
@@ -115,7 +116,25 @@ void Scene::build() {
       mirror_point_slot[i] = static_cast<int>(fixed.size());
       fixed.push_back(lights[i].center);
     }
-  if (!mirror_tree.prepare_points(fixed)) mirror_point_slot.assign(lights.size(), -1);
+  // The walks' vertices lie on the surfaces: their box bounds the grids of candidates.
+  Vec3 lo{kInfinity, kInfinity, kInfinity}, hi = -lo;
+  const auto extend = [&](const Vec3& p, double r) {
+    lo = {std::min(lo.x, p.x - r), std::min(lo.y, p.y - r), std::min(lo.z, p.z - r)};
+    hi = {std::max(hi.x, p.x + r), std::max(hi.y, p.y + r), std::max(hi.z, p.z + r)};
+  };
+  for (const Primitive& p : primitives)
+    extend(p.center, p.kind == ShapeKind::rect ? std::hypot(p.half_u, p.half_v) : p.radius);
+  for (const TriangleMesh& m : meshes)
+    for (const Vec3& v : m.vertices)
+      extend(v, 0);
+  const bool bounded = lo.x <= hi.x && std::isfinite(lo.x + lo.y + lo.z + hi.x + hi.y + hi.z);
+  if (bounded) {
+    const double pad = 1e-6 * std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z, 1.0});
+    extend(lo, pad);
+    extend(hi, pad);
+  }
+  if (!mirror_tree.prepare_points(fixed, 1000000, bounded ? &lo : nullptr, bounded ? &hi : nullptr))
+    mirror_point_slot.assign(lights.size(), -1);
 }
 
 double Scene::mirror_distance(const MirrorPlane& f, const Ray& ray, double t_max,

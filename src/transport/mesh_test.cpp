@@ -292,16 +292,25 @@ simulation: {{seed: 5}}
   EXPECT_GT(with_tree.scene.mirrors.size(), 1000u);
   SceneFile every = with_tree;
   every.scene.mirror_tree = MirrorTree{};
+  // The tree walked at every vertex, without the grid of cells that lists each cell's
+  // candidates once: the same planes in the same order, the same numbers to the last bit.
+  SceneFile no_grid = with_tree;
+  ASSERT_TRUE(no_grid.scene.mirror_tree.prepare_points({with_tree.scene.lights[0].center}));
   for (EstimatorKind k : {EstimatorKind::complete, EstimatorKind::backward}) {
-    const RunResult a = run(with_tree, k, 300);
-    const RunResult b = run(every, k, 300);
+    const RunResult a = run(with_tree, k, 3000);
+    const RunResult b = run(every, k, 3000);
+    const RunResult c = run(no_grid, k, 3000);
     for (int i = 0; i < 3; ++i) {
       EXPECT_NEAR(a.detectors[i].pol.mean, b.detectors[i].pol.mean, 1e-12 * b.detectors[i].pol.mean)
           << estimator_name(k) << " " << i;
       EXPECT_NEAR(a.detectors[i].scalar.mean, b.detectors[i].scalar.mean,
                   1e-12 * b.detectors[i].scalar.mean);
+      EXPECT_EQ(a.detectors[i].pol.mean, c.detectors[i].pol.mean) << estimator_name(k) << " " << i;
+      EXPECT_EQ(a.detectors[i].pol.err, c.detectors[i].pol.err);
+      EXPECT_EQ(a.detectors[i].scalar.mean, c.detectors[i].scalar.mean);
     }
     EXPECT_GT(b.detectors[2].pol.mean, 0);
+    EXPECT_LT(a.counters.mirror_nodes, c.counters.mirror_nodes) << estimator_name(k);
   }
 }
 
