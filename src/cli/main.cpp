@@ -10,6 +10,7 @@
 #include "cli/run_command.h"
 #include "cli/sweep_command.h"
 #include "cli/usage_error.h"
+#include "run/runner.h"
 
 int main(int argc, char** argv) {
   using namespace stokeslux;
@@ -28,6 +29,9 @@ int main(int argc, char** argv) {
   } catch (const UsageError& e) {
     fmt::print(stderr, "stokeslux: error: {}\n", e.what());
     return kUsageErrorStatus;
+  } catch (const NonFiniteScore& e) {
+    fmt::print(stderr, "stokeslux: error: {}\n", e.what());
+    return 1;
   } catch (const std::exception& e) {
     fmt::print(stderr, "stokeslux: internal error: {}\n", e.what());
     return 1;

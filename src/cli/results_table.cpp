@@ -73,12 +73,88 @@ std::string results_table(const Scene& scene, const RunResult& r) {
   if (r.stop_reason == StopReason::target_rel_error)
     s += fmt::format("; stopped at the target relative error {:.3g} %",
                      100 * r.settings.target_rel_error);
+  if (r.stop_reason == StopReason::unscored)
+    s += fmt::format(
+        "; stopped short of the target relative error {:.3g} %: some target detectors were "
+        "never scored (below)",
+        100 * r.settings.target_rel_error);
   if (r.stop_reason == StopReason::time_limit)
     s += fmt::format("; stopped at the time limit of {}", format_duration(r.settings.time_limit));
   if (r.counters.truncated)
     s += fmt::format("; WARNING: {} histories hit the bounce limit (biased low)",
                      r.counters.truncated);
   return s + "\n";
+}
+
+std::string checks_table(const Scene& scene, const RunResult& r) {
+  std::size_t width = 8;
+  for (const PointDetector& d : scene.detectors)
+    width = std::max(width, d.name.size());
+  std::string s =
+      fmt::format("{:<{}}  {:>6}  {:>9}  {:>9}  {:>9}  {:>10}  {:>10}  {:>9}\n", "detector", width,
+                  "checks", "R", "VOV", "tail", "R decline", "FOM trend", "FOM");
+  const auto mark = [](double v, bool ok, const char* f) {
+    return fmt::format(fmt::runtime(f), v) + (ok ? " " : "!");
+  };
+  for (std::size_t i = 0; i < r.detectors.size(); ++i) {
+    const TallyChecks& c = r.detectors[i].checks;
+    const bool t = c.trends_judged();
+    s += fmt::format("{:<{}}  {:>6}  {:>9}  {:>9}  {:>9}  {:>10}  {:>10}  {:>9.3g}\n",
+                     scene.detectors[i].name, width,
+                     !c.scored  ? "never"
+                     : c.passed ? "passed"
+                                : "FAILED",
+                     mark(c.R, c.r_ok, "{:.3g}"), mark(c.vov, c.vov_ok, "{:.3g}"),
+                     mark(c.tail_slope, c.tail_ok, "{:.2f}"),
+                     t ? mark(c.r_decline, c.r_decline_ok, "{:.2f}") : std::string("-"),
+                     t ? mark(c.fom_trend, c.fom_trend_ok, "{:.2f}") : std::string("-"), c.fom);
+  }
+  return s +
+         "(R < 0.05, VOV < 0.1, tail slope >= 3, R decline -0.75..-0.25, |FOM trend| <= "
+         "0.5 over the second half; ! marks a failure, - not judged)\n";
+}
+
+std::vector<std::string> failed_checks(const Scene& scene, const RunResult& r) {
+  const auto reasons = [](const TallyChecks& c) {
+    std::vector<std::string> why;
+    if (!c.scored) return std::vector<std::string>{"never scored"};
+    if (!c.r_ok) why.push_back(fmt::format("R {:.3g} >= 0.05", c.R));
+    if (!c.vov_ok) why.push_back(fmt::format("VOV {:.3g} >= 0.1", c.vov));
+    if (!c.tail_ok) why.push_back(fmt::format("tail slope {:.2f} < 3", c.tail_slope));
+    if (c.trends_judged() && !c.r_decline_ok)
+      why.push_back(fmt::format("R falls as N^{:.2f}, not N^-0.5", c.r_decline));
+    if (c.trends_judged() && !c.fom_trend_ok)
+      why.push_back(fmt::format("FOM drifts as N^{:.2f}", c.fom_trend));
+    return why;
+  };
+  const auto line = [&](std::size_t i) {
+    const std::vector<std::string> why = reasons(r.detectors[i].checks);
+    std::string s = scene.detectors[i].name + ": ";
+    for (std::size_t k = 0; k < why.size(); ++k)
+      s += (k ? ", " : "") + why[k];
+    return s;
+  };
+  std::vector<std::string> out;
+  std::vector<int> grid_of(r.detectors.size(), -1);
+  for (std::size_t g = 0; g < scene.grids.size(); ++g)
+    for (std::size_t k = scene.grids[g].first;
+         k < scene.grids[g].first + static_cast<std::size_t>(scene.grids[g].nx) * scene.grids[g].ny;
+         ++k)
+      grid_of[k] = static_cast<int>(g);
+  for (std::size_t i = 0; i < r.detectors.size(); ++i)
+    if (grid_of[i] < 0 && !r.detectors[i].checks.passed) out.push_back(line(i));
+  // A grid's points in one line: how many failed, and the first of them.
+  for (std::size_t g = 0; g < scene.grids.size(); ++g) {
+    std::size_t failed = 0, first = 0;
+    const DetectorGrid& grid = scene.grids[g];
+    const std::size_t n = static_cast<std::size_t>(grid.nx) * grid.ny;
+    for (std::size_t k = grid.first; k < grid.first + n; ++k)
+      if (!r.detectors[k].checks.passed && failed++ == 0) first = k;
+    if (failed)
+      out.push_back(fmt::format("{} of the {} points of grid {} (run --checks for each; first {})",
+                                failed, n, grid.name, line(first)));
+  }
+  return out;
 }
 
 }  // namespace stokeslux

@@ -3,6 +3,7 @@
 // error), the relative difference and the direct part.
 
 #include <string>
+#include <vector>
 
 #include "scene/results.h"
 #include "scene/scene.h"
@@ -10,5 +11,10 @@
 namespace stokeslux {
 
 std::string results_table(const Scene& scene, const RunResult& r);
+
+// The statistical checks of every detector (`run --checks`), a line each.
+std::string checks_table(const Scene& scene, const RunResult& r);
+// "NAME: why" for each detector whose checks failed (the run's warnings).
+std::vector<std::string> failed_checks(const Scene& scene, const RunResult& r);
 
 }  // namespace stokeslux

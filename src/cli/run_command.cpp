@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "cli/python_tool.h"
@@ -19,8 +20,29 @@ namespace {
 struct RunArgs {
   std::string scene;
   std::string out;
+  bool checks = false;
+  std::int64_t replay = -1;
   RunOptions options;
 };
+
+// One history alone, with its scores per detector: for a history a run reported as
+// non-finite (the message gives its index and seed).
+int replay(const RunArgs& a, const SceneFile& file, const RunSettings& settings) {
+  PathCounters counters;
+  const HistoryScores h = replay_history(file.scene, settings.simulation,
+                                         static_cast<std::uint64_t>(a.replay), counters);
+  fmt::print("history {} of seed {} (estimator {}): {} collisions, {} shadow rays\n", a.replay,
+             settings.simulation.seed, estimator_name(settings.simulation.estimator),
+             counters.collisions, counters.shadow_rays);
+  bool finite = true;
+  for (std::size_t k = 0; k < h.pol.size(); ++k) {
+    fmt::print("{}: E_pol {:.17g}, E_scalar {:.17g}, E_direct {:.17g}\n",
+               file.scene.detectors[k].name, h.pol[k], h.scalar[k], h.direct[k]);
+    finite = finite && std::isfinite(h.pol[k]) && std::isfinite(h.scalar[k]) &&
+             std::isfinite(h.direct[k]);
+  }
+  return finite ? 0 : 1;
+}
 
 int run(const RunArgs& a) {
   const SceneFile file = load_scene_or_usage_error(a.scene, a.options.overrides());
@@ -28,9 +50,20 @@ int run(const RunArgs& a) {
   RunSettings settings = a.options.run_settings(file.settings);
   ProgressReporter progress;
   settings.progress = [&](const Progress& p) { progress(p); };
-  const RunResult result = run_simulation(file.scene, settings);
+  if (a.replay >= 0) return replay(a, file, settings);
+  RunResult result;
+  try {
+    result = run_simulation(file.scene, settings);
+  } catch (const NonFiniteScore& e) {
+    progress.finish();
+    fmt::print(stderr, "stokeslux: error: {}\n", e.what());
+    return 1;
+  }
   progress.finish();
   fmt::print("{}", results_table(file.scene, result));
+  if (a.checks) fmt::print("{}", checks_table(file.scene, result));
+  for (const std::string& w : failed_checks(file.scene, result))
+    fmt::print(stderr, "stokeslux: warning: statistical checks failed at {}\n", w);
   if (!a.out.empty()) {
     try {
       write_file_atomically(a.out, results_to_json(file.scene, result, a.scene).dump(2) + "\n");
@@ -57,6 +90,11 @@ void add_run_command(CLI::App& app, int& status) {
   auto args = std::make_shared<RunArgs>();
   cmd->add_option("scene", args->scene, "scene file (YAML)")->required();
   cmd->add_option("--out", args->out, "write the results JSON here");
+  cmd->add_flag("--checks", args->checks,
+                "print the statistical checks of every detector (R, VOV, tail slope, trends)");
+  cmd->add_option("--replay-history", args->replay,
+                  "trace only history I (of the run's seed) and print its scores")
+      ->check(CLI::NonNegativeNumber);
   args->options.add_to(*cmd);
   cmd->callback([args, &status] { status = run(*args); });
 }

@@ -15,6 +15,28 @@ void put(nlohmann::ordered_json& j, const std::string& key, const Estimate& e) {
 
 }  // namespace
 
+nlohmann::ordered_json checks_to_json(const TallyChecks& c) {
+  nlohmann::ordered_json j;
+  j["passed"] = c.passed;
+  j["scored"] = c.scored;
+  j["mean"] = c.mean;
+  j["R"] = c.R;
+  j["R_ok"] = c.r_ok;
+  j["VOV"] = c.vov;
+  j["VOV_ok"] = c.vov_ok;
+  j["FOM"] = c.fom;
+  j["tail_slope"] = c.tail_slope;
+  j["tail_points"] = c.tail_points;
+  j["tail_slope_ok"] = c.tail_ok;
+  j["trend_points"] = c.trend_points;
+  // Not judged (null) with fewer than four snapshots in the run's second half.
+  j["R_decline"] = c.trends_judged() ? nlohmann::ordered_json(c.r_decline) : nullptr;
+  j["R_decline_ok"] = c.trends_judged() ? nlohmann::ordered_json(c.r_decline_ok) : nullptr;
+  j["FOM_trend"] = c.trends_judged() ? nlohmann::ordered_json(c.fom_trend) : nullptr;
+  j["FOM_trend_ok"] = c.trends_judged() ? nlohmann::ordered_json(c.fom_trend_ok) : nullptr;
+  return j;
+}
+
 nlohmann::ordered_json results_to_json(const Scene& scene, const RunResult& r,
                                        const std::string& scene_path) {
   const TransportOptions& t = r.settings.transport;
@@ -27,7 +49,11 @@ nlohmann::ordered_json results_to_json(const Scene& scene, const RunResult& r,
   j["estimator"] = estimator_name(r.settings.estimator);
   j["polarization"] = polarization_name(r.settings.polarization);
   j["stop_reason"] = stop_reason_name(r.stop_reason);
-  if (r.settings.target_rel_error > 0) j["target_rel_error"] = r.settings.target_rel_error;
+  if (r.settings.target_rel_error > 0) {
+    j["target_rel_error"] = r.settings.target_rel_error;
+    j["target_quantity"] = target_quantity_name(r.settings.target_quantity);
+    if (!r.settings.target_detectors.empty()) j["target_detectors"] = r.settings.target_detectors;
+  }
   if (r.settings.time_limit > 0) j["time_limit"] = r.settings.time_limit;
   if (t.mirror_model) j["mirror_reflectance"] = r.settings.compare_mirror;
   j["histories_per_second"] = r.seconds > 0 ? static_cast<double>(r.histories) / r.seconds : 0.0;
@@ -65,6 +91,7 @@ nlohmann::ordered_json results_to_json(const Scene& scene, const RunResult& r,
     }
     put(o, "E_direct", d.direct);
     put(o, "E_indirect", d.indirect);
+    o["checks"] = checks_to_json(d.checks);
     dets.push_back(o);
   }
   j["detectors"] = dets;

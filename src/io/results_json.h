@@ -14,8 +14,12 @@ namespace stokeslux {
 // rel_diff(_err), E_direct(_err), E_indirect(_err), and for the complete estimator the pure
 // local estimate's part E_pol_local, E_scalar_local and what it misses, missed_by_local. Quantities
 // a run did not compute (E_pol with polarization off, E_scalar with it on, dE unless both) are left
-// out.
+// out. Each detector also has `checks`, the statistical checks of its E (checks_to_json).
 nlohmann::ordered_json results_to_json(const Scene& scene, const RunResult& r,
                                        const std::string& scene_path);
+
+// passed, scored, mean, R, R_ok, VOV, VOV_ok, FOM, tail_slope, tail_points, tail_slope_ok,
+// trend_points, R_decline, R_decline_ok, FOM_trend, FOM_trend_ok (null when not judged).
+nlohmann::ordered_json checks_to_json(const TallyChecks& c);
 
 }  // namespace stokeslux

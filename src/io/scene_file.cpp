@@ -37,7 +37,7 @@ class SceneBuilder {
     if (root["surfaces"]) surfaces(root["surfaces"], out.scene);
     lights(r_.require(root, "", "lights"), out.scene);
     detectors(r_.require(root, "", "detectors"), out.scene);
-    if (root["simulation"]) simulation(root["simulation"], out.settings);
+    if (root["simulation"]) simulation(root["simulation"], out.settings, out.scene);
     const bool point_like = std::any_of(out.scene.lights.begin(), out.scene.lights.end(),
                                         [](const Light& l) { return !l.has_area(); });
     const EstimatorKind est = out.settings.estimator;
@@ -565,12 +565,13 @@ class SceneBuilder {
     scene.grids.push_back(g);
   }
 
-  void simulation(const YAML::Node& s, SimulationSettings& rs) {
+  void simulation(const YAML::Node& s, SimulationSettings& rs, const Scene& scene) {
     const std::string path = "simulation";
-    r_.check_map(s, path,
-                 {"histories", "seed", "polarization", "estimator", "roulette_threshold",
-                  "roulette_depth", "specular_chain_depth", "specular_split", "max_bounces",
-                  "target_rel_error", "time_limit", "compare_mirror"});
+    r_.check_map(
+        s, path,
+        {"histories", "seed", "polarization", "estimator", "roulette_threshold", "roulette_depth",
+         "specular_chain_depth", "specular_split", "max_bounces", "target_rel_error",
+         "target_quantity", "target_detectors", "time_limit", "compare_mirror"});
     if (s["histories"]) {
       rs.histories = r_.integer(s["histories"], join(path, "histories"), 1, std::uint64_t(1) << 53);
       rs.histories_given = true;
@@ -609,6 +610,30 @@ class SceneBuilder {
     if (s["max_bounces"])
       rs.transport.max_bounces =
           static_cast<int>(r_.integer(s["max_bounces"], join(path, "max_bounces"), 1, 1000000));
+    if (s["target_quantity"]) {
+      const YAML::Node& n = s["target_quantity"];
+      rs.target_quantity = static_cast<TargetQuantity>(
+          r_.choice(n, join(path, "target_quantity"), {"E", "E_pol", "E_scalar", "dE"}));
+      const bool pol = rs.transport.polarized, scalar = rs.transport.scalar;
+      const TargetQuantity q = rs.target_quantity;
+      if ((q == TargetQuantity::pol && !pol) || (q == TargetQuantity::scalar && !scalar) ||
+          (q == TargetQuantity::diff && !(pol && scalar)))
+        r_.fail(n, join(path, "target_quantity"),
+                fmt::format("{} is not computed with polarization: {}", target_quantity_name(q),
+                            polarization_name(rs.polarization)));
+    }
+    if (s["target_detectors"]) {
+      const YAML::Node& n = s["target_detectors"];
+      const std::string p = join(path, "target_detectors");
+      r_.sequence(n, p);
+      for (std::size_t i = 0; i < n.size(); ++i) {
+        const std::string name = r_.string(n[i], join(p, i));
+        const bool known = std::any_of(scene.detectors.begin(), scene.detectors.end(),
+                                       [&](const PointDetector& d) { return d.name == name; });
+        if (!known) r_.fail(n[i], join(p, i), fmt::format("no detector is named '{}'", name));
+        rs.target_detectors.push_back(name);
+      }
+    }
   }
 
   const YamlReader& r_;

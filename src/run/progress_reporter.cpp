@@ -23,14 +23,21 @@ void ProgressReporter::operator()(const Progress& p) {
   last_print_ = p.elapsed;
   // The fraction done by whichever stopping rule is nearest.
   double frac = bounded && p.total ? double(p.done) / double(p.total) : 0;
-  if (p.target_rel_error > 0 && p.rel_error > 0)
+  if (p.target_rel_error > 0 && p.rel_error > 0 && std::isfinite(p.rel_error))
     frac = std::max(frac, std::min(1.0, std::pow(p.target_rel_error / p.rel_error, 2)));
   if (p.time_limit > 0) frac = std::max(frac, std::min(1.0, p.elapsed / p.time_limit));
   const double left = frac > 0 ? p.elapsed * (1 - frac) / frac : 0;
   std::string line = fmt::format("{}{:3.0f}% {}", label_, 100 * frac, p.done);
   if (bounded) line += fmt::format("/{}", p.total);
-  line += fmt::format(" histories, max rel. error {:.3g} %", 100 * p.rel_error);
-  if (p.target_rel_error > 0) line += fmt::format(" (target {:.3g} %)", 100 * p.target_rel_error);
+  if (std::isfinite(p.rel_error))
+    line += fmt::format(" histories, max rel. error {:.3g} %", 100 * p.rel_error);
+  else
+    line += " histories, a detector not yet scored";
+  if (p.target_rel_error > 0) {
+    line += fmt::format(" (target {:.3g} %", 100 * p.target_rel_error);
+    line += p.predicted > p.done ? fmt::format(", ~{} histories to go)", p.predicted - p.done)
+                                 : std::string(")");
+  }
   line += fmt::format(", {} elapsed, ~{} left", format_duration(p.elapsed), format_duration(left));
   if (tty_) {
     fmt::print(out_, "\r{:<110}", line);

@@ -6,7 +6,12 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <limits>
 #include <memory>
+#include <mutex>
+
+#include <fmt/format.h>
 
 #include "transport/estimator_factory.h"
 
@@ -17,6 +22,9 @@ namespace {
 constexpr std::uint64_t kChunk = 1024;         // histories per chunk
 constexpr std::uint64_t kChunksPerRound = 64;  // chunks between progress reports and checks
 constexpr std::uint64_t kPilotChunks = 8;      // the first round: estimators balance from it
+// A target detector still unscored when the others have met the target: the run goes on
+// to this many times the histories they needed before it gives up on it.
+constexpr std::uint64_t kUnscoredPatience = 16;
 
 // The chunks of the next round. The first is a short pilot. Without a target, then fixed
 // rounds (a progress report each). With one, each later round aims at the histories the
@@ -26,6 +34,7 @@ constexpr std::uint64_t kPilotChunks = 8;      // the first round: estimators ba
 std::uint64_t next_round_chunks(std::uint64_t done_chunks, double rel_error, double target) {
   if (done_chunks == 0) return kPilotChunks;
   if (target <= 0) return kChunksPerRound;
+  if (!std::isfinite(rel_error)) return done_chunks;  // an unscored detector: double
   const double predicted =
       rel_error > 0 ? static_cast<double>(done_chunks) * (rel_error / target) * (rel_error / target)
                     : 0;
@@ -43,21 +52,168 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// The largest relative error of the primary quantity (E_pol, or E_scalar without polarized
-// transport) over the detectors. A detector that has scored nothing at all counts as
-// converged: with no light reaching it there is nothing to wait for.
-double max_relative_error(const std::vector<DetectorTally>& total, std::size_t n_det,
-                          std::uint64_t n, bool polarized) {
-  double worst = 0;
-  for (std::size_t k = 0; k < n_det; ++k) {
-    const SampleSum& s = polarized ? total[k].pol : total[k].scalar;
-    const double mean = s.mean(n), err = s.standard_error(n);
-    if (mean != 0) worst = std::max(worst, std::fabs(err / mean));
+Channel target_channel(const SimulationSettings& sim, const TallyLayout& layout) {
+  switch (sim.target_quantity) {
+    case TargetQuantity::pol:
+      return Channel::pol;
+    case TargetQuantity::scalar:
+      return Channel::scalar;
+    case TargetQuantity::diff:
+      return Channel::diff;
+    default:
+      return layout.primary();
   }
-  return worst;
+}
+
+// The largest relative error of the target quantity over the target detectors; infinite
+// where one has never been scored (nothing to divide by, and nothing known). `unscored`
+// counts those, and `scored_worst` is the largest over the others.
+struct TargetError {
+  double worst = 0, scored_worst = 0;
+  std::size_t unscored = 0;
+};
+TargetError target_error(const TallyArray& total, const std::vector<std::size_t>& bins,
+                         Channel channel, std::uint64_t n) {
+  TargetError e;
+  for (std::size_t k : bins) {
+    const SampleSum& s = total.sum(k, channel);
+    const double mean = s.mean(n);
+    if (mean == 0) {
+      ++e.unscored;
+      e.worst = std::numeric_limits<double>::infinity();
+      continue;
+    }
+    const double r = std::fabs(s.standard_error(n) / mean);
+    e.worst = std::max(e.worst, r);
+    e.scored_worst = std::max(e.scored_worst, r);
+  }
+  return e;
+}
+
+struct ChunkBuffer {
+  TallyArray tallies;
+  PathCounters counters;
+  std::uint64_t histories = 0;
+};
+
+// The pool of chunk buffers and the merge in chunk order. A thread takes a buffer before
+// it takes a chunk, so the lowest chunk not yet merged is always being traced by a thread
+// that holds one: whatever waits behind it is freed when it is handed in, and the pool
+// never deadlocks.
+class ChunkMerger {
+ public:
+  ChunkMerger(const TallyLayout& layout, std::size_t bins, std::size_t limit, TallyArray& total,
+              PathCounters& counters, ErrorHistory& history,
+              std::chrono::steady_clock::time_point start)
+      : layout_(layout),
+        bins_(bins),
+        limit_(limit),
+        total_(total),
+        counters_(counters),
+        history_(history),
+        start_(start) {}
+
+  void start_round(std::uint64_t first_chunk, std::size_t chunks) {
+    first_chunk_ = first_chunk;
+    ready_.assign(chunks, nullptr);
+    next_ = 0;
+  }
+  // A buffer to trace into, nullptr once the run stops early.
+  ChunkBuffer* acquire() {
+    std::unique_lock lock(m_);
+    cv_.wait(lock, [&] { return stopping_ || !free_.empty() || owned_.size() < limit_; });
+    if (stopping_) return nullptr;
+    if (free_.empty()) {
+      owned_.push_back(std::make_unique<ChunkBuffer>(ChunkBuffer{TallyArray(layout_, bins_), {}}));
+      return owned_.back().get();
+    }
+    ChunkBuffer* b = free_.back();
+    free_.pop_back();
+    return b;
+  }
+  void give_back(ChunkBuffer* b) {
+    std::lock_guard lock(m_);
+    free_.push_back(b);
+    cv_.notify_all();
+  }
+  // Chunk c of the round is done: merged now if every one before it is, else kept.
+  void hand_in(std::size_t c, ChunkBuffer* b) {
+    std::lock_guard lock(m_);
+    ready_[c] = b;
+    while (next_ < ready_.size() && ready_[next_]) {
+      ChunkBuffer* r = ready_[next_];
+      total_.merge(r->tallies);
+      counters_.merge(r->counters);
+      merged_ += r->histories;
+      ++next_;
+      history_.chunk_merged(first_chunk_ + next_, merged_, seconds_since(start_), total_);
+      free_.push_back(r);
+    }
+    cv_.notify_all();
+  }
+  void stop() {
+    std::lock_guard lock(m_);
+    stopping_ = true;
+    cv_.notify_all();
+  }
+  std::size_t merged_in_round() const { return next_; }
+
+ private:
+  const TallyLayout& layout_;
+  std::size_t bins_, limit_;
+  TallyArray& total_;
+  PathCounters& counters_;
+  ErrorHistory& history_;
+  std::chrono::steady_clock::time_point start_;
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::vector<std::unique_ptr<ChunkBuffer>> owned_;
+  std::vector<ChunkBuffer*> free_, ready_;
+  std::uint64_t first_chunk_ = 0, merged_ = 0;
+  std::size_t next_ = 0;
+  bool stopping_ = false;
+};
+
+// Buffers beyond one per thread (and one to spare) while they stay small: finished
+// chunks then rarely wait for a free one.
+std::size_t pool_limit(int threads, const TallyLayout& layout, std::size_t bins) {
+  const std::size_t bytes =
+      bins * (layout.size() * sizeof(SampleSum) + sizeof(PowerSums)) +
+      std::min(bins, TallyArray::kTailBins) * (TallyArray::kTailSize * sizeof(double) + 2);
+  const std::size_t spare = std::min<std::size_t>(
+      threads + 1, (std::size_t(256) << 20) / std::max<std::size_t>(bytes, 1));
+  return static_cast<std::size_t>(threads) + 1 + spare;
+}
+
+std::vector<std::size_t> target_bins(const Scene& scene, const SimulationSettings& sim) {
+  std::vector<std::size_t> bins;
+  if (sim.target_detectors.empty()) {
+    for (std::size_t k = 0; k < scene.detectors.size(); ++k)
+      bins.push_back(k);
+    return bins;
+  }
+  for (const std::string& name : sim.target_detectors) {
+    bool found = false;
+    for (std::size_t k = 0; k < scene.detectors.size(); ++k)
+      if (scene.detectors[k].name == name) {
+        bins.push_back(k);
+        found = true;
+      }
+    if (!found)
+      throw std::invalid_argument(fmt::format("target detector '{}' is not in the scene", name));
+  }
+  return bins;
 }
 
 }  // namespace
+
+NonFiniteScore::NonFiniteScore(std::uint64_t h, std::uint64_t s)
+    : std::runtime_error(fmt::format(
+          "history {} (seed {}) scored a NaN or infinite value: a bug; replay it alone with "
+          "--replay-history {} --seed {}",
+          h, s, h, s)),
+      history(h),
+      seed(s) {}
 
 LocalPart local_part(EstimatorKind k) {
   switch (k) {
@@ -70,16 +226,32 @@ LocalPart local_part(EstimatorKind k) {
   }
 }
 
-void trace_histories(const Estimator& estimator, std::uint64_t seed, bool polarized,
-                     LocalPart local, std::uint64_t first, std::uint64_t count,
-                     HistoryScores& scratch, std::vector<DetectorTally>& tallies,
-                     PathCounters& counters, const std::vector<DetectorGrid>& grids) {
+TallyLayout run_layout(const SimulationSettings& sim) {
+  const LocalPart local = local_part(sim.estimator);
+  return make_layout(sim.transport.polarized, local != LocalPart::none,
+                     local == LocalPart::separate, sim.transport.mirror_model);
+}
+
+std::uint64_t trace_histories(const Estimator& estimator, std::uint64_t seed, LocalPart local,
+                              std::uint64_t first, std::uint64_t count, HistoryScores& scratch,
+                              TallyArray& tallies, PathCounters& counters,
+                              const std::vector<DetectorGrid>& grids) {
   for (std::uint64_t i = first; i < first + count; ++i) {
     Rng rng(seed, i);
     scratch.clear();
     estimator.trace(rng, scratch, counters);
-    add_history(scratch, tallies, polarized, local, grids);
+    if (!add_history(scratch, local, grids, tallies)) return i;
   }
+  return first + count;
+}
+
+HistoryScores replay_history(const Scene& scene, const SimulationSettings& sim,
+                             std::uint64_t history, PathCounters& counters) {
+  const std::unique_ptr<Estimator> estimator = make_estimator(sim.estimator, scene, sim.transport);
+  HistoryScores scores(scene.detectors.size());
+  Rng rng(sim.seed, history);
+  estimator->trace(rng, scores, counters);
+  return scores;
 }
 
 GridMetrics grid_metrics(const DetectorGrid& g, const std::vector<DetectorResult>& points,
@@ -103,32 +275,36 @@ GridMetrics grid_metrics(const DetectorGrid& g, const std::vector<DetectorResult
 RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   const auto start = std::chrono::steady_clock::now();
   const SimulationSettings& sim = settings.simulation;
+  const std::vector<std::size_t> targets = target_bins(scene, sim);
   const std::unique_ptr<Estimator> estimator = make_estimator(sim.estimator, scene, sim.transport);
   const int threads = settings.threads > 0 ? settings.threads : omp_get_num_procs();
   const std::size_t n_det = scene.detectors.size();
   const std::size_t n_tally = n_det + scene.grids.size();  // grid averages after the points
   const LocalPart local = local_part(sim.estimator);
-  const bool polarized = sim.transport.polarized;
+  const TallyLayout layout = run_layout(sim);
+  const Channel target = target_channel(sim, layout);
 
-  std::vector<DetectorTally> total(n_tally);
+  TallyArray total(layout, n_tally);
   PathCounters counters;
-  std::vector<std::vector<DetectorTally>> chunk_tallies;
-  std::vector<PathCounters> chunk_counters;
+  ErrorHistory history(n_tally);
+  // The FOM trend's clock starts with the histories, not with the estimator's set-up.
+  const auto trace_start = std::chrono::steady_clock::now();
+  ChunkMerger merger(layout, n_tally, pool_limit(threads, layout, n_tally), total, counters,
+                     history, trace_start);
   std::vector<HistoryScores> scratch(threads, HistoryScores(n_det));
 
   const std::uint64_t max_n = sim.max_histories();
   const std::uint64_t n_chunks = (max_n + kChunk - 1) / kChunk;
   std::uint64_t done = 0;  // histories merged so far: always a prefix of 0, 1, 2, ...
   StopReason reason = StopReason::histories;
-  double rel_error = 0;
+  TargetError error;
+  std::uint64_t converged_at = 0;  // histories when every scored target met the target
   std::uint64_t round_size = 0;
+  std::atomic<std::uint64_t> bad_history{std::numeric_limits<std::uint64_t>::max()};
   for (std::uint64_t round_start = 0; round_start < n_chunks; round_start += round_size) {
-    round_size = next_round_chunks(round_start, rel_error, sim.target_rel_error);
+    round_size = next_round_chunks(round_start, error.worst, sim.target_rel_error);
     const auto in_round = static_cast<std::int64_t>(std::min(round_size, n_chunks - round_start));
-    if (chunk_tallies.size() < static_cast<std::size_t>(in_round)) {
-      chunk_tallies.resize(in_round, std::vector<DetectorTally>(n_tally));
-      chunk_counters.resize(in_round);
-    }
+    merger.start_round(round_start, static_cast<std::size_t>(in_round));
     // Threads take chunks in index order and finish every chunk they take, so whatever
     // the time limit stops, the chunks done form a prefix of the round.
     std::atomic<std::int64_t> next{0};
@@ -136,42 +312,69 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
 #pragma omp parallel num_threads(threads)
     {
       HistoryScores& mine = scratch[omp_get_thread_num()];
-      // Each thread sums into its own tallies and counters and hands them over per chunk:
-      // neighbouring chunks' slots share cache lines, and counters change at every collision.
-      std::vector<DetectorTally> tallies(n_tally);
       for (;;) {
         if (sim.time_limit > 0 && seconds_since(start) >= sim.time_limit) out_of_time = true;
         if (out_of_time) break;
+        ChunkBuffer* buffer = merger.acquire();
+        if (!buffer) break;
         const std::int64_t c = next++;
-        if (c >= in_round) break;
-        std::fill(tallies.begin(), tallies.end(), DetectorTally{});
-        PathCounters path_counters;
+        if (c >= in_round) {
+          merger.give_back(buffer);
+          break;
+        }
+        buffer->tallies.clear();
+        buffer->counters = {};
         const std::uint64_t first = (round_start + c) * kChunk;
-        trace_histories(*estimator, sim.seed, polarized, local, first,
-                        std::min(kChunk, max_n - first), mine, tallies, path_counters, scene.grids);
-        chunk_tallies[c] = tallies;
-        chunk_counters[c] = path_counters;
+        buffer->histories = std::min(kChunk, max_n - first);
+        const std::uint64_t bad =
+            trace_histories(*estimator, sim.seed, local, first, buffer->histories, mine,
+                            buffer->tallies, buffer->counters, scene.grids);
+        if (bad < first + buffer->histories) {
+          // Every chunk before this one was taken before it and is finished: the smallest
+          // index recorded is the run's first bad history.
+          std::uint64_t seen = bad_history.load();
+          while (bad < seen && !bad_history.compare_exchange_weak(seen, bad)) {
+          }
+          merger.give_back(buffer);
+          merger.stop();
+          break;
+        }
+        merger.hand_in(static_cast<std::size_t>(c), buffer);
       }
     }
-    const std::int64_t completed = std::min<std::int64_t>(next, in_round);
-    // In chunk order, whatever thread computed each chunk.
-    for (std::int64_t c = 0; c < completed; ++c) {
-      for (std::size_t k = 0; k < n_tally; ++k)
-        total[k].merge(chunk_tallies[c][k]);
-      counters.merge(chunk_counters[c]);
-    }
+    if (bad_history.load() != std::numeric_limits<std::uint64_t>::max())
+      throw NonFiniteScore(bad_history.load(), sim.seed);
+    const std::uint64_t completed = merger.merged_in_round();
     done = std::min(max_n, (round_start + completed) * kChunk);
-    rel_error = max_relative_error(total, n_det, done, polarized);
-    if (settings.progress)
-      settings.progress(
-          {done, max_n, seconds_since(start), rel_error, sim.target_rel_error, sim.time_limit});
+    error = target_error(total, targets, target, done);
+    if (settings.progress) {
+      Progress p{done,          max_n, seconds_since(start), error.worst, sim.target_rel_error,
+                 sim.time_limit};
+      if (sim.target_rel_error > 0 && std::isfinite(error.worst))
+        p.predicted = std::max<std::uint64_t>(
+            done, static_cast<std::uint64_t>(static_cast<double>(done) *
+                                             (error.worst / sim.target_rel_error) *
+                                             (error.worst / sim.target_rel_error)));
+      settings.progress(p);
+    }
     if (out_of_time) {
       reason = StopReason::time_limit;
       break;
     }
-    if (sim.target_rel_error > 0 && done > 0 && rel_error < sim.target_rel_error) {
-      reason = StopReason::target_rel_error;
-      break;
+    if (sim.target_rel_error > 0 && done > 0) {
+      if (error.worst < sim.target_rel_error) {
+        reason = StopReason::target_rel_error;
+        break;
+      }
+      // Unscored target detectors cannot converge: give up on them once the others have
+      // long met the target.
+      if (error.unscored > 0 && error.scored_worst < sim.target_rel_error) {
+        if (converged_at == 0) converged_at = done;
+        if (done >= kUnscoredPatience * converged_at) {
+          reason = StopReason::unscored;
+          break;
+        }
+      }
     }
     // Between rounds, while no thread traces: the estimator may rebalance its work from
     // the tallies so far (a deterministic function of them: reproducibility holds).
@@ -188,17 +391,30 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   r.specular_split = estimator->specular_split();
   r.has_local_part = local != LocalPart::none;
   for (std::size_t k = 0; k < n_det; ++k) {
-    const DetectorTally& t = total[k];
-    r.detectors.push_back({estimate(t.pol, done), estimate(t.scalar, done), estimate(t.diff, done),
-                           estimate(t.direct, done), estimate(t.indirect, done),
-                           estimate(t.local_pol, done), estimate(t.local_scalar, done),
-                           estimate(t.missed, done), estimate(t.mirror, done),
-                           estimate(t.angular, done)});
+    const auto e = [&](Channel c) { return estimate(total.sum_or_zero(k, c), done); };
+    DetectorResult d;
+    d.pol = e(Channel::pol);
+    d.scalar = e(Channel::scalar);
+    d.diff = e(Channel::diff);
+    d.direct = e(Channel::direct);
+    d.indirect = e(Channel::indirect);
+    d.local_pol = e(Channel::local_pol);
+    d.local_scalar = e(Channel::local_scalar);
+    d.missed = e(Channel::missed);
+    d.mirror = e(Channel::mirror);
+    d.angular = e(Channel::angular);
+    if (done > 1) {
+      const double n = static_cast<double>(done);
+      const double cross = total.power_sums(k).diff_scalar / n - d.diff.mean * d.scalar.mean;
+      d.cov_diff_scalar = cross * n / (n - 1) / n;
+    }
+    d.checks = check_tally(total, k, done, r.seconds, seconds_since(trace_start), history);
+    r.detectors.push_back(d);
   }
   for (std::size_t g = 0; g < scene.grids.size(); ++g) {
-    const DetectorTally& t = total[n_det + g];
-    r.grids.push_back({grid_metrics(scene.grids[g], r.detectors, estimate(t.pol, done), true),
-                       grid_metrics(scene.grids[g], r.detectors, estimate(t.scalar, done), false)});
+    const auto avg = [&](Channel c) { return estimate(total.sum(n_det + g, c), done); };
+    r.grids.push_back({grid_metrics(scene.grids[g], r.detectors, avg(Channel::pol), true),
+                       grid_metrics(scene.grids[g], r.detectors, avg(Channel::scalar), false)});
   }
   return r;
 }

@@ -1,17 +1,25 @@
 #pragma once
-// Runs histories of an estimator over all cores and turns them into per-detector means
-// and standard errors.
+// Runs histories of an estimator over all cores and turns them into per-detector means,
+// standard errors and statistical checks.
 //
 // Reproducibility: history i always draws from Rng(seed, i), histories are grouped into
 // fixed chunks whose sums are merged in chunk order, so the numbers do not depend on the
-// number of threads. A run stops after `histories`, or, between rounds of chunks, once every
-// detector's relative error is below `target_rel_error` (deterministic too), or when
-// `time_limit` has passed (the histories done then depend on the machine).
+// number of threads. A run stops after `histories`, or, between rounds of chunks, once the
+// target quantity's relative error is below `target_rel_error` at every target detector
+// (deterministic too), or when `time_limit` has passed (the histories done then depend on
+// the machine).
+//
+// Memory: a chunk's tallies go to a buffer from a pool of at most threads + 1 (or a few
+// more where they are small); a finished chunk waits there until the chunks before it
+// are merged, so memory is channels x bins times the pool, whatever the round's size.
 
 #include <cstdint>
 #include <functional>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
+#include "run/checks.h"
 #include "scene/results.h"
 #include "scene/scene.h"
 #include "transport/estimator.h"
@@ -22,9 +30,12 @@ namespace stokeslux {
 struct Progress {
   std::uint64_t done = 0, total = 0;  // total: the most histories the run may take
   double elapsed = 0;                 // seconds
-  double rel_error = 0;               // the largest relative error of E_pol over the detectors
-  double target_rel_error = 0;        // 0: none
-  double time_limit = 0;              // seconds, 0: none
+  double rel_error = 0;         // the largest relative error of the target quantity (inf: unscored)
+  double target_rel_error = 0;  // 0: none
+  double time_limit = 0;        // seconds, 0: none
+  // With a target: the histories the errors so far predict it needs (error ~ 1 / sqrt(N));
+  // 0 while a target detector is unscored.
+  std::uint64_t predicted = 0;
 };
 
 struct RunSettings {
@@ -33,17 +44,33 @@ struct RunSettings {
   std::function<void(const Progress&)> progress;  // called between rounds of chunks
 };
 
+// A history whose score is NaN or infinite: a bug, reported with what replays it.
+struct NonFiniteScore : std::runtime_error {
+  NonFiniteScore(std::uint64_t history, std::uint64_t seed);
+  std::uint64_t history, seed;
+};
+
+// Throws NonFiniteScore, and std::invalid_argument for a target detector the scene lacks.
 RunResult run_simulation(const Scene& scene, const RunSettings& settings);
+
+// One history alone (index `history` of the run's seed): its scores per detector.
+HistoryScores replay_history(const Scene& scene, const SimulationSettings& sim,
+                             std::uint64_t history, PathCounters& counters);
 
 // A grid's metrics from its points' results and its per-history average.
 GridMetrics grid_metrics(const DetectorGrid& g, const std::vector<DetectorResult>& points,
                          const Estimate& average, bool polarized);
 
-// Histories [first, first + count) on the calling thread, added to `tallies`.
+// Histories [first, first + count) on the calling thread, added to `tallies`; returns
+// the index of the first with a non-finite score (its scores not added, and the rest not
+// traced), or first + count.
 LocalPart local_part(EstimatorKind k);
-void trace_histories(const Estimator& estimator, std::uint64_t seed, bool polarized,
-                     LocalPart local, std::uint64_t first, std::uint64_t count,
-                     HistoryScores& scratch, std::vector<DetectorTally>& tallies,
-                     PathCounters& counters, const std::vector<DetectorGrid>& grids = {});
+std::uint64_t trace_histories(const Estimator& estimator, std::uint64_t seed, LocalPart local,
+                              std::uint64_t first, std::uint64_t count, HistoryScores& scratch,
+                              TallyArray& tallies, PathCounters& counters,
+                              const std::vector<DetectorGrid>& grids = {});
+
+// The layout of a run's tallies.
+TallyLayout run_layout(const SimulationSettings& sim);
 
 }  // namespace stokeslux

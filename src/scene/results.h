@@ -14,6 +14,23 @@ struct Estimate {
   double mean = 0, err = 0;  // err: one standard error
 };
 
+// MCNP-style statistical checks of a tally's E (E_pol, or E_scalar without polarized
+// transport): whether its error can be trusted, not only how large it is (run/checks.h).
+// The trend checks need at least four snapshots in the second half of the run (8,192
+// histories); with fewer they are not judged (`trend_points` < 4).
+struct TallyChecks {
+  bool passed = false;  // every check judged passed
+  bool scored = false;  // some history scored
+  double mean = 0, R = 0, vov = 0, fom = 0;
+  double tail_slope = 0;  // n of f(x) ~ x^-n over the largest scores (10: no tail seen)
+  int tail_points = 0;    // scores the slope was fitted to (0: not judged, too few histories)
+  double r_decline = 0;   // d ln R / d ln N over the second half (ideal -0.5)
+  double fom_trend = 0;   // d ln FOM / d ln N over the second half (ideal 0)
+  int trend_points = 0;
+  bool r_ok = false, vov_ok = false, tail_ok = false, r_decline_ok = false, fom_trend_ok = false;
+  bool trends_judged() const { return trend_points >= 4; }
+};
+
 struct DetectorResult {
   Estimate pol, scalar, diff, direct, indirect;  // lux; diff = pol - scalar on the same paths
   // The paper's pure local estimate on the same histories (estimators local and complete).
@@ -22,10 +39,12 @@ struct DetectorResult {
   // The mirror model on the same paths (runs with compare_mirror) and E_scalar - E_mirror,
   // the effect of Fresnel's angular dependence as against the constant mirror.
   Estimate mirror, angular;
+  double cov_diff_scalar = 0;  // covariance of the means of dE and E_scalar
+  TallyChecks checks;
 };
 
 // dE / E_scalar, the relative effect of polarization, with its standard error (first-order
-// propagation; dE's error dominates since dE is paired and small).
+// propagation, with the covariance of dE and E_scalar: both ride the same paths).
 Estimate relative_difference(const DetectorResult& d);
 
 // R = standard error / mean of E_pol (E_scalar without polarized transport); 0 if E = 0.

@@ -1,5 +1,6 @@
 #include "scene/simulation.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "scene/results.h"
@@ -40,6 +41,22 @@ const char* stop_reason_name(StopReason r) {
       return "target_rel_error";
     case StopReason::time_limit:
       return "time_limit";
+    case StopReason::unscored:
+      return "unscored";
+  }
+  return "?";
+}
+
+const char* target_quantity_name(TargetQuantity q) {
+  switch (q) {
+    case TargetQuantity::primary:
+      return "E";
+    case TargetQuantity::pol:
+      return "E_pol";
+    case TargetQuantity::scalar:
+      return "E_scalar";
+    case TargetQuantity::diff:
+      return "dE";
   }
   return "?";
 }
@@ -47,8 +64,11 @@ const char* stop_reason_name(StopReason r) {
 Estimate relative_difference(const DetectorResult& d) {
   const double s = d.scalar.mean;
   if (s == 0) return {};
+  // Var(D / S) = (Var D - 2 r Cov(D, S) + r^2 Var S) / S^2 to first order, r = D / S.
   const double r = d.diff.mean / s;
-  return {r, std::hypot(d.diff.err / s, r * d.scalar.err / s)};
+  const double var =
+      d.diff.err * d.diff.err - 2 * r * d.cov_diff_scalar + r * r * d.scalar.err * d.scalar.err;
+  return {r, std::sqrt(std::max(0.0, var)) / std::fabs(s)};
 }
 
 double relative_error(const DetectorResult& d, bool polarized) {

@@ -4,16 +4,20 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace stokeslux {
 
 enum class EstimatorKind { local, complete, backward, direct };
 enum class PolarizationMode { on, off, both };
-enum class StopReason { histories, target_rel_error, time_limit };
+enum class StopReason { histories, target_rel_error, time_limit, unscored };
+// What target_rel_error applies to.
+enum class TargetQuantity { primary, pol, scalar, diff };
 
 const char* estimator_name(EstimatorKind k);
 const char* polarization_name(PolarizationMode m);
 const char* stop_reason_name(StopReason r);
+const char* target_quantity_name(TargetQuantity q);  // "E" (E_pol, else E_scalar), ...
 
 // What rides along each path and how paths end.
 struct TransportOptions {
@@ -46,9 +50,14 @@ struct SimulationSettings {
   // (unlimited unless given).
   std::uint64_t histories = 1000000;
   bool histories_given = false;
-  double target_rel_error = 0;  // stop when every detector's relative error is below; 0: off
-  double time_limit = 0;        // seconds of wall time; 0: off
-  double compare_mirror = 0;    // > 0: the mirror model's reflectance (transport.mirror_model)
+  // Stop when the relative error of `target_quantity` is below this at every detector
+  // named in `target_detectors` (all when empty); 0: off. A detector never scored has not
+  // converged.
+  double target_rel_error = 0;
+  TargetQuantity target_quantity = TargetQuantity::primary;
+  std::vector<std::string> target_detectors;
+  double time_limit = 0;      // seconds of wall time; 0: off
+  double compare_mirror = 0;  // > 0: the mirror model's reflectance (transport.mirror_model)
 
   std::uint64_t seed = 1;
   EstimatorKind estimator = EstimatorKind::local;

@@ -1,5 +1,6 @@
 add_library(stokeslux_transport STATIC estimator_factory.cpp local_estimate.cpp backward_walk.cpp
-                                       backward.cpp complete.cpp direct.cpp forward_walk.cpp)
+                                       backward.cpp complete.cpp direct.cpp forward_walk.cpp
+                                       channels.cpp tally.cpp)
 target_link_libraries(stokeslux_transport PUBLIC stokeslux_scene)
 
 stokeslux_layer_tests(transport_tests SOURCES local_estimate_test.cpp cross_validation_test.cpp

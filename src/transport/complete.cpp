@@ -187,7 +187,7 @@ void CompleteEstimator::specular_pass(std::size_t k, double weight, Rng& rng, Hi
   }
 }
 
-void CompleteEstimator::balance(const std::vector<DetectorTally>& tallies, std::uint64_t n,
+void CompleteEstimator::balance(const TallyArray& tallies, std::uint64_t n,
                                 const PathCounters& counters) {
   if (options_.specular_split > 0 || n < 2 || counters.split_passes == 0) return;
   const double c_local = static_cast<double>(counters.local_work) / static_cast<double>(n);
@@ -215,21 +215,24 @@ void CompleteEstimator::balance(const std::vector<DetectorTally>& tallies, std::
     return true;
   };
   for (std::size_t k = 0; k < n_det; ++k) {
-    const DetectorTally& t = tallies[k];
-    parts(options_.polarized ? t.pol : t.scalar, t.rest, t.split, a[k], b[k], m[k]);
+    const auto t = [&](Channel c) -> const SampleSum& { return tallies.sum(k, c); };
+    const SampleSum& primary = t(options_.polarized ? Channel::pol : Channel::scalar);
+    parts(primary, t(Channel::rest), t(Channel::split), a[k], b[k], m[k]);
     if (!(options_.polarized && options_.scalar)) continue;
     // No dE to protect where the pilot bounds it (4 standard errors) below a millionth of
     // the illuminance: rounding, not polarization (one reflection, or no specular path).
-    const double e = std::fabs((options_.polarized ? t.pol : t.scalar).mean(n));
-    const double d = t.split_diff.mean(n), d_err = t.split_diff.standard_error(n);
+    const double e = std::fabs(primary.mean(n));
+    const double d = t(Channel::split_diff).mean(n),
+                 d_err = t(Channel::split_diff).standard_error(n);
     if (std::fabs(d) + 4 * d_err < 1e-6 * e) continue;
     // (b + m) / s - m = 2 b at s = (b + m) / (2 b + m). A dE the pilot could not yet
     // measure rests on rare paths (a light hit after several reflections): those keep
     // every pass, or its error would rest on too few of them.
     double ad = 0, bd = 0, md = 0;
-    floor[k] = parts(t.diff, t.rest_diff, t.split_diff, ad, bd, md) && bd > 0
-                   ? (bd + md) / (2 * bd + md)
-                   : kRarePathSplit;
+    floor[k] =
+        parts(t(Channel::diff), t(Channel::rest_diff), t(Channel::split_diff), ad, bd, md) && bd > 0
+            ? (bd + md) / (2 * bd + md)
+            : kRarePathSplit;
   }
   const std::vector<double> balanced = balanced_splits(a, b, m, c_local, c_split);
   for (std::size_t k = 0; k < n_det; ++k) {

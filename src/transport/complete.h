@@ -37,8 +37,7 @@ class CompleteEstimator : public Estimator {
   CompleteEstimator(const Scene& scene, const TransportOptions& options);
   // scores.local_* receive the local-estimate part alone.
   void trace(Rng& rng, HistoryScores& scores, PathCounters& counters) const override;
-  void balance(const std::vector<DetectorTally>& tallies, std::uint64_t n,
-               const PathCounters& counters) override;
+  void balance(const TallyArray& tallies, std::uint64_t n, const PathCounters& counters) override;
   std::vector<double> specular_split() const override {
     return specular_part_ ? split_ : std::vector<double>{};
   }

@@ -23,8 +23,7 @@ class Estimator {
   // counters of the first n histories: an estimator may rebalance its work from them (a
   // deterministic function of them, so runs stay reproducible). Every history stays
   // unbiased whatever it chooses, and the histories stay independent, so the errors hold.
-  virtual void balance(const std::vector<DetectorTally>& tallies, std::uint64_t n,
-                       const PathCounters& counters) {
+  virtual void balance(const TallyArray& tallies, std::uint64_t n, const PathCounters& counters) {
     (void)tallies, (void)n, (void)counters;
   }
   // complete: the specular-part passes per history and detector; empty for the others.

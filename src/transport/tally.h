@@ -1,13 +1,18 @@
 #pragma once
-// Per-detector tallies over histories: mean and standard error of E_pol, E_scalar, their
-// paired difference dE (much smaller error than either, since both ride the same paths),
-// the direct part, and the indirect (reflected) part of E_pol (of E_scalar when the run
-// has no polarized transport).
+// Tallies over histories: for every bin (detectors, then one per grid for its average)
+// and every channel of the run's layout (channels.h) the sums of the per-history scores
+// and of their squares, and for E (E_pol, or E_scalar without polarized transport) what
+// the statistical checks need (checks.h): the third and fourth power sums (the variance
+// of the variance) and, for the first kTailBins bins, the kTailSize largest scores (the
+// slope of the tail of the score distribution). Memory: channels x bins sums.
 
+#include <array>
+#include <cstdint>
 #include <vector>
 
 #include "core/stats.h"
 #include "scene/detectors.h"
+#include "transport/channels.h"
 #include "transport/history.h"
 
 namespace stokeslux {
@@ -19,73 +24,62 @@ enum class LocalPart {
   separate,  // in HistoryScores::local_* (complete)
 };
 
-struct DetectorTally {
-  SampleSum pol, scalar, diff, direct, indirect;
-  SampleSum local_pol, local_scalar, missed;  // missed: what the local estimate misses
-  // complete's split specular passes (`split`) and the rest of the score, of the primary
-  // quantity and of dE, for balancing the two (CompleteEstimator::balance).
-  SampleSum split, rest, split_diff, rest_diff;
-  SampleSum mirror, angular;  // the mirror model, and E_scalar - E_mirror
-
-  void merge(const DetectorTally& o) {
-    pol.merge(o.pol);
-    scalar.merge(o.scalar);
-    diff.merge(o.diff);
-    direct.merge(o.direct);
-    indirect.merge(o.indirect);
-    local_pol.merge(o.local_pol);
-    local_scalar.merge(o.local_scalar);
-    missed.merge(o.missed);
-    split.merge(o.split);
-    rest.merge(o.rest);
-    split_diff.merge(o.split_diff);
-    rest_diff.merge(o.rest_diff);
-    mirror.merge(o.mirror);
-    angular.merge(o.angular);
-  }
+struct PowerSums {
+  double sum3 = 0, sum4 = 0;  // of E
+  double diff_scalar = 0;     // of dE * E_scalar, for their covariance
 };
 
-// tallies holds one entry per detector and then one per grid, whose pol and scalar sums
-// take the history's average over the grid's points.
-inline void add_history(const HistoryScores& h, std::vector<DetectorTally>& tallies, bool polarized,
-                        LocalPart local, const std::vector<DetectorGrid>& grids) {
-  const std::vector<double>& primary = polarized ? h.pol : h.scalar;
-  const std::vector<double>& lp = local == LocalPart::separate ? h.local_pol : h.pol;
-  const std::vector<double>& ls = local == LocalPart::separate ? h.local_scalar : h.scalar;
-  const std::size_t n_det = h.pol.size();
-  for (std::size_t g = 0; g < grids.size(); ++g) {
-    const std::size_t n = static_cast<std::size_t>(grids[g].nx) * grids[g].ny;
-    double pol = 0, scalar = 0;
-    for (std::size_t k = grids[g].first; k < grids[g].first + n; ++k) {
-      pol += h.pol[k];
-      scalar += h.scalar[k];
-    }
-    tallies[n_det + g].pol.add(pol / n);
-    tallies[n_det + g].scalar.add(scalar / n);
+class TallyArray {
+ public:
+  static constexpr std::size_t kTailSize = 100;
+  static constexpr std::size_t kTailBins = 1 << 14;
+
+  TallyArray() = default;
+  TallyArray(const TallyLayout& layout, std::size_t bins);
+
+  const TallyLayout& layout() const { return layout_; }
+  std::size_t bins() const { return bins_; }
+  const SampleSum& sum(std::size_t bin, Channel c) const {
+    return sums_[bin * layout_.size() + layout_.column(c)];
   }
-  for (std::size_t i = 0; i < n_det; ++i) {
-    DetectorTally& t = tallies[i];
-    t.pol.add(h.pol[i]);
-    t.scalar.add(h.scalar[i]);
-    t.diff.add(h.pol[i] - h.scalar[i]);
-    t.direct.add(h.direct[i]);
-    t.indirect.add(primary[i] - h.direct[i]);
-    t.mirror.add(h.mirror[i]);
-    t.angular.add(h.scalar[i] - h.mirror[i]);
-    if (local != LocalPart::none) {
-      t.local_pol.add(lp[i]);
-      t.local_scalar.add(ls[i]);
-      t.missed.add(primary[i] - (polarized ? lp[i] : ls[i]));
-    }
-    if (local == LocalPart::separate) {
-      const double sp = polarized ? h.split_pol[i] : h.split_scalar[i];
-      const double sd = h.split_pol[i] - h.split_scalar[i];
-      t.split.add(sp);
-      t.rest.add(primary[i] - sp);
-      t.split_diff.add(sd);
-      t.rest_diff.add(h.pol[i] - h.scalar[i] - sd);
-    }
+  // Zero sums for a channel the layout does not keep.
+  SampleSum sum_or_zero(std::size_t bin, Channel c) const {
+    return layout_.has(c) ? sum(bin, c) : SampleSum{};
   }
-}
+  const PowerSums& power_sums(std::size_t bin) const { return powers_[bin]; }
+  // E's largest scores so far in the bin (at most kTailSize, in no particular order);
+  // empty past kTailBins.
+  std::vector<double> largest(std::size_t bin) const;
+
+  void clear();
+  // Adds another array's histories (after this one's, for reproducible sums).
+  void merge(const TallyArray& o);
+  // One history's values for a bin, one per layout column.
+  void add(std::size_t bin, const double* values);
+
+ private:
+  void keep_large(std::size_t bin, double x);
+
+  TallyLayout layout_;
+  std::size_t bins_ = 0;
+  std::vector<SampleSum> sums_;
+  std::vector<PowerSums> powers_;
+  // Per tail bin a min-heap of up to kTailSize scores; tail_count_ how many it holds.
+  std::vector<double> tail_;
+  std::vector<std::uint16_t> tail_count_;
+};
+
+// The sources of a history's channels: the rows of its HistoryScores, the local estimate's
+// share being the score itself for `local` (LocalPart::whole).
+struct ScoreRows {
+  std::array<const double*, kBaseCount> row{};
+  ScoreRows(const HistoryScores& h, LocalPart local);
+};
+
+// Adds one history to `tallies`: a bin per detector, then one per grid whose pol and
+// scalar channels take the history's average over the grid's points. Returns false (and
+// adds nothing) if a score is not finite.
+bool add_history(const HistoryScores& h, LocalPart local, const std::vector<DetectorGrid>& grids,
+                 TallyArray& tallies);
 
 }  // namespace stokeslux

@@ -1,0 +1,138 @@
+#include "run/checks.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+namespace stokeslux {
+
+namespace {
+
+constexpr double kMaxRelError = 0.05;
+constexpr double kMaxVov = 0.1;
+constexpr double kMinTailSlope = 3;
+constexpr double kMaxTailSlope = 10;
+constexpr std::size_t kMinTailPoints = 10;
+// The largest kTailSize scores are the distribution's tail only in a long run: in a short
+// one they are its top few per cent, whose slope is that of the body (bounded scores
+// showed slopes of 2.5-3 at 3,000 histories and none below 3 at 50,000).
+constexpr std::uint64_t kMinTailHistories = 50000;
+
+// Least-squares slope of y against x.
+double fitted_slope(const std::vector<double>& x, const std::vector<double>& y) {
+  const double n = static_cast<double>(x.size());
+  double sx = 0, sy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sx += x[i];
+    sy += y[i];
+  }
+  double sxx = 0, sxy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sxx += (x[i] - sx / n) * (x[i] - sx / n);
+    sxy += (x[i] - sx / n) * (y[i] - sy / n);
+  }
+  return sxx > 0 ? sxy / sxx : 0;
+}
+
+}  // namespace
+
+double bin_rel_error(const TallyArray& t, std::size_t bin, std::uint64_t n) {
+  const SampleSum& s = t.sum(bin, t.layout().primary());
+  const double mean = s.mean(n);
+  return mean != 0 ? std::fabs(s.standard_error(n) / mean) : 0;
+}
+
+void ErrorHistory::chunk_merged(std::uint64_t chunks, std::uint64_t n, double t,
+                                const TallyArray& total) {
+  if (chunks % step_ != 0) return;
+  n_.push_back(n);
+  t_.push_back(t);
+  for (std::size_t b = 0; b < bins_; ++b)
+    r_.push_back(static_cast<float>(bin_rel_error(total, b, n)));
+  if (n_.size() < kMaxSnapshots) return;
+  // Keep every second snapshot (those at multiples of the doubled step).
+  std::size_t kept = 0;
+  for (std::size_t i = 1; i < n_.size(); i += 2, ++kept) {
+    n_[kept] = n_[i];
+    t_[kept] = t_[i];
+    std::copy_n(r_.begin() + static_cast<std::ptrdiff_t>(i * bins_), bins_,
+                r_.begin() + static_cast<std::ptrdiff_t>(kept * bins_));
+  }
+  n_.resize(kept);
+  t_.resize(kept);
+  r_.resize(kept * bins_);
+  step_ *= 2;
+}
+
+TallyChecks check_tally(const TallyArray& t, std::size_t bin, std::uint64_t n, double seconds,
+                        double traced_seconds, const ErrorHistory& history) {
+  TallyChecks c;
+  const SampleSum& s = t.sum(bin, t.layout().primary());
+  const double dn = static_cast<double>(n);
+  c.mean = s.mean(n);
+  c.scored = s.sum != 0 || s.sum2 != 0;
+  c.R = bin_rel_error(t, bin, n);
+  c.fom = figure_of_merit(c.R, seconds);
+  c.r_ok = c.scored && c.R < kMaxRelError;
+  // VOV from the power sums about the origin, moved to the mean.
+  if (n > 1) {
+    const double m = s.sum / dn;
+    const PowerSums& p = t.power_sums(bin);
+    const double c2 = s.sum2 - dn * m * m;
+    const double c4 = p.sum4 - 4 * m * p.sum3 + 6 * m * m * s.sum2 - 3 * dn * m * m * m * m;
+    c.vov = c2 > 0 ? std::max(0.0, c4 / (c2 * c2) - 1 / dn) : 0;
+  }
+  c.vov_ok = c.scored && c.vov < kMaxVov;
+  // Hill's estimate of the tail index over the largest positive scores.
+  std::vector<double> top = t.largest(bin);
+  std::erase_if(top, [](double x) { return !(x > 0); });
+  std::sort(top.begin(), top.end(), std::greater<>());
+  if (n < kMinTailHistories) {
+    c.tail_slope = 0;  // not judged
+  } else if (top.size() > kMinTailPoints) {
+    const std::size_t k = top.size() - 1;
+    double logs = 0;
+    for (std::size_t i = 0; i < k; ++i)
+      logs += std::log(top[i] / top[k]);
+    c.tail_points = static_cast<int>(k);
+    c.tail_slope =
+        logs > 0 ? std::min(kMaxTailSlope, 1 + static_cast<double>(k) / logs) : kMaxTailSlope;
+  } else if (t.largest(bin).empty() && t.bins() > TallyArray::kTailBins) {
+    c.tail_slope = kMaxTailSlope;  // past the bins whose scores are kept: not judged
+  }
+  c.tail_ok = n < kMinTailHistories || c.tail_slope >= kMinTailSlope;
+  // Trends over the snapshots in the second half (and the end itself).
+  std::vector<double> ln_n, ln_r, ln_fom;
+  bool zero = c.R == 0;
+  const auto point = [&](double hist, double r, double sec) {
+    if (!(r > 0) || !(sec > 0)) {
+      zero = zero || r == 0;
+      return;
+    }
+    ln_n.push_back(std::log(hist));
+    ln_r.push_back(std::log(r));
+    ln_fom.push_back(-2 * std::log(r) - std::log(sec));
+  };
+  for (std::size_t i = 0; i < history.size(); ++i)
+    if (2 * history.histories(i) >= n && history.histories(i) < n)
+      point(static_cast<double>(history.histories(i)), history.rel_error(i, bin),
+            history.seconds(i));
+  point(dn, c.R, traced_seconds);
+  c.trend_points = static_cast<int>(ln_n.size());
+  if (c.trends_judged()) {
+    c.r_decline = fitted_slope(ln_n, ln_r);
+    c.fom_trend = fitted_slope(ln_n, ln_fom);
+  }
+  c.r_decline_ok = c.r_decline >= -0.75 && c.r_decline <= -0.25;
+  c.fom_trend_ok = std::fabs(c.fom_trend) <= 0.5;
+  if (zero && c.scored && c.R == 0) {
+    // A score without variance (a constant): nothing to converge.
+    c.trend_points = 0;
+    c.tail_ok = c.vov_ok = true;
+  }
+  c.passed = c.scored && c.r_ok && c.vov_ok && c.tail_ok &&
+             (!c.trends_judged() || (c.r_decline_ok && c.fom_trend_ok));
+  return c;
+}
+
+}  // namespace stokeslux

@@ -1,0 +1,126 @@
+#include "transport/tally.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+namespace stokeslux {
+
+TallyArray::TallyArray(const TallyLayout& layout, std::size_t bins)
+    : layout_(layout),
+      bins_(bins),
+      sums_(bins * layout.size()),
+      powers_(bins),
+      tail_(std::min(bins, kTailBins) * kTailSize),
+      tail_count_(std::min(bins, kTailBins)) {}
+
+std::vector<double> TallyArray::largest(std::size_t bin) const {
+  if (bin >= tail_count_.size()) return {};
+  const double* h = &tail_[bin * kTailSize];
+  return {h, h + tail_count_[bin]};
+}
+
+void TallyArray::clear() {
+  std::fill(sums_.begin(), sums_.end(), SampleSum{});
+  std::fill(powers_.begin(), powers_.end(), PowerSums{});
+  std::fill(tail_count_.begin(), tail_count_.end(), 0);
+}
+
+void TallyArray::merge(const TallyArray& o) {
+  for (std::size_t i = 0; i < sums_.size(); ++i)
+    sums_[i].merge(o.sums_[i]);
+  for (std::size_t b = 0; b < bins_; ++b) {
+    powers_[b].sum3 += o.powers_[b].sum3;
+    powers_[b].sum4 += o.powers_[b].sum4;
+    powers_[b].diff_scalar += o.powers_[b].diff_scalar;
+  }
+  for (std::size_t b = 0; b < tail_count_.size(); ++b)
+    for (std::size_t i = 0; i < o.tail_count_[b]; ++i)
+      keep_large(b, o.tail_[b * kTailSize + i]);
+}
+
+void TallyArray::add(std::size_t bin, const double* values) {
+  SampleSum* row = &sums_[bin * layout_.size()];
+  for (std::size_t c = 0; c < layout_.size(); ++c)
+    row[c].add(values[c]);
+  const double e = values[layout_.column(layout_.primary())], e2 = e * e;
+  powers_[bin].sum3 += e2 * e;
+  powers_[bin].sum4 += e2 * e2;
+  powers_[bin].diff_scalar +=
+      values[layout_.column(Channel::diff)] * values[layout_.column(Channel::scalar)];
+  if (bin < tail_count_.size()) keep_large(bin, e);
+}
+
+void TallyArray::keep_large(std::size_t bin, double x) {
+  double* h = &tail_[bin * kTailSize];
+  std::uint16_t& n = tail_count_[bin];
+  if (n < kTailSize) {
+    h[n++] = x;
+    std::push_heap(h, h + n, std::greater<>());
+  } else if (x > h[0]) {
+    std::pop_heap(h, h + n, std::greater<>());
+    h[n - 1] = x;
+    std::push_heap(h, h + n, std::greater<>());
+  }
+}
+
+ScoreRows::ScoreRows(const HistoryScores& h, LocalPart local) {
+  row[static_cast<int>(Base::pol)] = h.pol.data();
+  row[static_cast<int>(Base::scalar)] = h.scalar.data();
+  row[static_cast<int>(Base::direct)] = h.direct.data();
+  row[static_cast<int>(Base::mirror)] = h.mirror.data();
+  const bool separate = local == LocalPart::separate;
+  row[static_cast<int>(Base::local_pol)] = separate ? h.local_pol.data() : h.pol.data();
+  row[static_cast<int>(Base::local_scalar)] = separate ? h.local_scalar.data() : h.scalar.data();
+  row[static_cast<int>(Base::split_pol)] = h.split_pol.data();
+  row[static_cast<int>(Base::split_scalar)] = h.split_scalar.data();
+}
+
+bool add_history(const HistoryScores& h, LocalPart local, const std::vector<DetectorGrid>& grids,
+                 TallyArray& tallies) {
+  const TallyLayout& layout = tallies.layout();
+  const std::size_t n_det = h.pol.size();
+  const ScoreRows rows(h, local);
+  for (const double* r : rows.row)
+    for (std::size_t i = 0; i < n_det; ++i)
+      if (!std::isfinite(r[i])) return false;
+  const int shift = layout.polarized ? 0 : 1;  // E's base score: the scalar one of a pair
+  std::array<double, kChannelCount> value{};   // by channel
+  std::array<double, kChannelCount> column{};  // by column
+  for (std::size_t i = 0; i < n_det; ++i) {
+    const auto source = [&](const Source& s) {
+      switch (s.kind) {
+        case Source::base:
+          return rows.row[s.index][i];
+        case Source::primary:
+          return rows.row[s.index + shift][i];
+        case Source::channel:
+          return value[s.index];
+        default:
+          return 0.0;
+      }
+    };
+    for (std::size_t c = 0; c < layout.size(); ++c) {
+      const ChannelDef& d = channel_def(layout.channels[c]);
+      const double v = d.b.kind == Source::none ? source(d.a) : source(d.a) - source(d.b);
+      value[static_cast<int>(d.id)] = v;
+      column[c] = v;
+    }
+    tallies.add(i, column.data());
+  }
+  for (std::size_t g = 0; g < grids.size(); ++g) {
+    const std::size_t n = static_cast<std::size_t>(grids[g].nx) * grids[g].ny;
+    double pol = 0, scalar = 0;
+    for (std::size_t k = grids[g].first; k < grids[g].first + n; ++k) {
+      pol += h.pol[k];
+      scalar += h.scalar[k];
+    }
+    column.fill(0);
+    column[layout.column(Channel::pol)] = pol / n;
+    column[layout.column(Channel::scalar)] = scalar / n;
+    tallies.add(n_det + g, column.data());
+  }
+  return true;
+}
+
+}  // namespace stokeslux
