@@ -23,6 +23,10 @@ Estimate percent_of(const Estimate& part, const Estimate& whole) {
   return {100 * part.mean / whole.mean, 100 * part.err / whole.mean};
 }
 
+Estimate percent(const Estimate& e) {
+  return {100 * e.mean, 100 * e.err};
+}
+
 std::string pm(const Estimate& e) {
   return format_with_error(e.mean, e.err);
 }
@@ -59,7 +63,7 @@ std::string sweep_markdown(const Scene& scene, const Sweep& sweep) {
     for (std::size_t i = 0; i < p.result.detectors.size(); ++i) {
       const DetectorResult& d = p.result.detectors[i];
       s += fmt::format("| {} | {} | {} | {} | {} | {} |", p.value, scene.detectors[i].name,
-                       pm(d.pol), pm(d.scalar), pm(d.diff), pm(percent_of(d.diff, d.scalar)));
+                       pm(d.pol), pm(d.scalar), pm(d.diff), pm(percent(relative_difference(d))));
       if (local_part)
         s += fmt::format(" {} | {} | {} |", pm(d.local_pol), pm(d.local_scalar),
                          pm(percent_of(d.missed, d.pol)));

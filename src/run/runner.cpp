@@ -246,8 +246,10 @@ std::uint64_t trace_histories(const Estimator& estimator, std::uint64_t seed, Lo
 }
 
 HistoryScores replay_history(const Scene& scene, const SimulationSettings& sim,
-                             std::uint64_t history, PathCounters& counters) {
-  const std::unique_ptr<Estimator> estimator = make_estimator(sim.estimator, scene, sim.transport);
+                             std::uint64_t history, PathCounters& counters,
+                             const EstimatorMaker& maker) {
+  const std::unique_ptr<Estimator> estimator =
+      maker ? maker(scene, sim) : make_estimator(sim.estimator, scene, sim.transport);
   HistoryScores scores(scene.detectors.size());
   Rng rng(sim.seed, history);
   estimator->trace(rng, scores, counters);
@@ -276,7 +278,9 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   const auto start = std::chrono::steady_clock::now();
   const SimulationSettings& sim = settings.simulation;
   const std::vector<std::size_t> targets = target_bins(scene, sim);
-  const std::unique_ptr<Estimator> estimator = make_estimator(sim.estimator, scene, sim.transport);
+  const std::unique_ptr<Estimator> estimator =
+      settings.estimator ? settings.estimator(scene, sim)
+                         : make_estimator(sim.estimator, scene, sim.transport);
   const int threads = settings.threads > 0 ? settings.threads : omp_get_num_procs();
   const std::size_t n_det = scene.detectors.size();
   const std::size_t n_tally = n_det + scene.grids.size();  // grid averages after the points

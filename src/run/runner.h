@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -38,10 +39,16 @@ struct Progress {
   std::uint64_t predicted = 0;
 };
 
+// Builds the estimator of a run; empty: the one `simulation.estimator` names (tests put
+// their own here).
+using EstimatorMaker =
+    std::function<std::unique_ptr<Estimator>(const Scene&, const SimulationSettings&)>;
+
 struct RunSettings {
   SimulationSettings simulation;
   int threads = 0;                                // 0: every core
   std::function<void(const Progress&)> progress;  // called between rounds of chunks
+  EstimatorMaker estimator;
 };
 
 // A history whose score is NaN or infinite: a bug, reported with what replays it.
@@ -55,7 +62,8 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings);
 
 // One history alone (index `history` of the run's seed): its scores per detector.
 HistoryScores replay_history(const Scene& scene, const SimulationSettings& sim,
-                             std::uint64_t history, PathCounters& counters);
+                             std::uint64_t history, PathCounters& counters,
+                             const EstimatorMaker& estimator = {});
 
 // A grid's metrics from its points' results and its per-history average.
 GridMetrics grid_metrics(const DetectorGrid& g, const std::vector<DetectorResult>& points,

@@ -7,6 +7,7 @@
 #include <functional>
 #include <numbers>
 
+#include "optics/fresnel.h"
 #include "transport/local_estimate.h"
 #include "transport/test_scenes.h"
 
@@ -66,8 +67,18 @@ TEST(MirrorModel, RidesOnFresnelPathsWithTheMirrorsAnswer) {
     const double expected = 0.35 * image_illuminance(f.scene.detectors[i].position, L);
     const DetectorResult& d = c.detectors[i];
     EXPECT_NEAR(d.mirror.mean, expected, 4 * d.mirror.err) << f.scene.detectors[i].name;
-    // Glass reflects less than 0.35 (unpolarized) up to about 78 degrees.
-    EXPECT_NEAR(d.angular.mean, d.scalar.mean - d.mirror.mean, 1e-9 * expected);
+    // dE_angular is Fresnel's angular dependence against the mirror, paired on the same
+    // paths: (R_u(theta) - 0.35) times the image's radiance over the disc, with an error
+    // below that of two independent runs (the terms move together).
+    const Vec3 det = f.scene.detectors[i].position;
+    const double angular =
+        testing::integrate_disc({0, 0, 1.5}, {0, 0, -1}, 0.2, [&](const Vec3& image) {
+          const double dist = length(det - image), c = 1.5 / dist;
+          return (fresnel_amplitudes(1.5, c).unpolarized() - 0.35) * L * c * c / (dist * dist);
+        });
+    EXPECT_NEAR(d.angular.mean, angular, 4 * d.angular.err + 1e-6 * expected)
+        << f.scene.detectors[i].name;
+    EXPECT_LT(d.angular.err, std::hypot(d.scalar.err, d.mirror.err));
   }
   for (const DetectorResult& d : c.detectors)
     EXPECT_LT(d.angular.mean, -4 * d.angular.err);
