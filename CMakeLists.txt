@@ -52,4 +52,9 @@ if(STOKESLUX_TESTS AND CLANG_FORMAT)
        ${PROJECT_SOURCE_DIR}/src/*.h ${PROJECT_SOURCE_DIR}/bench/*.cpp)
   add_test(NAME clang_format COMMAND ${CLANG_FORMAT} --dry-run -Werror ${STOKESLUX_SOURCES})
 endif()
+if(STOKESLUX_TESTS)
+  # summary.md's conclusions follow from its numbers (tools/paper_summary.py).
+  add_test(NAME paper_summary COMMAND /usr/bin/python3
+           ${PROJECT_SOURCE_DIR}/tools/paper_summary_test.py)
+endif()
 add_subdirectory(bench)
