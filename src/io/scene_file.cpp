@@ -519,7 +519,7 @@ class SceneBuilder {
         grid(d, path, scene, seen);
         continue;
       }
-      r_.check_map(d, path, {"type", "name", "position", "normal", "radius"});
+      r_.check_map(d, path, {"type", "name", "position", "normal", "radius", "exclusion_radius"});
       PointDetector det;
       det.name = d["name"] ? r_.string(d["name"], join(path, "name")) : fmt::format("P{}", i);
       if (det.name.empty()) r_.fail(d["name"], join(path, "name"), "must not be empty");
@@ -529,13 +529,21 @@ class SceneBuilder {
       det.position = point(d, path, "position");
       det.normal = r_.direction(r_.require(d, path, "normal"), join(path, "normal"));
       if (d["radius"]) det.radius = r_.positive(d["radius"], join(path, "radius"));
+      det.exclusion_radius = exclusion_radius(d, path);
       scene.detectors.push_back(det);
     }
   }
 
+  double exclusion_radius(const YAML::Node& d, const std::string& path) const {
+    return d["exclusion_radius"]
+               ? r_.in_range(d["exclusion_radius"], join(path, "exclusion_radius"), 0, 1e6)
+               : 0.0;
+  }
+
   void grid(const YAML::Node& d, const std::string& path, Scene& scene,
             std::map<std::string, int>& seen) {
-    r_.check_map(d, path, {"type", "name", "corner", "u", "v", "nx", "ny", "radius"});
+    r_.check_map(d, path,
+                 {"type", "name", "corner", "u", "v", "nx", "ny", "radius", "exclusion_radius"});
     DetectorGrid g;
     g.name = r_.string(r_.require(d, path, "name"), join(path, "name"));
     if (g.name.empty() || g.name.find('/') != std::string::npos)
@@ -551,6 +559,7 @@ class SceneBuilder {
     g.nx = static_cast<int>(r_.integer(r_.require(d, path, "nx"), join(path, "nx"), 1, 1000));
     g.ny = static_cast<int>(r_.integer(r_.require(d, path, "ny"), join(path, "ny"), 1, 1000));
     const double radius = d["radius"] ? r_.positive(d["radius"], join(path, "radius")) : 0.02;
+    const double exclusion = exclusion_radius(d, path);
     const Vec3 normal = normalize(cross(g.u, g.v));
     g.first = scene.detectors.size();
     for (int i = 0; i < g.nx; ++i)
@@ -560,6 +569,7 @@ class SceneBuilder {
         p.position = g.corner + ((i + 0.5) / g.nx) * g.u + ((j + 0.5) / g.ny) * g.v;
         p.normal = normal;
         p.radius = radius;
+        p.exclusion_radius = exclusion;
         scene.detectors.push_back(p);
       }
     scene.grids.push_back(g);

@@ -15,6 +15,10 @@ struct PointDetector {
   Vec3 normal;  // unit
   // The receiving disc of analog simulation (estimator direct): photons crossing it count.
   double radius = 0.02;
+  // Local estimates from points closer than this use the kernel's 1 / r^2 averaged over a
+  // ball of this radius about the detector, 3 / R^2 (MCNP's exclusion sphere): a finite
+  // variance bought with a bias (local_estimate.cpp). 0: off.
+  double exclusion_radius = 0;
 };
 
 // A calculation grid (EN 12464-1 style): nx * ny points at the cell centres of the

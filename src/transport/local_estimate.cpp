@@ -49,7 +49,12 @@ void score_detectors(const Scene& scene, const Vec3& p, int prim, Kernel&& kerne
       scalar *= t.scalar;
     }
     ++counters.contributions;
-    const double g = cos_det / d2;
+    // Inside the exclusion ball 1 / r^2 becomes its average over the ball, 3 / R^2: over
+    // a uniform density of points in the ball the integral is the same (4 pi R), but the
+    // score stays bounded. Points on a surface near the detector are not uniform in the
+    // ball, and there the average is biased (README: exclusion radius).
+    const double R = det.exclusion_radius;
+    const double g = cos_det * (d2 < R * R ? 3 / (R * R) : 1 / d2);
     scores.pol[k] += pol * g;
     scores.scalar[k] += scalar * g;
     scores.mirror[k] += scalar * g * mirror_ratio;

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <fmt/format.h>
+
 #include "transport/test_scenes.h"
 
 namespace stokeslux {
@@ -160,6 +162,71 @@ TEST(LocalEstimate, PaperRoomRegressionAtA06) {
     EXPECT_GT(r.detectors[i].pol.mean, 260);
     EXPECT_LT(r.detectors[i].pol.mean, 380);
   }
+}
+
+// The exclusion radius: inside it the kernel's 1 / r^2 is 3 / R^2, its average over the
+// ball. A point light 0.1 m from a detector with R = 0.2 scores I cos 3 / R^2 exactly; with
+// R = 0.05 the point is outside and scores I cos / r^2.
+TEST(LocalEstimate, ExclusionRadiusAveragesTheKernelOverItsBall) {
+  for (double R : {0.2, 0.05}) {
+    const SceneFile f = load_scene_text(fmt::format(R"(
+surfaces: []
+lights: [{{type: point, position: [0, 0, 0.1], flux: 1000}}]
+detectors: [{{name: d, position: [0, 0, 0], normal: [0, 0.6, 0.8], exclusion_radius: {}}}]
+simulation: {{seed: 1, estimator: local}}
+)",
+                                                    R),
+                                        "point");
+    const RunResult r = testing::run(f, EstimatorKind::local, 100);
+    const double I = 1000 / (4 * kPi), cos_d = 0.8;
+    const double expected = R > 0.1 ? I * cos_d * 3 / (R * R) : I * cos_d / 0.01;
+    EXPECT_NEAR(r.detectors[0].pol.mean, expected, 1e-12 * expected) << R;
+  }
+}
+
+// Its bias from a surface near the detector, against the integral: a Lambertian floor
+// (reflectance 0.5, a disc of radius 30 m) under a point light at height H = 1 m, the
+// detector at h = 0.05 m above it facing down. The floor's radiance is 0.5 I H / (pi
+// (rho^2 + H^2)^(3/2)); a floor point at distance r scores L (h / r)^2 / r^2, and inside
+// the exclusion ball (r < R) L (h / r)^2 3 / R^2. With R = 0.1 the estimate is biased high
+// by about 29 % of the light from the ball's footprint, and the run must show exactly that.
+TEST(LocalEstimate, ExclusionRadiusBiasMatchesItsIntegral) {
+  const double H = 1, h = 0.05, rho_d = 0.5, I = 1000 / (4 * kPi);
+  const auto expected = [&](double R) {
+    // Midpoint rule in rho, fine near the detector.
+    double sum = 0;
+    const int n = 400000;
+    for (int i = 0; i < n; ++i) {
+      const double u = (i + 0.5) / n, rho = 30 * u * u, drho = 30 * 2 * u / n;
+      const double r2 = rho * rho + h * h;
+      const double L = rho_d * I * H / (kPi * std::pow(rho * rho + H * H, 1.5));
+      const double kernel = r2 < R * R ? 3 / (R * R) : 1 / r2;
+      sum += L * (h * h / r2) * kernel * 2 * kPi * rho * drho;
+    }
+    return sum;
+  };
+  for (double R : {0.0, 0.1}) {
+    const SceneFile f = load_scene_text(fmt::format(R"(
+materials: {{floor: {{type: lambert, reflectance: 0.5}}}}
+surfaces: [{{type: disc, center: [0, 0, 0], normal: [0, 0, 1], radius: 30, material: floor}}]
+lights: [{{type: point, position: [0, 0, 1], flux: 1000}}]
+detectors: [{{name: d, position: [0, 0, 0.05], normal: [0, 0, -1], exclusion_radius: {}}}]
+simulation: {{seed: 2, estimator: local}}
+)",
+                                                    R),
+                                        "floor");
+    const RunResult r = testing::run(f, EstimatorKind::local, 1000000);
+    const Estimate& e = r.detectors[0].pol;
+    EXPECT_NEAR(e.mean, expected(R), 4 * e.err + 1e-3 * expected(R)) << R;
+  }
+  // The bias itself, analytic: biased high, by 3 (h / R)^2 ln(R^2 / h^2) - (1 - h^2 / R^2)
+  // times pi L(0) (radiance about constant over the footprint).
+  const double L0 = rho_d * I / (kPi * H * H);
+  const double bias =
+      kPi * L0 * (3 * (h * h) / 0.01 * std::log(0.01 / (h * h)) - (1 - h * h / 0.01));
+  EXPECT_NEAR(expected(0.1) - expected(0), bias, 0.03 * bias);
+  // The run tells the two apart: the bias is about ten standard errors.
+  EXPECT_GT(bias, 0);
 }
 
 }  // namespace
