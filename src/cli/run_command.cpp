@@ -66,8 +66,9 @@ int run(const RunArgs& a) {
     fmt::print(stderr, "stokeslux: warning: statistical checks failed at {}\n", w);
   if (!a.out.empty()) {
     try {
-      write_file_atomically(a.out, results_to_json(file.scene, result, a.scene).dump(2) + "\n");
-    } catch (const InputError& e) {
+      write_file_atomically(
+          a.out, [&](std::ostream& out) { write_results_json(out, file.scene, result, a.scene); });
+    } catch (const OutputError& e) {
       throw UsageError(e.what());
     }
     fmt::print("results written to {}\n", a.out);

@@ -76,7 +76,7 @@ int sweep(const SweepArgs& a) {
     write_file_atomically((fs::path(out_dir) / "table.md").string(), table);
     write_file_atomically((fs::path(out_dir) / "sweep.csv").string(), sweep_csv(scene, result));
     write_file_atomically((fs::path(out_dir) / "sweep.json").string(), sweep_json(scene, result));
-  } catch (const InputError& e) {
+  } catch (const OutputError& e) {
     throw UsageError(e.what());
   } catch (const fs::filesystem_error& e) {
     throw UsageError(fmt::format("--out {}: {}", out_dir, e.what()));

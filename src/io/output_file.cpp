@@ -5,31 +5,33 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 
 #include <fmt/format.h>
 
-#include "io/yaml_reader.h"
-
 namespace stokeslux {
 
 void write_file_atomically(const std::string& path, const std::string& content) {
+  write_file_atomically(path, [&](std::ostream& out) { out << content; });
+}
+
+void write_file_atomically(const std::string& path,
+                           const std::function<void(std::ostream&)>& write) {
   const std::string tmp = fmt::format("{}.tmp-{}", path, ::getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(fmt::format("{}: cannot write: {}", path, std::strerror(errno)));
-    out << content;
+    if (!out) throw OutputError(fmt::format("{}: cannot write: {}", path, std::strerror(errno)));
+    write(out);
     out.flush();
     if (!out) {
       std::remove(tmp.c_str());
-      throw InputError(fmt::format("{}: cannot write", path));
+      throw OutputError(fmt::format("{}: cannot write", path));
     }
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const int e = errno;
     std::remove(tmp.c_str());
-    throw InputError(fmt::format("{}: cannot write: {}", path, std::strerror(e)));
+    throw OutputError(fmt::format("{}: cannot write: {}", path, std::strerror(e)));
   }
 }
 

@@ -2,11 +2,23 @@
 // Output files appear whole or not at all: content goes to a temporary file in the same
 // folder, which is renamed over the target once complete.
 
+#include <functional>
+#include <ostream>
+#include <stdexcept>
 #include <string>
 
 namespace stokeslux {
 
-// Throws InputError (io/yaml_reader.h) naming the file if it cannot be written.
+// An output file that could not be written (the message names it). Not an input error:
+// the scene was fine.
+struct OutputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Throw OutputError naming the file if it cannot be written.
 void write_file_atomically(const std::string& path, const std::string& content);
+// The content written by `write` into the stream, without holding it all in memory.
+void write_file_atomically(const std::string& path,
+                           const std::function<void(std::ostream&)>& write);
 
 }  // namespace stokeslux

@@ -37,8 +37,10 @@ nlohmann::ordered_json checks_to_json(const TallyChecks& c) {
   return j;
 }
 
-nlohmann::ordered_json results_to_json(const Scene& scene, const RunResult& r,
-                                       const std::string& scene_path) {
+namespace {
+
+// Everything but `detectors` and `grids`.
+nlohmann::ordered_json results_head(const RunResult& r, const std::string& scene_path) {
   const TransportOptions& t = r.settings.transport;
   nlohmann::ordered_json j;
   j["scene"] = scene_path;
@@ -62,39 +64,44 @@ nlohmann::ordered_json results_to_json(const Scene& scene, const RunResult& r,
       {"contributions", r.counters.contributions}, {"leaked", r.counters.leaked},
       {"truncated", r.counters.truncated},         {"mirror_tree_nodes", r.counters.mirror_nodes}};
   if (!r.specular_split.empty()) j["specular_split"] = r.specular_split;
-  nlohmann::ordered_json dets = nlohmann::ordered_json::array();
-  for (std::size_t i = 0; i < r.detectors.size(); ++i) {
-    const DetectorResult& d = r.detectors[i];
-    const PointDetector& p = scene.detectors[i];
-    nlohmann::ordered_json o;
-    o["name"] = p.name;
-    o["position"] = vec(p.position);
-    o["normal"] = vec(p.normal);
-    if (t.polarized) put(o, "E_pol", d.pol);
-    if (t.scalar) put(o, "E_scalar", d.scalar);
-    if (t.polarized && t.scalar) {
-      put(o, "dE", d.diff);
-      put(o, "rel_diff", relative_difference(d));
-    }
-    if (r.reports_local_part()) {
-      if (t.polarized) put(o, "E_pol_local", d.local_pol);
-      if (t.scalar) put(o, "E_scalar_local", d.local_scalar);
-      put(o, "missed_by_local", d.missed);
-    }
-    // MCNP's convention: R of the primary quantity and FOM = 1 / (R^2 T).
-    const double R = relative_error(d, t.polarized);
-    o["R"] = R;
-    o["FOM"] = figure_of_merit(R, r.seconds);
-    if (t.mirror_model) {
-      put(o, "E_mirror", d.mirror);
-      put(o, "dE_angular", d.angular);  // E_scalar - E_mirror on the same paths
-    }
-    put(o, "E_direct", d.direct);
-    put(o, "E_indirect", d.indirect);
-    o["checks"] = checks_to_json(d.checks);
-    dets.push_back(o);
+  return j;
+}
+
+nlohmann::ordered_json detector_json(const Scene& scene, const RunResult& r, std::size_t i) {
+  const TransportOptions& t = r.settings.transport;
+  const DetectorResult& d = r.detectors[i];
+  const PointDetector& p = scene.detectors[i];
+  nlohmann::ordered_json o;
+  o["name"] = p.name;
+  o["position"] = vec(p.position);
+  o["normal"] = vec(p.normal);
+  if (t.polarized) put(o, "E_pol", d.pol);
+  if (t.scalar) put(o, "E_scalar", d.scalar);
+  if (t.polarized && t.scalar) {
+    put(o, "dE", d.diff);
+    put(o, "rel_diff", relative_difference(d));
   }
-  j["detectors"] = dets;
+  if (r.reports_local_part()) {
+    if (t.polarized) put(o, "E_pol_local", d.local_pol);
+    if (t.scalar) put(o, "E_scalar_local", d.local_scalar);
+    put(o, "missed_by_local", d.missed);
+  }
+  // MCNP's convention: R of the primary quantity and FOM = 1 / (R^2 T).
+  const double R = relative_error(d, t.polarized);
+  o["R"] = R;
+  o["FOM"] = figure_of_merit(R, r.seconds);
+  if (t.mirror_model) {
+    put(o, "E_mirror", d.mirror);
+    put(o, "dE_angular", d.angular);  // E_scalar - E_mirror on the same paths
+  }
+  put(o, "E_direct", d.direct);
+  put(o, "E_indirect", d.indirect);
+  o["checks"] = checks_to_json(d.checks);
+  return o;
+}
+
+nlohmann::ordered_json grids_json(const Scene& scene, const RunResult& r) {
+  const TransportOptions& t = r.settings.transport;
   nlohmann::ordered_json grids = nlohmann::ordered_json::array();
   for (std::size_t g = 0; g < r.grids.size(); ++g) {
     const DetectorGrid& grid = scene.grids[g];
@@ -116,8 +123,41 @@ nlohmann::ordered_json results_to_json(const Scene& scene, const RunResult& r,
     if (t.scalar) metrics(r.grids[g].scalar, "scalar");
     grids.push_back(o);
   }
-  j["grids"] = grids;
+  return grids;
+}
+
+}  // namespace
+
+nlohmann::ordered_json results_to_json(const Scene& scene, const RunResult& r,
+                                       const std::string& scene_path) {
+  nlohmann::ordered_json j = results_head(r, scene_path);
+  nlohmann::ordered_json dets = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < r.detectors.size(); ++i)
+    dets.push_back(detector_json(scene, r, i));
+  j["detectors"] = dets;
+  j["grids"] = grids_json(scene, r);
   return j;
+}
+
+void write_results_json(std::ostream& out, const Scene& scene, const RunResult& r,
+                        const std::string& scene_path) {
+  // The head as results_to_json().dump(2) writes it, less its closing brace.
+  std::string head = results_head(r, scene_path).dump(2);
+  head.erase(head.size() - 2);  // "\n}"
+  const auto indented = [](const std::string& text, const char* pad) {
+    std::string out = pad;
+    for (char c : text) {
+      out += c;
+      if (c == '\n') out += pad;
+    }
+    return out;
+  };
+  out << head << ",\n  \"detectors\": [";
+  for (std::size_t i = 0; i < r.detectors.size(); ++i)
+    out << (i ? ",\n" : "\n") << indented(detector_json(scene, r, i).dump(2), "    ");
+  out << (r.detectors.empty() ? "],\n" : "\n  ],\n");
+  const std::string grids = indented(grids_json(scene, r).dump(2), "  ");
+  out << "  \"grids\": " << grids.substr(2) << "\n}\n";
 }
 
 }  // namespace stokeslux

@@ -2,6 +2,7 @@
 // The results JSON of DESIGN.md (`run --out`).
 
 #include <nlohmann/json.hpp>
+#include <ostream>
 #include <string>
 
 #include "scene/results.h"
@@ -17,6 +18,10 @@ namespace stokeslux {
 // out. Each detector also has `checks`, the statistical checks of its E (checks_to_json).
 nlohmann::ordered_json results_to_json(const Scene& scene, const RunResult& r,
                                        const std::string& scene_path);
+// The same JSON (as dump(2) writes it) streamed a detector at a time, so that a grid of a
+// million points does not need its whole document in memory.
+void write_results_json(std::ostream& out, const Scene& scene, const RunResult& r,
+                        const std::string& scene_path);
 
 // passed, scored, mean, R, R_ok, VOV, VOV_ok, FOM, tail_slope, tail_points, tail_slope_ok,
 // trend_points, R_decline, R_decline_ok, FOM_trend, FOM_trend_ok (null when not judged).
