@@ -54,7 +54,7 @@ void score_detectors(const Scene& scene, const Vec3& p, int prim, Kernel&& kerne
     // score stays bounded. Points on a surface near the detector are not uniform in the
     // ball, and there the average is biased (README: exclusion radius).
     const double R = det.exclusion_radius;
-    const double g = cos_det * (d2 < R * R ? 3 / (R * R) : 1 / d2);
+    const double g = d2 < R * R ? cos_det * 3 / (R * R) : cos_det / d2;
     scores.pol[k] += pol * g;
     scores.scalar[k] += scalar * g;
     scores.mirror[k] += scalar * g * mirror_ratio;
