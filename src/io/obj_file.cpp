@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "io/yaml_reader.h"
+#include "io/input_error.h"
 
 namespace stokeslux {
 

@@ -8,6 +8,8 @@
 #include <functional>
 #include <string>
 
+#include "io/input_error.h"
+
 #include "core/rotation.h"
 #include "scene/mesh.h"
 

@@ -8,6 +8,8 @@
 #include <memory>
 #include <string>
 
+#include "io/input_error.h"
+
 #include "scene/photometry.h"
 
 namespace stokeslux {

@@ -12,14 +12,10 @@
 #include <vector>
 
 #include "core/vec3.h"
+#include "io/input_error.h"
 #include "optics/fresnel.h"
 
 namespace stokeslux {
-
-// A user-input error; what() is the complete message, location first.
-struct InputError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 // A --set KEY=VALUE override.
 struct Override {
