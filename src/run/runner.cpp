@@ -151,6 +151,11 @@ class ChunkMerger {
     }
     cv_.notify_all();
   }
+  // The largest scores a chunk need keep: those above the merged total's smallest kept.
+  void set_tail_floor(TallyArray& t) {
+    std::lock_guard lock(m_);
+    t.set_tail_floor(total_);
+  }
   void stop() {
     std::lock_guard lock(m_);
     stopping_ = true;
@@ -327,6 +332,7 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
           break;
         }
         buffer->tallies.clear();
+        merger.set_tail_floor(buffer->tallies);
         buffer->counters = {};
         const std::uint64_t first = (round_start + c) * kChunk;
         buffer->histories = std::min(kChunk, max_n - first);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 
 namespace stokeslux {
 
@@ -12,7 +13,12 @@ TallyArray::TallyArray(const TallyLayout& layout, std::size_t bins)
       sums_(bins * layout.size()),
       powers_(bins),
       tail_(std::min(bins, kTailBins) * kTailSize),
-      tail_count_(std::min(bins, kTailBins)) {}
+      tail_count_(std::min(bins, kTailBins)),
+      tail_floor_(std::min(bins, kTailBins), -std::numeric_limits<double>::infinity()) {
+  primary_col_ = layout.column(layout.primary());
+  diff_col_ = layout.column(Channel::diff);
+  scalar_col_ = layout.column(Channel::scalar);
+}
 
 std::vector<double> TallyArray::largest(std::size_t bin) const {
   if (bin >= tail_count_.size()) return {};
@@ -26,6 +32,12 @@ void TallyArray::clear() {
   std::fill(tail_count_.begin(), tail_count_.end(), 0);
 }
 
+void TallyArray::set_tail_floor(const TallyArray& total) {
+  for (std::size_t b = 0; b < tail_floor_.size(); ++b)
+    tail_floor_[b] = total.tail_count_[b] == kTailSize ? total.tail_[b * kTailSize]
+                                                       : -std::numeric_limits<double>::infinity();
+}
+
 void TallyArray::merge(const TallyArray& o) {
   for (std::size_t i = 0; i < sums_.size(); ++i)
     sums_[i].merge(o.sums_[i]);
@@ -37,18 +49,6 @@ void TallyArray::merge(const TallyArray& o) {
   for (std::size_t b = 0; b < tail_count_.size(); ++b)
     for (std::size_t i = 0; i < o.tail_count_[b]; ++i)
       keep_large(b, o.tail_[b * kTailSize + i]);
-}
-
-void TallyArray::add(std::size_t bin, const double* values) {
-  SampleSum* row = &sums_[bin * layout_.size()];
-  for (std::size_t c = 0; c < layout_.size(); ++c)
-    row[c].add(values[c]);
-  const double e = values[layout_.column(layout_.primary())], e2 = e * e;
-  powers_[bin].sum3 += e2 * e;
-  powers_[bin].sum4 += e2 * e2;
-  powers_[bin].diff_scalar +=
-      values[layout_.column(Channel::diff)] * values[layout_.column(Channel::scalar)];
-  if (bin < tail_count_.size()) keep_large(bin, e);
 }
 
 void TallyArray::keep_large(std::size_t bin, double x) {
@@ -79,32 +79,42 @@ ScoreRows::ScoreRows(const HistoryScores& h, LocalPart local) {
 bool add_history(const HistoryScores& h, LocalPart local, const std::vector<DetectorGrid>& grids,
                  TallyArray& tallies) {
   const TallyLayout& layout = tallies.layout();
-  const std::size_t n_det = h.pol.size();
+  const std::size_t n_det = h.pol.size(), n_col = layout.size();
   const ScoreRows rows(h, local);
-  for (const double* r : rows.row)
-    for (std::size_t i = 0; i < n_det; ++i)
-      if (!std::isfinite(r[i])) return false;
+  // Each column as value[a] - value[b] over one array: the base scores, a zero, then the
+  // channels; resolved once per history, not per detector.
+  constexpr int kZero = kBaseCount, kFirstChannel = kBaseCount + 1;
   const int shift = layout.polarized ? 0 : 1;  // E's base score: the scalar one of a pair
-  std::array<double, kChannelCount> value{};   // by channel
-  std::array<double, kChannelCount> column{};  // by column
+  const auto slot = [&](const Source& s) {
+    switch (s.kind) {
+      case Source::base:
+        return s.index;
+      case Source::primary:
+        return s.index + shift;
+      case Source::channel:
+        return kFirstChannel + s.index;
+      default:
+        return kZero;
+    }
+  };
+  std::array<int, kChannelCount> a{}, b{}, out{};
+  for (std::size_t c = 0; c < n_col; ++c) {
+    const ChannelDef& d = channel_def(layout.channels[c]);
+    a[c] = slot(d.a);
+    b[c] = slot(d.b);
+    out[c] = kFirstChannel + static_cast<int>(d.id);
+  }
+  std::array<double, kFirstChannel + kChannelCount> value{};
+  std::array<double, kChannelCount> column{};
+  bool finite = true;
   for (std::size_t i = 0; i < n_det; ++i) {
-    const auto source = [&](const Source& s) {
-      switch (s.kind) {
-        case Source::base:
-          return rows.row[s.index][i];
-        case Source::primary:
-          return rows.row[s.index + shift][i];
-        case Source::channel:
-          return value[s.index];
-        default:
-          return 0.0;
-      }
-    };
-    for (std::size_t c = 0; c < layout.size(); ++c) {
-      const ChannelDef& d = channel_def(layout.channels[c]);
-      const double v = d.b.kind == Source::none ? source(d.a) : source(d.a) - source(d.b);
-      value[static_cast<int>(d.id)] = v;
+    for (int k = 0; k < kBaseCount; ++k)
+      value[k] = rows.row[k][i];
+    for (std::size_t c = 0; c < n_col; ++c) {
+      const double v = value[a[c]] - value[b[c]];
+      value[out[c]] = v;
       column[c] = v;
+      finite = finite && std::fabs(v) <= std::numeric_limits<double>::max();
     }
     tallies.add(i, column.data());
   }
@@ -120,7 +130,7 @@ bool add_history(const HistoryScores& h, LocalPart local, const std::vector<Dete
     column[layout.column(Channel::scalar)] = scalar / n;
     tallies.add(n_det + g, column.data());
   }
-  return true;
+  return finite;
 }
 
 }  // namespace stokeslux

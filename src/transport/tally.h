@@ -52,21 +52,41 @@ class TallyArray {
   std::vector<double> largest(std::size_t bin) const;
 
   void clear();
+  // Scores at or below the smallest of `total`'s kept ones cannot enter its largest once
+  // merged into it (its smallest only grows): a chunk's array need not keep them. The
+  // merged result is the same; only the work changes.
+  void set_tail_floor(const TallyArray& total);
   // Adds another array's histories (after this one's, for reproducible sums).
   void merge(const TallyArray& o);
   // One history's values for a bin, one per layout column.
-  void add(std::size_t bin, const double* values);
+  void add(std::size_t bin, const double* values) {
+    SampleSum* row = &sums_[bin * layout_.size()];
+    for (std::size_t c = 0; c < layout_.size(); ++c)
+      row[c].add(values[c]);
+    const double e = values[primary_col_], e2 = e * e;
+    PowerSums& p = powers_[bin];
+    p.sum3 += e2 * e;
+    p.sum4 += e2 * e2;
+    p.diff_scalar += values[diff_col_] * values[scalar_col_];
+    // Most scores are below the smallest kept one (the heap's root), or below the floor:
+    // one comparison.
+    if (bin < tail_count_.size() && e > tail_floor_[bin] &&
+        (tail_count_[bin] < kTailSize || e > tail_[bin * kTailSize]))
+      keep_large(bin, e);
+  }
 
  private:
   void keep_large(std::size_t bin, double x);
 
   TallyLayout layout_;
+  int primary_col_ = 0, diff_col_ = 0, scalar_col_ = 0;
   std::size_t bins_ = 0;
   std::vector<SampleSum> sums_;
   std::vector<PowerSums> powers_;
   // Per tail bin a min-heap of up to kTailSize scores; tail_count_ how many it holds.
   std::vector<double> tail_;
   std::vector<std::uint16_t> tail_count_;
+  std::vector<double> tail_floor_;  // per tail bin: keep only scores above (set_tail_floor)
 };
 
 // The sources of a history's channels: the rows of its HistoryScores, the local estimate's
@@ -77,8 +97,8 @@ struct ScoreRows {
 };
 
 // Adds one history to `tallies`: a bin per detector, then one per grid whose pol and
-// scalar channels take the history's average over the grid's points. Returns false (and
-// adds nothing) if a score is not finite.
+// scalar channels take the history's average over the grid's points. Returns false if a
+// score is not finite (a bug: the tallies are then not to be used).
 bool add_history(const HistoryScores& h, LocalPart local, const std::vector<DetectorGrid>& grids,
                  TallyArray& tallies);
 
