@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "scene/results.h"
+#include "results/results.h"
 #include "scene/scene.h"
 
 namespace stokeslux {

@@ -4,7 +4,7 @@ add_library(stokeslux_io STATIC ior_text.cpp yaml_reader.cpp scene_file.cpp resu
                                 sweep_output.cpp output_file.cpp
                                 photometric_file.cpp obj_file.cpp)
 find_package(tinyobjloader REQUIRED)
-target_link_libraries(stokeslux_io PUBLIC stokeslux_scene fmt::fmt yaml-cpp nlohmann_json::nlohmann_json
+target_link_libraries(stokeslux_io PUBLIC stokeslux_results fmt::fmt yaml-cpp nlohmann_json::nlohmann_json
                       PRIVATE tinyobjloader::tinyobjloader)
 
 stokeslux_layer_tests(io_tests SOURCES ior_text_test.cpp yaml_reader_test.cpp scene_file_test.cpp

@@ -5,7 +5,7 @@
 #include <ostream>
 #include <string>
 
-#include "scene/results.h"
+#include "results/results.h"
 #include "scene/scene.h"
 
 namespace stokeslux {

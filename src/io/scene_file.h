@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "io/yaml_reader.h"
+#include "results/simulation.h"
 #include "scene/scene.h"
-#include "scene/simulation.h"
 
 namespace stokeslux {
 

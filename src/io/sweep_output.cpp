@@ -9,12 +9,6 @@
 
 namespace stokeslux {
 
-std::string format_with_error(double mean, double err) {
-  if (!(err > 0)) return fmt::format("{:.6g} ± 0", mean);
-  const int decimals = std::clamp(1 - static_cast<int>(std::floor(std::log10(err))), 0, 12);
-  return fmt::format("{:.{}f} ± {:.{}f}", mean, decimals, err, decimals);
-}
-
 namespace {
 
 // Percentages of E: the relative polarization effect, and what the local estimate misses.

@@ -5,7 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "scene/results.h"
+#include "results/format.h"
+#include "results/results.h"
 #include "scene/scene.h"
 
 namespace stokeslux {
@@ -24,8 +25,5 @@ struct Sweep {
 std::string sweep_markdown(const Scene& scene, const Sweep& sweep);
 std::string sweep_csv(const Scene& scene, const Sweep& sweep);
 std::string sweep_json(const Scene& scene, const Sweep& sweep);
-
-// "317.58 ± 0.21" with as many decimals as the error warrants (two significant digits).
-std::string format_with_error(double mean, double err);
 
 }  // namespace stokeslux

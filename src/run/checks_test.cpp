@@ -1,7 +1,7 @@
 // The statistical checks (run/checks.h) and what the stopping rule and the run do with
 // tallies that cannot be trusted: detectors close to lit surfaces, detectors nothing
 // reaches, non-finite scores.
-#include "run/checks.h"
+#include "results/checks.h"
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>

@@ -8,12 +8,6 @@
 
 namespace stokeslux {
 
-std::string format_duration(double s) {
-  if (s < 60) return fmt::format("{:.1f} s", s);
-  if (s < 3600) return fmt::format("{} min {:02d} s", int(s / 60), int(std::fmod(s, 60)));
-  return fmt::format("{} h {:02d} min", int(s / 3600), int(std::fmod(s, 3600) / 60));
-}
-
 ProgressReporter::ProgressReporter(std::string label, std::FILE* out)
     : label_(std::move(label)), out_(out), tty_(::isatty(::fileno(out)) != 0) {}
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <string>
 
+#include "results/format.h"
 #include "run/runner.h"
 
 namespace stokeslux {
@@ -24,8 +25,5 @@ class ProgressReporter {
   double last_print_ = -1e9;
   bool drawn_ = false;
 };
-
-// "1.2 s", "3 min 20 s", "1 h 05 min".
-std::string format_duration(double seconds);
 
 }  // namespace stokeslux

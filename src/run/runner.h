@@ -20,11 +20,11 @@
 #include <string>
 #include <vector>
 
-#include "run/checks.h"
-#include "scene/results.h"
+#include "results/checks.h"
+#include "results/results.h"
+#include "results/tally.h"
 #include "scene/scene.h"
 #include "transport/estimator.h"
-#include "transport/tally.h"
 
 namespace stokeslux {
 

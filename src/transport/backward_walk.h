@@ -9,7 +9,7 @@
 
 #include "core/rng.h"
 #include "optics/interaction.h"
-#include "scene/results.h"
+#include "results/results.h"
 #include "scene/scene.h"
 
 namespace stokeslux {

@@ -6,10 +6,10 @@
 #include <vector>
 
 #include "core/rng.h"
-#include "scene/results.h"
-#include "scene/simulation.h"
-#include "transport/history.h"
-#include "transport/tally.h"
+#include "results/history.h"
+#include "results/results.h"
+#include "results/simulation.h"
+#include "results/tally.h"
 
 namespace stokeslux {
 

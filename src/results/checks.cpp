@@ -1,4 +1,4 @@
-#include "run/checks.h"
+#include "results/checks.h"
 
 #include <algorithm>
 #include <cmath>

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "scene/simulation.h"
+#include "results/simulation.h"
 
 namespace stokeslux {
 

@@ -22,8 +22,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "scene/results.h"
-#include "transport/tally.h"
+#include "results/results.h"
+#include "results/tally.h"
 
 namespace stokeslux {
 

@@ -1,4 +1,4 @@
-#include "transport/channels.h"
+#include "results/channels.h"
 
 namespace stokeslux {
 

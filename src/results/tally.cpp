@@ -1,4 +1,4 @@
-#include "transport/tally.h"
+#include "results/tally.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,9 +1,9 @@
-#include "scene/simulation.h"
+#include "results/simulation.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "scene/results.h"
+#include "results/results.h"
 
 namespace stokeslux {
 

@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "core/stats.h"
+#include "results/channels.h"
+#include "results/history.h"
 #include "scene/detectors.h"
-#include "transport/channels.h"
-#include "transport/history.h"
 
 namespace stokeslux {
 

@@ -1,0 +1,2 @@
+add_library(stokeslux_results STATIC simulation.cpp channels.cpp tally.cpp checks.cpp format.cpp)
+target_link_libraries(stokeslux_results PUBLIC stokeslux_scene fmt::fmt)

@@ -1,0 +1,22 @@
+#include "results/format.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace stokeslux {
+
+std::string format_with_error(double mean, double err) {
+  if (!(err > 0)) return fmt::format("{:.6g} ± 0", mean);
+  const int decimals = std::clamp(1 - static_cast<int>(std::floor(std::log10(err))), 0, 12);
+  return fmt::format("{:.{}f} ± {:.{}f}", mean, decimals, err, decimals);
+}
+
+std::string format_duration(double s) {
+  if (s < 60) return fmt::format("{:.1f} s", s);
+  if (s < 3600) return fmt::format("{} min {:02d} s", int(s / 60), int(std::fmod(s, 60)));
+  return fmt::format("{} h {:02d} min", int(s / 3600), int(std::fmod(s, 3600) / 60));
+}
+
+}  // namespace stokeslux
