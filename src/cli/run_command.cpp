@@ -12,6 +12,7 @@
 #include "io/output_file.h"
 #include "io/results_json.h"
 #include "run/progress_reporter.h"
+#include "transport/path_log.h"
 
 namespace stokeslux {
 
@@ -29,8 +30,23 @@ struct RunArgs {
 // non-finite (the message gives its index and seed).
 int replay(const RunArgs& a, const SceneFile& file, const RunSettings& settings) {
   PathCounters counters;
+  PathLog log;
+  path_log() = &log;
   const HistoryScores h = replay_history(file.scene, settings.simulation,
                                          static_cast<std::uint64_t>(a.replay), counters);
+  path_log() = nullptr;
+  const Scene& scene = file.scene;
+  for (const PathEvent& e : log.events) {
+    std::string where =
+        fmt::format("{:<32} at ({:.6g}, {:.6g}, {:.6g})", e.what, e.point.x, e.point.y, e.point.z);
+    if (e.material >= 0 && e.material < static_cast<int>(scene.material_names.size()))
+      where += fmt::format(", material {}", scene.material_names[e.material]);
+    if (e.primitive >= 0) where += fmt::format(", surface {}", e.primitive);
+    if (e.lobe >= 0) where += fmt::format(", lobe {}", e.lobe);
+    if (e.weight_pol != 0 || e.weight_scalar != 0)
+      where += fmt::format(", weight {:.6g} (scalar {:.6g})", e.weight_pol, e.weight_scalar);
+    fmt::print("{}\n", where);
+  }
   fmt::print("history {} of seed {} (estimator {}): {} collisions, {} shadow rays\n", a.replay,
              settings.simulation.seed, estimator_name(settings.simulation.estimator),
              counters.collisions, counters.shadow_rays);

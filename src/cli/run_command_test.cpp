@@ -130,4 +130,14 @@ TEST(RunCommand, ErrorsInTheFileNameLineAndColumn) {
   fs::remove(scene);
 }
 
+TEST(RunCommand, ReplayHistoryPrintsItsPathAndScores) {
+  const auto r = run_stokeslux("run " + kExample + " --replay-history 5");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("emitted"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("collision"), std::string::npos);
+  EXPECT_NE(r.output.find("material wall"), std::string::npos);
+  EXPECT_NE(r.output.find("P11: E_pol"), std::string::npos);
+  EXPECT_EQ(r.output.find("histories in"), std::string::npos);  // no run after it
+}
+
 }  // namespace

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "transport/path_log.h"
+
 namespace stokeslux {
 
 void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters& counters) const {
@@ -10,10 +12,13 @@ void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters&
   const double start = std::max(
       {pol_on ? s.pol.row[0] : 0.0, scalar_on ? s.scalar : 0.0, s.scalar * s.mirror_ratio});
   if (start <= 0) return;
+  log_path_event("detector walk, from its first hit", s.origin, s.primitive, -1, -1, s.pol.row[0],
+                 s.scalar);
   for (int bounce = 0; bounce < options_.max_bounces; ++bounce) {
     const Hit hit = scene_.intersect({s.origin, s.dir}, s.primitive);
     if (!hit.found()) {
       ++counters.leaked;
+      log_path_event("left the scene (detector walk)", s.origin + s.dir);
       return;
     }
     // A short chain of planar specular reflections since the last connecting point belongs
@@ -36,7 +41,10 @@ void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters&
       ++counters.contributions;
       if (s.from_detector) score.direct += pol_on ? pol : scalar;
     }
-    if (scene_.absorbs(hit)) return;
+    if (scene_.absorbs(hit)) {
+      log_path_event("absorbed (detector walk)", hit.point, hit.primitive, hit.material);
+      return;
+    }
     ++counters.collisions;
     const Material& m = scene_.materials[hit.material];
     const SurfaceFrame sf = hit.surface();
@@ -57,6 +65,8 @@ void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters&
     if (!smp.valid) return;
     if (pol_on) s.pol = interact_adjoint(s.pol, sf, -smp.direction, smp.weight);
     s.scalar *= smp.scalar_weight;
+    log_path_event("vertex (detector walk)", hit.point, hit.primitive, hit.material, smp.lobe,
+                   s.pol.row[0], s.scalar);
     if (smp.delta() && s.mirror_ratio > 0)
       s.mirror_ratio *= scene_.mirror_factor(hit.material, smp.lobe, dot(s.dir, sf.n));
     if (smp.flags & kNull) {

@@ -20,6 +20,7 @@
 #include "optics/interaction.h"
 #include "results/results.h"
 #include "scene/scene.h"
+#include "transport/path_log.h"
 
 namespace stokeslux {
 
@@ -38,6 +39,7 @@ void forward_walk(const Scene& scene, const TransportOptions& options,
   const Vec3 d0 = light.sample_direction(rng.uniform(), rng.uniform(), emission_weight);
   int prim = light_primitive[light_index];
   on_emission(p0, prim, light);
+  log_path_event("emitted", p0, prim, -1, -1, flux * emission_weight, flux * emission_weight);
 
   const bool pol_on = options.polarized, scalar_on = options.scalar;
   Stokes Q = light.emitted(d0, flux * emission_weight);
@@ -50,19 +52,27 @@ void forward_walk(const Scene& scene, const TransportOptions& options,
     on_segment(ray, hit.found() ? hit.t : kInfinity, Q, q, q * mirror_ratio, bounce == 0);
     if (!hit.found()) {
       ++counters.leaked;
+      log_path_event("left the scene", ray.origin + ray.dir);
       return;
     }
     // The back of a closed shape (unless it transmits) and material-less bodies absorb.
-    if (scene.absorbs(hit)) return;
+    if (scene.absorbs(hit)) {
+      log_path_event("absorbed", hit.point, hit.primitive, hit.material);
+      return;
+    }
     ++counters.collisions;
     const Material& m = scene.materials[hit.material];
     const SurfaceFrame sf = hit.surface();
     on_collision(hit, m, ray.dir, Q, q, q * mirror_ratio);
     const BxdfSample s =
         m.sample(sf, ray.dir, rng.uniform(), rng.uniform(), rng.uniform(), TransportMode::flux);
-    if (!s.valid) return;
+    if (!s.valid) {
+      log_path_event("absorbed", hit.point, hit.primitive, hit.material);
+      return;
+    }
     if (pol_on) Q = interact(Q, sf, s.direction, s.weight);
     q *= s.scalar_weight;
+    log_path_event("collision", hit.point, hit.primitive, hit.material, s.lobe, Q.L[0], q);
     if (s.delta() && options.mirror_model)
       mirror_ratio *= scene.mirror_factor(hit.material, s.lobe, dot(ray.dir, sf.n));
 
@@ -73,7 +83,10 @@ void forward_walk(const Scene& scene, const TransportOptions& options,
     if (throughput <= 0) return;
     if (bounce + 1 >= options.roulette_depth && throughput < options.roulette_threshold) {
       const double survive = throughput / options.roulette_threshold;
-      if (rng.uniform() >= survive) return;
+      if (rng.uniform() >= survive) {
+        log_path_event("ended by Russian roulette", hit.point, hit.primitive);
+        return;
+      }
       for (double& x : Q.L)
         x /= survive;
       q /= survive;
