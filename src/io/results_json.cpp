@@ -1,5 +1,7 @@
 #include "io/results_json.h"
 
+#include "results/quantities.h"
+
 namespace stokeslux {
 
 namespace {
@@ -75,27 +77,12 @@ nlohmann::ordered_json detector_json(const Scene& scene, const RunResult& r, std
   o["name"] = p.name;
   o["position"] = vec(p.position);
   o["normal"] = vec(p.normal);
-  if (t.polarized) put(o, "E_pol", d.pol);
-  if (t.scalar) put(o, "E_scalar", d.scalar);
-  if (t.polarized && t.scalar) {
-    put(o, "dE", d.diff);
-    put(o, "rel_diff", relative_difference(d));
-  }
-  if (r.reports_local_part()) {
-    if (t.polarized) put(o, "E_pol_local", d.local_pol);
-    if (t.scalar) put(o, "E_scalar_local", d.local_scalar);
-    put(o, "missed_by_local", d.missed);
-  }
+  for (const Quantity& q : reported_quantities())
+    if (in_json(q, r)) put(o, q.key, q.get(d));
   // MCNP's convention: R of the primary quantity and FOM = 1 / (R^2 T).
   const double R = relative_error(d, t.polarized);
   o["R"] = R;
   o["FOM"] = figure_of_merit(R, r.seconds);
-  if (t.mirror_model) {
-    put(o, "E_mirror", d.mirror);
-    put(o, "dE_angular", d.angular);  // E_scalar - E_mirror on the same paths
-  }
-  put(o, "E_direct", d.direct);
-  put(o, "E_indirect", d.indirect);
   o["checks"] = checks_to_json(d.checks);
   return o;
 }

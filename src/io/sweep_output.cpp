@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "io/results_json.h"
+#include "results/quantities.h"
 
 namespace stokeslux {
 
@@ -74,33 +75,26 @@ std::string sweep_markdown(const Scene& scene, const Sweep& sweep) {
 }
 
 std::string sweep_csv(const Scene& scene, const Sweep& sweep) {
-  std::string s =
-      "param,value,detector,x,y,z,E_pol,E_pol_err,E_scalar,E_scalar_err,dE,dE_err,rel_diff,"
-      "rel_diff_err,E_direct,E_direct_err,E_indirect,E_indirect_err,E_pol_local,"
-      "E_pol_local_err,E_scalar_local,E_scalar_local_err,missed,missed_err,E_mirror,E_mirror_err,"
-      "dE_angular,dE_angular_err,estimator,histories,seconds\n";
+  std::string s = "param,value,detector,x,y,z,";
+  for (const Quantity& q : reported_quantities()) {
+    const std::string key = q.csv_key ? q.csv_key : q.key;
+    s += key + "," + key + "_err,";
+  }
+  s += "estimator,histories,seconds\n";
   for (const SweepPoint& p : sweep.points)
     for (std::size_t i = 0; i < p.result.detectors.size(); ++i) {
       const DetectorResult& d = p.result.detectors[i];
       const PointDetector& det = scene.detectors[i];
-      const Estimate rel = relative_difference(d);
-      s += fmt::format(
-          "{},{},{},{},{},{},{:.9g},{:.3g},{:.9g},{:.3g},{:.6g},{:.3g},{:.6g},{:.3g},"
-          "{:.9g},{:.3g},{:.9g},{:.3g},",
-          sweep.key, p.value, det.name, det.position.x, det.position.y, det.position.z, d.pol.mean,
-          d.pol.err, d.scalar.mean, d.scalar.err, d.diff.mean, d.diff.err, rel.mean, rel.err,
-          d.direct.mean, d.direct.err, d.indirect.mean, d.indirect.err);
-      if (p.result.has_local_part)
-        s += fmt::format("{:.9g},{:.3g},{:.9g},{:.3g},{:.6g},{:.3g},", d.local_pol.mean,
-                         d.local_pol.err, d.local_scalar.mean, d.local_scalar.err, d.missed.mean,
-                         d.missed.err);
-      else
-        s += ",,,,,,";
-      if (p.result.settings.transport.mirror_model)
-        s += fmt::format("{:.9g},{:.3g},{:.6g},{:.3g},", d.mirror.mean, d.mirror.err,
-                         d.angular.mean, d.angular.err);
-      else
-        s += ",,,,";
+      s += fmt::format("{},{},{},{},{},{},", sweep.key, p.value, det.name, det.position.x,
+                       det.position.y, det.position.z);
+      for (const Quantity& q : reported_quantities()) {
+        if (!in_csv(q, p.result)) {
+          s += ",,";
+          continue;
+        }
+        const Estimate e = q.get(d);
+        s += fmt::format("{:.{}g},{:.3g},", e.mean, q.digits, e.err);
+      }
       s += fmt::format("{},{},{:.3f}\n", estimator_name(p.result.settings.estimator),
                        p.result.histories, p.result.seconds);
     }
