@@ -106,7 +106,8 @@ bool add_history(const HistoryScores& h, LocalPart local, const std::vector<Dete
   }
   std::array<double, kFirstChannel + kChannelCount> value{};
   std::array<double, kChannelCount> column{};
-  bool finite = true;
+  // A NaN or an infinity anywhere makes the sum of every value non-finite.
+  double all = 0;
   for (std::size_t i = 0; i < n_det; ++i) {
     for (int k = 0; k < kBaseCount; ++k)
       value[k] = rows.row[k][i];
@@ -114,10 +115,11 @@ bool add_history(const HistoryScores& h, LocalPart local, const std::vector<Dete
       const double v = value[a[c]] - value[b[c]];
       value[out[c]] = v;
       column[c] = v;
-      finite = finite && std::fabs(v) <= std::numeric_limits<double>::max();
+      all += v * 0;  // 0 for finite v, NaN for NaN or infinite v
     }
     tallies.add(i, column.data());
   }
+  const bool finite = all == 0;
   for (std::size_t g = 0; g < grids.size(); ++g) {
     const std::size_t n = static_cast<std::size_t>(grids[g].nx) * grids[g].ny;
     double pol = 0, scalar = 0;
