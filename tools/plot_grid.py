@@ -63,9 +63,24 @@ def picture(grid, values, title, unit, path, diverging=False):
     save(fig, path)
 
 
+# The keys a picture needs; everything else in a detector's record (checks, local parts,
+# errors of other quantities) is dropped while parsing, so a grid of a million points
+# does not hold a million full records.
+KEPT = {"E_pol", "E_scalar", "rel_diff", "rel_diff_err"}
+
+
+def slim(pairs):
+    d = dict(pairs)
+    if "position" in d and "normal" in d:  # a detector's record
+        return {k: d[k] for k in KEPT if k in d}
+    if "passed" in d and "VOV" in d:  # its checks
+        return None
+    return d
+
+
 def main(json_path, prefix):
     with open(json_path) as f:
-        results = json.load(f)
+        results = json.load(f, object_pairs_hook=slim)
     detectors = results["detectors"]
     for grid in results.get("grids", []):
         name = grid["name"]
