@@ -127,12 +127,15 @@ std::vector<std::string> failed_checks(const Scene& scene, const RunResult& r) {
       why.push_back(fmt::format("FOM drifts as N^{:.2f}", c.fom_trend));
     return why;
   };
-  const auto line = [&](std::size_t i) {
-    const std::vector<std::string> why = reasons(r.detectors[i].checks);
-    std::string s = scene.detectors[i].name + ": ";
+  const auto describe = [&](const std::string& name, const TallyChecks& c) {
+    const std::vector<std::string> why = reasons(c);
+    std::string s = name + ": ";
     for (std::size_t k = 0; k < why.size(); ++k)
       s += (k ? ", " : "") + why[k];
     return s;
+  };
+  const auto line = [&](std::size_t i) {
+    return describe(scene.detectors[i].name, r.detectors[i].checks);
   };
   std::vector<std::string> out;
   std::vector<int> grid_of(r.detectors.size(), -1);
@@ -153,6 +156,8 @@ std::vector<std::string> failed_checks(const Scene& scene, const RunResult& r) {
     if (failed)
       out.push_back(fmt::format("{} of the {} points of grid {} (run --checks for each; first {})",
                                 failed, n, grid.name, line(first)));
+    if (g < r.grids.size() && !r.grids[g].checks.passed)
+      out.push_back(describe("the average E_avg of grid " + grid.name, r.grids[g].checks));
   }
   return out;
 }

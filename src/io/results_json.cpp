@@ -108,6 +108,7 @@ nlohmann::ordered_json grids_json(const Scene& scene, const RunResult& r) {
     };
     if (t.polarized) metrics(r.grids[g].pol, "pol");
     if (t.scalar) metrics(r.grids[g].scalar, "scalar");
+    o["checks"] = checks_to_json(r.grids[g].checks);  // of E_avg
     grids.push_back(o);
   }
   return grids;

@@ -87,6 +87,7 @@ struct GridMetrics {
 
 struct GridResult {
   GridMetrics pol, scalar;
+  TallyChecks checks;  // of the per-history grid average of E
 };
 
 struct RunResult {

@@ -65,6 +65,12 @@ TEST(Grid, MetricsEqualThoseComputedFromItsPoints) {
       EXPECT_GT(m.u0.err, 0);
       EXPECT_GT(lo, 0);  // every point is lit (the wall grid now faces into the room)
     }
+    // The average is checked like a detector: a smooth average of many points passes.
+    const TallyChecks& c = r.grids[g].checks;
+    EXPECT_TRUE(c.scored) << grid.name;
+    EXPECT_NEAR(c.R, r.grids[g].pol.avg.err / r.grids[g].pol.avg.mean, 1e-9) << grid.name;
+    EXPECT_TRUE(c.passed) << grid.name << " R " << c.R << " VOV " << c.vov << " decline "
+                          << c.r_decline << " FOM " << c.fom_trend;
   }
 }
 

@@ -423,8 +423,10 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   }
   for (std::size_t g = 0; g < scene.grids.size(); ++g) {
     const auto avg = [&](Channel c) { return estimate(total.sum(n_det + g, c), done); };
-    r.grids.push_back({grid_metrics(scene.grids[g], r.detectors, avg(Channel::pol), true),
-                       grid_metrics(scene.grids[g], r.detectors, avg(Channel::scalar), false)});
+    r.grids.push_back(
+        {grid_metrics(scene.grids[g], r.detectors, avg(Channel::pol), true),
+         grid_metrics(scene.grids[g], r.detectors, avg(Channel::scalar), false),
+         check_tally(total, n_det + g, done, r.seconds, seconds_since(trace_start), history)});
   }
   return r;
 }
