@@ -14,29 +14,21 @@
 #include "io/scene_file.h"
 #include "run/runner.h"
 #include "transport/estimator_factory.h"
+#include "transport/test_scenes.h"
 
 namespace stokeslux {
 namespace {
 
 // The paper's room (a = 0.6), with the detectors the checks must flag added after its nine.
-const char* kRoom = R"(
-materials: {wall: {type: mix, specular_fraction: 0.6, ior: 1.5, diffuse_reflectance: 0.5}}
-surfaces: [{type: box, min: [0, 0, 0], max: [1, 1, 1], material: wall, facing: inward}]
-lights: [{type: disc, center: [0.5, 0.5, 0.9999], normal: [0, 0, -1], radius: 0.05, flux: 1000}]
-detectors:
-  - {name: P11, position: [0.25, 0.25, 0], normal: [0, 0, 1]}
-  - {name: P21, position: [0.50, 0.25, 0], normal: [0, 0, 1]}
-  - {name: P31, position: [0.75, 0.25, 0], normal: [0, 0, 1]}
-  - {name: P12, position: [0.25, 0.50, 0], normal: [0, 0, 1]}
-  - {name: P22, position: [0.50, 0.50, 0], normal: [0, 0, 1]}
-  - {name: P32, position: [0.75, 0.50, 0], normal: [0, 0, 1]}
-  - {name: P13, position: [0.25, 0.75, 0], normal: [0, 0, 1]}
-  - {name: P23, position: [0.50, 0.75, 0], normal: [0, 0, 1]}
-  - {name: P33, position: [0.75, 0.75, 0], normal: [0, 0, 1]}
-  - {name: wall_1mm, position: [0.999, 0.5, 0.5], normal: [1, 0, 0]}
+const std::string kRoom = [] {
+  std::string text = testing::kPaperRoom;
+  text.replace(text.find("simulation:"), std::string::npos,
+               R"(  - {name: wall_1mm, position: [0.999, 0.5, 0.5], normal: [1, 0, 0]}
   - {name: corner, position: [0.01, 0.01, 0], normal: [0, 0, 1]}
 simulation: {seed: 3, estimator: local}
-)";
+)");
+  return text;
+}();
 
 RunResult run(const SceneFile& f, std::uint64_t histories, const EstimatorMaker& maker = {}) {
   RunSettings s;

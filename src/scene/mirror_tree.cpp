@@ -192,24 +192,9 @@ bool MirrorTree::prepare_points(const std::vector<Vec3>& points, std::size_t max
 
 long MirrorTree::collect(int fixed, const Vec3& x, double extra, std::vector<int>& out) const {
   const DirectionCone* cones = &point_cones_[fixed * nodes_.size()];
-  int stack[64];
-  int top = 0;
-  long tested = 0;
-  stack[top++] = 0;
   // The traversal of for_each_candidate, in the same order.
-  while (top > 0) {
-    const int k = stack[--top];
-    ++tested;
-    if (!may_reach(cones[k], x, extra)) continue;
-    const Node& n = nodes_[k];
-    if (n.left < 0 || top + 2 > 64) {
-      out.push_back(k);
-    } else {
-      stack[top++] = n.left;
-      stack[top++] = n.right;
-    }
-  }
-  return tested;
+  return traverse([&](int k) { return may_reach(cones[k], x, extra); },
+                  [&](int k) { out.push_back(k); });
 }
 
 const std::vector<int>* MirrorTree::cell_candidates(int fixed, const Vec3& x) const {

@@ -73,6 +73,10 @@ class MirrorTree {
     double cos_cone = -1, sin_cone = 0;
     double wide_sin2 = 2;  // sin^2(pi - angle) for a cone wider than 90 degrees, else 2
   };
+  // Depth first over the nodes that pass test(k), right child first; leaf(k) for every
+  // leaf reached. Returns the nodes tested.
+  template <class Test, class Leaf>
+  long traverse(Test&& test, Leaf&& leaf) const;
   // Whether the cone's planes may reflect light to some point within `extra` of x.
   static bool may_reach(const DirectionCone& c, const Vec3& x, double extra = 0);
   int build_node(std::vector<int>& items, int lo, int hi);
@@ -112,6 +116,16 @@ long MirrorTree::for_each_candidate(const Vec3& x, const Vec3& L, Visit&& visit,
     }
   const DirectionCone* cones =
       fixed >= 0 && !point_cones_.empty() ? &point_cones_[fixed * nodes_.size()] : nullptr;
+  return traverse(
+      [&](int k) { return cones ? may_reach(cones[k], x) : may_reflect(nodes_[k], x, L); },
+      [&](int k) {
+        for (int i = nodes_[k].first; i < nodes_[k].first + nodes_[k].count; ++i)
+          visit(order_[i]);
+      });
+}
+
+template <class Test, class Leaf>
+long MirrorTree::traverse(Test&& test, Leaf&& leaf) const {
   int stack[64];
   int top = 0;
   long tested = 0;
@@ -119,18 +133,14 @@ long MirrorTree::for_each_candidate(const Vec3& x, const Vec3& L, Visit&& visit,
   while (top > 0) {
     const int k = stack[--top];
     ++tested;
-    if (cones ? !may_reach(cones[k], x) : !may_reflect(nodes_[k], x, L)) continue;
+    if (!test(k)) continue;
     const Node& n = nodes_[k];
-    if (n.left < 0) {
-      for (int i = n.first; i < n.first + n.count; ++i)
-        visit(order_[i]);
-    } else if (top + 2 <= 64) {
+    // A node deeper than any balanced tree of 2^60 planes is handed out whole.
+    if (n.left < 0 || top + 2 > 64) {
+      leaf(k);
+    } else {
       stack[top++] = n.left;
       stack[top++] = n.right;
-    } else {
-      // Deeper than any balanced tree of 2^60 planes: visit everything below instead.
-      for (int i = n.first; i < n.first + n.count; ++i)
-        visit(order_[i]);
     }
   }
   return tested;
