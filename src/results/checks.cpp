@@ -97,18 +97,14 @@ TallyChecks check_tally(const TallyArray& t, std::size_t bin, std::uint64_t n, d
     c.tail_points = static_cast<int>(k);
     c.tail_slope =
         logs > 0 ? std::min(kMaxTailSlope, 1 + static_cast<double>(k) / logs) : kMaxTailSlope;
-  } else if (t.largest(bin).empty() && t.bins() > TallyArray::kTailBins) {
+  } else if (bin >= TallyArray::kTailBins) {
     c.tail_slope = kMaxTailSlope;  // past the bins whose scores are kept: not judged
   }
   c.tail_ok = n < kMinTailHistories || c.tail_slope >= kMinTailSlope;
   // Trends over the snapshots in the second half (and the end itself).
   std::vector<double> ln_n, ln_r, ln_fom;
-  bool zero = c.R == 0;
   const auto point = [&](double hist, double r, double sec) {
-    if (!(r > 0) || !(sec > 0)) {
-      zero = zero || r == 0;
-      return;
-    }
+    if (!(r > 0) || !(sec > 0)) return;
     ln_n.push_back(std::log(hist));
     ln_r.push_back(std::log(r));
     ln_fom.push_back(-2 * std::log(r) - std::log(sec));
@@ -125,7 +121,7 @@ TallyChecks check_tally(const TallyArray& t, std::size_t bin, std::uint64_t n, d
   }
   c.r_decline_ok = c.r_decline >= -0.75 && c.r_decline <= -0.25;
   c.fom_trend_ok = std::fabs(c.fom_trend) <= 0.5;
-  if (zero && c.scored && c.R == 0) {
+  if (c.scored && c.R == 0) {
     // A score without variance (a constant): nothing to converge.
     c.trend_points = 0;
     c.tail_ok = c.vov_ok = true;

@@ -18,6 +18,23 @@ TallyArray::TallyArray(const TallyLayout& layout, std::size_t bins)
   primary_col_ = layout.column(layout.primary());
   diff_col_ = layout.column(Channel::diff);
   scalar_col_ = layout.column(Channel::scalar);
+  const int shift = layout.polarized ? 0 : 1;  // E's base score: the scalar one of a pair
+  const auto slot = [&](const Source& s) {
+    switch (s.kind) {
+      case Source::base:
+        return s.index;
+      case Source::primary:
+        return s.index + shift;
+      case Source::channel:
+        return kFirstChannelSlot + s.index;
+      default:
+        return kZeroSlot;
+    }
+  };
+  for (std::size_t c = 0; c < layout.size(); ++c) {
+    const ChannelDef& d = channel_def(layout.channels[c]);
+    sources_[c] = {slot(d.a), slot(d.b), kFirstChannelSlot + static_cast<int>(d.id)};
+  }
 }
 
 std::vector<double> TallyArray::largest(std::size_t bin) const {
@@ -81,30 +98,8 @@ bool add_history(const HistoryScores& h, LocalPart local, const std::vector<Dete
   const TallyLayout& layout = tallies.layout();
   const std::size_t n_det = h.pol.size(), n_col = layout.size();
   const ScoreRows rows(h, local);
-  // Each column as value[a] - value[b] over one array: the base scores, a zero, then the
-  // channels; resolved once per history, not per detector.
-  constexpr int kZero = kBaseCount, kFirstChannel = kBaseCount + 1;
-  const int shift = layout.polarized ? 0 : 1;  // E's base score: the scalar one of a pair
-  const auto slot = [&](const Source& s) {
-    switch (s.kind) {
-      case Source::base:
-        return s.index;
-      case Source::primary:
-        return s.index + shift;
-      case Source::channel:
-        return kFirstChannel + s.index;
-      default:
-        return kZero;
-    }
-  };
-  std::array<int, kChannelCount> a{}, b{}, out{};
-  for (std::size_t c = 0; c < n_col; ++c) {
-    const ChannelDef& d = channel_def(layout.channels[c]);
-    a[c] = slot(d.a);
-    b[c] = slot(d.b);
-    out[c] = kFirstChannel + static_cast<int>(d.id);
-  }
-  std::array<double, kFirstChannel + kChannelCount> value{};
+  const auto& src = tallies.column_sources();
+  std::array<double, TallyArray::kFirstChannelSlot + kChannelCount> value{};
   std::array<double, kChannelCount> column{};
   // A NaN or an infinity anywhere makes the sum of every value non-finite.
   double all = 0;
@@ -112,8 +107,8 @@ bool add_history(const HistoryScores& h, LocalPart local, const std::vector<Dete
     for (int k = 0; k < kBaseCount; ++k)
       value[k] = rows.row[k][i];
     for (std::size_t c = 0; c < n_col; ++c) {
-      const double v = value[a[c]] - value[b[c]];
-      value[out[c]] = v;
+      const double v = value[src[c].a] - value[src[c].b];
+      value[src[c].out] = v;
       column[c] = v;
       all += v * 0;  // 0 for finite v, NaN for NaN or infinite v
     }

@@ -51,6 +51,14 @@ class TallyArray {
   // empty past kTailBins.
   std::vector<double> largest(std::size_t bin) const;
 
+  // Each column as value[a] - value[b] over one array (add_history): the base scores, a
+  // zero, then the channels by id; fixed by the layout.
+  static constexpr int kZeroSlot = kBaseCount, kFirstChannelSlot = kBaseCount + 1;
+  struct ColumnSource {
+    int a = kZeroSlot, b = kZeroSlot, out = kFirstChannelSlot;
+  };
+  const std::array<ColumnSource, kChannelCount>& column_sources() const { return sources_; }
+
   void clear();
   // Scores at or below the smallest of `total`'s kept ones cannot enter its largest once
   // merged into it (its smallest only grows): a chunk's array need not keep them. The
@@ -80,6 +88,8 @@ class TallyArray {
 
   TallyLayout layout_;
   int primary_col_ = 0, diff_col_ = 0, scalar_col_ = 0;
+
+  std::array<ColumnSource, kChannelCount> sources_{};
   std::size_t bins_ = 0;
   std::vector<SampleSum> sums_;
   std::vector<PowerSums> powers_;

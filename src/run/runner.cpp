@@ -31,13 +31,17 @@ constexpr std::uint64_t kUnscoredPatience = 16;
 // errors so far predict (error ~ 1 / sqrt(n)) plus 10 %, at least 1/16 of those done (so
 // the stopping rule is checked a bounded number of times) and at most as many as done
 // (a wrong prediction costs at most a doubling, and progress keeps coming).
+// What a target needs, predicted from n done at relative error rel (error ~ 1 / sqrt(n)).
+double predicted_for_target(double n, double rel_error, double target) {
+  return rel_error > 0 ? n * (rel_error / target) * (rel_error / target) : 0;
+}
+
 std::uint64_t next_round_chunks(std::uint64_t done_chunks, double rel_error, double target) {
   if (done_chunks == 0) return kPilotChunks;
   if (target <= 0) return kChunksPerRound;
   if (!std::isfinite(rel_error)) return done_chunks;  // an unscored detector: double
   const double predicted =
-      rel_error > 0 ? static_cast<double>(done_chunks) * (rel_error / target) * (rel_error / target)
-                    : 0;
+      predicted_for_target(static_cast<double>(done_chunks), rel_error, target);
   const double wanted = 1.1 * (predicted - static_cast<double>(done_chunks));
   const std::uint64_t least = std::max<std::uint64_t>(1, done_chunks / 16);
   if (!(wanted > static_cast<double>(least))) return least;
@@ -362,9 +366,8 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
                  sim.time_limit};
       if (sim.target_rel_error > 0 && std::isfinite(error.worst))
         p.predicted = std::max<std::uint64_t>(
-            done, static_cast<std::uint64_t>(static_cast<double>(done) *
-                                             (error.worst / sim.target_rel_error) *
-                                             (error.worst / sim.target_rel_error)));
+            done, static_cast<std::uint64_t>(predicted_for_target(
+                      static_cast<double>(done), error.worst, sim.target_rel_error)));
       settings.progress(p);
     }
     if (out_of_time) {
