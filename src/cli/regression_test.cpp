@@ -7,8 +7,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -46,6 +49,47 @@ std::vector<std::string> split(const std::string& text, char sep) {
   return out;
 }
 
+// A console table: its headings and its rows by detector name, the cells split where two
+// or more spaces separate them (a cell holds single spaces only: "305.29 ± 0.76").
+struct Table {
+  std::vector<std::string> header;
+  std::map<std::string, std::vector<std::string>> rows;
+};
+
+std::vector<std::string> cells(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  int spaces = 0;
+  for (char c : line) {
+    if (c == ' ') {
+      ++spaces;
+      continue;
+    }
+    if (spaces >= 2 && !cur.empty()) {
+      out.push_back(cur);
+      cur.clear();
+    } else if (spaces == 1 && !cur.empty()) {
+      cur += ' ';
+    }
+    spaces = 0;
+    cur += c;
+  }
+  if (!cur.empty()) out.push_back(cur);
+  return out;
+}
+
+Table console_table(const std::string& text) {
+  Table t;
+  for (const std::string& line : split(text, '\n')) {
+    if (line.rfind("detector ", 0) == 0) t.header = cells(line);
+    if (line.rfind("P", 0) == 0 && !t.header.empty()) {
+      const std::vector<std::string> c = cells(line);
+      t.rows[c[0]] = c;
+    }
+  }
+  return t;
+}
+
 // Every key of `old` is in `now` with the same value, but the ones skipped.
 void expect_contains(const nlohmann::json& old, const nlohmann::json& now,
                      const std::string& path) {
@@ -75,28 +119,43 @@ TEST(Regression, RunJsonAndTableKeepEveryResult) {
   ASSERT_EQ(r.status, 0) << r.output;
   expect_contains(nlohmann::json::parse(read(kGolden / "run.json")),
                   nlohmann::json::parse(read(out)), "");
-  // The table's detector rows, token by token, but dE/E_scalar's error (token 12) and the
-  // FOM (token 17).
-  const std::vector<std::string> old_lines = split(read(kGolden / "run_table.txt"), '\n');
   std::size_t rows = 0;
-  for (const std::string& line : old_lines) {
-    if (line.rfind("P", 0) != 0) continue;
-    std::string key(1, '\n');
-    key.append(line, 0, 4);
-    const std::size_t at = r.output.find(key);
-    ASSERT_NE(at, std::string::npos) << line;
-    const std::string now = r.output.substr(at + 1, r.output.find('\n', at + 1) - at - 1);
-    std::istringstream a(line), b(now);
-    std::vector<std::string> ta, tb;
-    for (std::string t; a >> t;)
-      ta.push_back(t);
-    for (std::string t; b >> t;)
-      tb.push_back(t);
-    ASSERT_EQ(ta.size(), tb.size()) << now;
-    for (std::size_t i = 0; i < ta.size(); ++i)
-      if (i != 12 && i != 17) {
-        EXPECT_EQ(ta[i], tb[i]) << ta[0] << " token " << i;
+  // The table's detector rows, column by column (the columns named by their headings, which
+  // now come from the quantities table), but the FOM and dE/E_scalar's error. The local
+  // estimate's misses and the angular effect were in lux; they are now in % of E_pol and of
+  // E_mirror: compared with the old values so converted, to the digits shown.
+  const std::map<std::string, std::string> renamed = {
+      {"dE/E_scalar (%)", "dE / E_scalar (%)"},
+      {"local estimate (lx)", "E_pol local (lx)"},
+      {"missed by local", "missed by local (% of E)"},
+      {"E_scalar - E_mirror", "E_scalar - E_mirror (% of E_mirror)"}};
+  const Table old_table = console_table(read(kGolden / "run_table.txt"));
+  const Table new_table = console_table(r.output);
+  ASSERT_EQ(old_table.rows.size(), 9u);
+  for (const auto& [name, old_row] : old_table.rows) {
+    ASSERT_TRUE(new_table.rows.count(name)) << name;
+    const auto& now = new_table.rows.at(name);
+    for (std::size_t c = 0; c < old_table.header.size(); ++c) {
+      const std::string& h = old_table.header[c];
+      if (h == "FOM (1/s)") continue;
+      const std::string nh = renamed.count(h) ? renamed.at(h) : h;
+      const auto at = std::find(new_table.header.begin(), new_table.header.end(), nh);
+      ASSERT_NE(at, new_table.header.end()) << nh;
+      const std::string& cell = now[at - new_table.header.begin()];
+      if (h == "dE/E_scalar (%)") {
+        EXPECT_EQ(old_row[c].substr(0, old_row[c].find("±")), cell.substr(0, cell.find("±")))
+            << name << " " << h;
+      } else if (h == "missed by local" || h == "E_scalar - E_mirror") {
+        const std::string whole = h == "missed by local" ? "E_pol (lx)" : "E_mirror (lx)";
+        const std::size_t w = std::find(old_table.header.begin(), old_table.header.end(), whole) -
+                              old_table.header.begin();
+        const double expected = 100 * std::stod(old_row[c]) / std::stod(old_row[w]);
+        EXPECT_NEAR(std::stod(cell), expected, 0.01 * std::fabs(expected) + 1e-3)
+            << name << " " << h;
+      } else {
+        EXPECT_EQ(old_row[c], cell) << name << " " << h;
       }
+    }
     ++rows;
   }
   EXPECT_EQ(rows, 9u);
@@ -126,9 +185,30 @@ TEST(Regression, SweepCsvAndMarkdownKeepEveryResult) {
       EXPECT_EQ(a[c], b[col - new_header.begin()]) << "row " << row << " " << header[c];
     }
   }
-  // The Markdown table's rows of results, cell by cell; of dE / E_scalar only the value.
+  // The Markdown table's rows of results, cell by cell by heading (renamed with their units);
+  // of dE / E_scalar only the value.
+  const std::map<std::string, std::string> md_renamed = {
+      {"E_pol", "E_pol (lx)"},
+      {"E_scalar", "E_scalar (lx)"},
+      {"dE", "dE (lx)"},
+      {"E_pol local", "E_pol local (lx)"},
+      {"E_scalar local", "E_scalar local (lx)"},
+      {"missed (%)", "missed by local (% of E)"},
+      {"E_mirror", "E_mirror (lx)"},
+      {"E_scalar - E_mirror (%)", "E_scalar - E_mirror (% of E_mirror)"},
+      {"E_direct", "E_direct (lx)"}};
   const std::vector<std::string> old_md = split(read(kGolden / "table.md"), '\n');
   const std::vector<std::string> new_md = split(read(dir / "table.md"), '\n');
+  const auto md_header = [](const std::vector<std::string>& lines) {
+    const auto h = std::find_if(lines.begin(), lines.end(), [](const std::string& l) {
+      return l.rfind("| materials", 0) == 0;
+    });
+    std::vector<std::string> out;
+    for (const std::string& c : split(*h, '|'))
+      out.push_back(c.size() >= 2 ? c.substr(1, c.size() - 2) : c);
+    return out;
+  };
+  const std::vector<std::string> old_h = md_header(old_md), new_h = md_header(new_md);
   std::size_t rows = 0;
   for (const std::string& line : old_md) {
     if (line.rfind("| 0 | P", 0) != 0 && line.rfind("| 1 | P", 0) != 0) continue;
@@ -137,11 +217,18 @@ TEST(Regression, SweepCsvAndMarkdownKeepEveryResult) {
     });
     ASSERT_NE(now, new_md.end()) << line;
     const std::vector<std::string> a = split(line, '|'), b = split(*now, '|');
-    ASSERT_EQ(a.size(), b.size());
-    for (std::size_t c = 0; c < a.size(); ++c)
-      EXPECT_EQ(c == 6 ? a[c].substr(0, a[c].find("±")) : a[c],
-                c == 6 ? b[c].substr(0, b[c].find("±")) : b[c])
-          << line.substr(0, 12) << " cell " << c;
+    ASSERT_EQ(a.size(), old_h.size());
+    ASSERT_EQ(b.size(), new_h.size());
+    for (std::size_t c = 0; c < a.size(); ++c) {
+      const std::string h = md_renamed.count(old_h[c]) ? md_renamed.at(old_h[c]) : old_h[c];
+      const auto at = std::find(new_h.begin(), new_h.end(), h);
+      ASSERT_NE(at, new_h.end()) << h;
+      const std::string& cell = b[at - new_h.begin()];
+      const bool value_only = h == "dE / E_scalar (%)";
+      EXPECT_EQ(value_only ? a[c].substr(0, a[c].find("±")) : a[c],
+                value_only ? cell.substr(0, cell.find("±")) : cell)
+          << line.substr(0, 12) << " " << h;
+    }
     ++rows;
   }
   EXPECT_EQ(rows, 18u);

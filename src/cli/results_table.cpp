@@ -5,44 +5,57 @@
 #include <fmt/format.h>
 
 #include "io/sweep_output.h"
+#include "results/quantities.h"
 #include "run/progress_reporter.h"
 
 namespace stokeslux {
 
+namespace {
+
+// Characters as a terminal shows them (UTF-8: "±" is one), for the columns' widths.
+std::size_t display_width(const std::string& s) {
+  return static_cast<std::size_t>(
+      std::count_if(s.begin(), s.end(), [](char c) { return (c & 0xC0) != 0x80; }));
+}
+
+}  // namespace
+
 std::string results_table(const Scene& scene, const RunResult& r) {
   const TransportOptions& t = r.settings.transport;
-  std::size_t width = 8;
-  for (const PointDetector& d : scene.detectors)
-    width = std::max(width, d.name.size());
-  auto cell = [&](bool on, const Estimate& e, double scale = 1) {
-    return on ? format_with_error(scale * e.mean, scale * e.err) : std::string("-");
-  };
-  const bool local = r.reports_local_part();
-  const bool both = t.polarized && t.scalar;
-  std::string s = fmt::format("{:<{}}  {:>22}  {:>22}  {:>20}  {:>18}  {:>20}  {:>7}  {:>9}",
-                              "detector", width, "E_pol (lx)", "E_scalar (lx)", "dE (lx)",
-                              "dE/E_scalar (%)", "E_direct (lx)", "R (%)", "FOM (1/s)");
-  if (local) s += fmt::format("  {:>22}  {:>20}", "local estimate (lx)", "missed by local");
-  const bool mirror = t.mirror_model;
-  if (mirror) s += fmt::format("  {:>22}  {:>22}", "E_mirror (lx)", "E_scalar - E_mirror");
-  s += "\n";
   std::vector<bool> in_grid(r.detectors.size(), false);
   for (const DetectorGrid& g : scene.grids)
     for (std::size_t k = g.first; k < g.first + static_cast<std::size_t>(g.nx) * g.ny; ++k)
       in_grid[k] = true;
+  // The columns: the name, the tabled quantities (results/quantities.h), R and the FOM.
+  std::vector<std::vector<std::string>> rows(1, {"detector"});
+  const std::vector<const Quantity*> quantities = table_quantities(r);
+  for (const Quantity* q : quantities)
+    rows[0].push_back(table_heading(*q));
+  rows[0].push_back("R (%)");
+  rows[0].push_back("FOM (1/s)");
   for (std::size_t i = 0; i < r.detectors.size(); ++i) {
     if (in_grid[i]) continue;  // grids are summarized below; their points are in the JSON
     const DetectorResult& d = r.detectors[i];
+    std::vector<std::string> row{scene.detectors[i].name};
+    for (const Quantity* q : quantities) {
+      const Estimate e = table_value(*q, d, r);
+      row.push_back(format_with_error(e.mean, e.err));
+    }
     const double R = relative_error(d, t.polarized);
-    s += fmt::format("{:<{}}  {:>22}  {:>22}  {:>20}  {:>18}  {:>20}  {:>7.3g}  {:>9.3g}",
-                     scene.detectors[i].name, width, cell(t.polarized, d.pol),
-                     cell(t.scalar, d.scalar), cell(both, d.diff),
-                     cell(both, relative_difference(d), 100), cell(true, d.direct), 100 * R,
-                     figure_of_merit(R, r.seconds));
-    if (local)
-      s += fmt::format("  {:>22}  {:>20}", cell(true, t.polarized ? d.local_pol : d.local_scalar),
-                       cell(true, d.missed));
-    if (mirror) s += fmt::format("  {:>22}  {:>22}", cell(true, d.mirror), cell(true, d.angular));
+    row.push_back(fmt::format("{:.3g}", 100 * R));
+    row.push_back(fmt::format("{:.3g}", figure_of_merit(R, r.seconds)));
+    rows.push_back(row);
+  }
+  std::vector<std::size_t> width(rows[0].size(), 0);
+  for (const auto& row : rows)
+    for (std::size_t c = 0; c < row.size(); ++c)
+      width[c] = std::max(width[c], display_width(row[c]));
+  std::string s;
+  for (const auto& row : rows) {
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      const std::string pad(width[c] - display_width(row[c]), ' ');
+      s += c == 0 ? fmt::format("{}{}", row[c], pad) : fmt::format("  {}{}", pad, row[c]);
+    }
     s += "\n";
   }
   for (std::size_t g = 0; g < r.grids.size(); ++g) {

@@ -84,7 +84,7 @@ int sweep(const SweepArgs& a) {
   if (!run_python_tool("plot_sweep.py", {(fs::path(out_dir) / "sweep.csv").string(),
                                          (fs::path(out_dir) / "sweep.png").string()}))
     return 1;
-  if (files.front().settings.transport.mirror_model) {
+  if (files.front().settings.transport.reweighted) {
     // Three surface models on the same paths: their own picture.
     if (!run_python_tool("plot_models.py", {(fs::path(out_dir) / "sweep.csv").string(),
                                             (fs::path(out_dir) / "models.png").string()}))

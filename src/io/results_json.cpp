@@ -59,7 +59,7 @@ nlohmann::ordered_json results_head(const RunResult& r, const std::string& scene
     if (!r.settings.target_detectors.empty()) j["target_detectors"] = r.settings.target_detectors;
   }
   if (r.settings.time_limit > 0) j["time_limit"] = r.settings.time_limit;
-  if (t.mirror_model) j["mirror_reflectance"] = r.settings.compare_mirror;
+  if (t.reweighted) j["mirror_reflectance"] = r.settings.compare_mirror;
   j["histories_per_second"] = r.seconds > 0 ? static_cast<double>(r.histories) / r.seconds : 0.0;
   j["counters"] = {
       {"collisions", r.counters.collisions},       {"shadow_rays", r.counters.shadow_rays},

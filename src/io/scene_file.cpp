@@ -13,6 +13,7 @@
 #include "core/rotation.h"
 #include "io/obj_file.h"
 #include "io/photometric_file.h"
+#include "scene/mirror_model.h"
 
 namespace stokeslux {
 
@@ -52,11 +53,13 @@ class SceneBuilder {
           "finds it",
           estimator_name(est), list));
     }
-    if (out.settings.transport.mirror_model) {
+    if (out.settings.transport.reweighted) {
       if (!out.settings.transport.scalar)
         r_.fail(root["simulation"], "simulation.compare_mirror",
                 "the mirror model is scalar: it needs polarization 'both' or 'off'");
-      out.scene.set_mirror_model(out.settings.compare_mirror);
+      out.scene.reweighted =
+          ReweightedModel(out.scene.materials,
+                          constant_mirror_model(out.scene.materials, out.settings.compare_mirror));
     }
     out.scene.build();
     limit_chain_depth(out);
@@ -592,7 +595,7 @@ class SceneBuilder {
     if (s["time_limit"]) rs.time_limit = r_.positive(s["time_limit"], join(path, "time_limit"));
     if (s["compare_mirror"]) {
       rs.compare_mirror = r_.in_range(s["compare_mirror"], join(path, "compare_mirror"), 0, 1);
-      rs.transport.mirror_model = rs.compare_mirror > 0;
+      rs.transport.reweighted = rs.compare_mirror > 0;
     }
     if (s["seed"]) rs.seed = r_.integer(s["seed"], join(path, "seed"), 0, std::uint64_t(1) << 53);
     if (s["polarization"])

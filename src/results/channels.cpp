@@ -27,8 +27,8 @@ constexpr std::array<ChannelDef, kChannelCount> kDefs{{
     {Channel::rest, "rest", primary(Base::pol), primary(Base::split_pol)},
     {Channel::split_diff, "split_dE", base(Base::split_pol), base(Base::split_scalar)},
     {Channel::rest_diff, "rest_dE", channel(Channel::diff), channel(Channel::split_diff)},
-    {Channel::mirror, "E_mirror", base(Base::mirror), {}},
-    {Channel::angular, "dE_angular", base(Base::scalar), base(Base::mirror)},
+    {Channel::reweighted, "E_mirror", base(Base::reweighted), {}},
+    {Channel::reweighted_diff, "dE_angular", base(Base::scalar), base(Base::reweighted)},
 }};
 
 }  // namespace
@@ -41,7 +41,7 @@ const ChannelDef& channel_def(Channel c) {
   return kDefs[static_cast<int>(c)];
 }
 
-TallyLayout make_layout(bool polarized, bool local, bool split, bool mirror) {
+TallyLayout make_layout(bool polarized, bool local, bool split, bool reweighted) {
   TallyLayout l;
   l.polarized = polarized;
   l.col.fill(-1);
@@ -52,8 +52,8 @@ TallyLayout make_layout(bool polarized, bool local, bool split, bool mirror) {
                       : c == Channel::split || c == Channel::rest || c == Channel::split_diff ||
                               c == Channel::rest_diff
                           ? split
-                      : c == Channel::mirror || c == Channel::angular ? mirror
-                                                                      : true;
+                      : c == Channel::reweighted || c == Channel::reweighted_diff ? reweighted
+                                                                                  : true;
     if (!kept) continue;
     l.col[static_cast<int>(c)] = static_cast<int>(l.channels.size());
     l.channels.push_back(c);

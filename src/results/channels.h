@@ -20,7 +20,7 @@ enum class Base : int {
   pol,           // illuminance with polarization, lux
   scalar,        // without, on the same paths
   direct,        // the part straight from a light (of pol, or scalar without polarization)
-  mirror,        // the mirror model (TransportOptions::mirror_model)
+  reweighted,    // the reweighted scalar model (TransportOptions::reweighted)
   local_pol,     // the pure local estimate's share (complete; local: the score itself)
   local_scalar,  //
   split_pol,     // complete's split specular passes' share (CompleteEstimator::balance)
@@ -29,20 +29,20 @@ enum class Base : int {
 constexpr int kBaseCount = 8;
 
 enum class Channel : int {
-  pol,           // E_pol
-  scalar,        // E_scalar
-  diff,          // dE = E_pol - E_scalar
-  direct,        // E_direct
-  indirect,      // E - E_direct (E: E_pol, or E_scalar without polarized transport)
-  local_pol,     // E_pol_local
-  local_scalar,  // E_scalar_local
-  missed,        // E - E_local: what the local estimate misses
-  split,         // complete: E's split specular part, and the rest, for balancing
-  rest,          //
-  split_diff,    // the same for dE
-  rest_diff,     //
-  mirror,        // E_mirror
-  angular,       // E_scalar - E_mirror, Fresnel's angular dependence against the mirror
+  pol,              // E_pol
+  scalar,           // E_scalar
+  diff,             // dE = E_pol - E_scalar
+  direct,           // E_direct
+  indirect,         // E - E_direct (E: E_pol, or E_scalar without polarized transport)
+  local_pol,        // E_pol_local
+  local_scalar,     // E_scalar_local
+  missed,           // E - E_local: what the local estimate misses
+  split,            // complete: E's split specular part, and the rest, for balancing
+  rest,             //
+  split_diff,       // the same for dE
+  rest_diff,        //
+  reweighted,       // E_mirror: the reweighted scalar model (the constant mirror)
+  reweighted_diff,  // dE_angular = E_scalar - E_mirror, the two scalar models' difference
 };
 constexpr int kChannelCount = 14;
 
@@ -76,7 +76,7 @@ struct TallyLayout {
 };
 
 // local: the estimate contains the local estimate (local, complete); split: complete's
-// split passes; mirror: the mirror model rides along.
-TallyLayout make_layout(bool polarized, bool local, bool split, bool mirror);
+// split passes; reweighted: a reweighted scalar model rides along.
+TallyLayout make_layout(bool polarized, bool local, bool split, bool reweighted);
 
 }  // namespace stokeslux

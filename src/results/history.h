@@ -1,7 +1,7 @@
 #pragma once
 // What one history leaves behind: its score at every detector (the polarized and scalar
-// illuminance on the same path, the direct part, the local-estimate share, and the mirror
-// model's illuminance).
+// illuminance on the same path, the direct part, the local-estimate share, and the
+// reweighted scalar model's illuminance).
 
 #include <algorithm>
 #include <vector>
@@ -10,7 +10,7 @@ namespace stokeslux {
 
 struct HistoryScores {
   std::vector<double> pol, scalar, direct;  // one entry per detector, lux
-  std::vector<double> mirror;               // the mirror model (TransportOptions::mirror_model)
+  std::vector<double> reweighted;           // the reweighted model (TransportOptions::reweighted)
   // The pure local estimate's share of pol and scalar, for estimators that contain it as a
   // part (complete); the local estimator itself leaves these alone.
   std::vector<double> local_pol, local_scalar;
@@ -21,7 +21,7 @@ struct HistoryScores {
       : pol(detectors),
         scalar(detectors),
         direct(detectors),
-        mirror(detectors),
+        reweighted(detectors),
         local_pol(detectors),
         local_scalar(detectors),
         split_pol(detectors),
@@ -32,7 +32,7 @@ struct HistoryScores {
     std::fill(pol.begin(), pol.end(), 0.0);
     std::fill(scalar.begin(), scalar.end(), 0.0);
     std::fill(direct.begin(), direct.end(), 0.0);
-    std::fill(mirror.begin(), mirror.end(), 0.0);
+    std::fill(reweighted.begin(), reweighted.end(), 0.0);
   }
 };
 

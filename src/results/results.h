@@ -36,9 +36,10 @@ struct DetectorResult {
   // The paper's pure local estimate on the same histories (estimators local and complete).
   Estimate local_pol, local_scalar;
   Estimate missed;  // E - E_local (polarized, or scalar without polarized transport)
-  // The mirror model on the same paths (runs with compare_mirror) and E_scalar - E_mirror,
-  // the effect of Fresnel's angular dependence as against the constant mirror.
-  Estimate mirror, angular;
+  // The reweighted scalar model on the same paths (the constant mirror of compare_mirror:
+  // E_mirror) and E_scalar minus it (dE_angular, the effect of Fresnel's angular dependence
+  // as against the constant mirror).
+  Estimate reweighted, reweighted_diff;
   double cov_diff_scalar = 0;  // covariance of the means of dE and E_scalar
   TallyChecks checks;
 };

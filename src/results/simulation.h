@@ -39,10 +39,10 @@ struct TransportOptions {
   // pilot round's variances and costs (CompleteEstimator::balance).
   double specular_split = 0;
   int max_bounces = 1000;  // safety stop for lossless scenes; counted as `truncated`
-  // A third, scalar transport on the same paths: every Fresnel lobe replaced by a
-  // polarization-neutral mirror of constant reflectance (Scene::mirror_materials), the
-  // "standard modelling" the paper may have compared with (issue: three models).
-  bool mirror_model = false;
+  // A third, scalar model on the scalar paths, by per-lobe reweighting (Scene::reweighted):
+  // the constant mirror of compare_mirror, the "standard modelling" the paper may have
+  // compared with.
+  bool reweighted = false;
 };
 
 struct SimulationSettings {
@@ -57,7 +57,7 @@ struct SimulationSettings {
   TargetQuantity target_quantity = TargetQuantity::primary;
   std::vector<std::string> target_detectors;
   double time_limit = 0;      // seconds of wall time; 0: off
-  double compare_mirror = 0;  // > 0: the mirror model's reflectance (transport.mirror_model)
+  double compare_mirror = 0;  // > 0: the mirror model's reflectance (transport.reweighted)
 
   std::uint64_t seed = 1;
   EstimatorKind estimator = EstimatorKind::local;

@@ -85,7 +85,7 @@ ScoreRows::ScoreRows(const HistoryScores& h, LocalPart local) {
   row[static_cast<int>(Base::pol)] = h.pol.data();
   row[static_cast<int>(Base::scalar)] = h.scalar.data();
   row[static_cast<int>(Base::direct)] = h.direct.data();
-  row[static_cast<int>(Base::mirror)] = h.mirror.data();
+  row[static_cast<int>(Base::reweighted)] = h.reweighted.data();
   const bool separate = local == LocalPart::separate;
   row[static_cast<int>(Base::local_pol)] = separate ? h.local_pol.data() : h.pol.data();
   row[static_cast<int>(Base::local_scalar)] = separate ? h.local_scalar.data() : h.scalar.data();

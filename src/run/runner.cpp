@@ -238,7 +238,7 @@ LocalPart local_part(EstimatorKind k) {
 TallyLayout run_layout(const SimulationSettings& sim) {
   const LocalPart local = local_part(sim.estimator);
   return make_layout(sim.transport.polarized, local != LocalPart::none,
-                     local == LocalPart::separate, sim.transport.mirror_model);
+                     local == LocalPart::separate, sim.transport.reweighted);
 }
 
 std::uint64_t trace_histories(const Estimator& estimator, std::uint64_t seed, LocalPart local,
@@ -414,8 +414,8 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
     d.local_pol = e(Channel::local_pol);
     d.local_scalar = e(Channel::local_scalar);
     d.missed = e(Channel::missed);
-    d.mirror = e(Channel::mirror);
-    d.angular = e(Channel::angular);
+    d.reweighted = e(Channel::reweighted);
+    d.reweighted_diff = e(Channel::reweighted_diff);
     if (done > 1) {
       const double n = static_cast<double>(done);
       const double cross = total.power_sums(k).diff_scalar / n - d.diff.mean * d.scalar.mean;

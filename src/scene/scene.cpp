@@ -58,43 +58,6 @@ LightPoint Scene::sample_area_light_point(double u_light, double u1, double u2) 
   return p;
 }
 
-void Scene::set_mirror_model(double reflectance) {
-  mirror_materials.clear();
-  for (const Material& m : materials) {
-    Material t = m;
-    for (int k = 0; k < t.count; ++k)
-      if (auto* s = std::get_if<SpecularLobe>(&t.lobes[k]);
-          s && s->model == SpecularLobe::Model::fresnel) {
-        s->model = SpecularLobe::Model::mirror;
-        s->reflectance = reflectance;
-      }
-    t.refresh();
-    mirror_materials.push_back(t);
-  }
-}
-
-double Scene::mirror_factor(int m, int k, double cos_i) const {
-  const auto* fresnel = std::get_if<SpecularLobe>(&materials[m].lobes[k]);
-  const auto* mirror = std::get_if<SpecularLobe>(&mirror_materials[m].lobes[k]);
-  if (!fresnel || !mirror || fresnel->model == mirror->model) return 1;
-  const double f = fresnel->at_cosine(std::fabs(cos_i)).scalar;
-  return f > 0 ? mirror->at_cosine(std::fabs(cos_i)).scalar / f : 0;
-}
-
-double Scene::mirror_factor_reflection(int m, double cos_i) const {
-  const Material& a = materials[m];
-  const Material& b = mirror_materials[m];
-  double fa = 0, fb = 0;
-  for (int k = 0; k < a.count; ++k) {
-    const auto* sa = std::get_if<SpecularLobe>(&a.lobes[k]);
-    const auto* sb = std::get_if<SpecularLobe>(&b.lobes[k]);
-    if (!sa || !sb) continue;
-    fa += a.share[k] * sa->at_cosine(std::fabs(cos_i)).scalar;
-    fb += b.share[k] * sb->at_cosine(std::fabs(cos_i)).scalar;
-  }
-  return fa > 0 ? fb / fa : 1;
-}
-
 void Scene::build() {
   accelerator = meshes.empty() ? nullptr : std::make_shared<const MeshAccelerator>(meshes);
   mirrors.clear();

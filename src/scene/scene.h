@@ -16,6 +16,7 @@
 #include "scene/mesh_accelerator.h"
 #include "scene/mirror_plane.h"
 #include "scene/mirror_tree.h"
+#include "scene/reweighted_model.h"
 #include "scene/segment_transmission.h"
 #include "scene/shapes.h"
 
@@ -50,15 +51,9 @@ struct BoxFaces {
 
 struct Scene {
   std::vector<Material> materials;
-  // The mirror model's materials, index for index: each Fresnel lobe replaced by a constant
-  // mirror of the same share a (set_mirror_model); empty unless the run compares models.
-  std::vector<Material> mirror_materials;
-  void set_mirror_model(double reflectance);
-  // What the mirror model's weight is as a multiple of the scalar weight after lobe k of
-  // material m at incidence cosine cos_i: 1 for every lobe but the Fresnel specular ones.
-  double mirror_factor(int m, int k, double cos_i) const;
-  // The same for the sum of a material's delta reflection lobes (mirror-image connections).
-  double mirror_factor_reflection(int m, double cos_i) const;
+  // A second scalar model scored on the same paths (simulation.compare_mirror), off unless
+  // the run compares models.
+  ReweightedModel reweighted;
   std::vector<std::string> material_names;
   std::vector<Primitive> primitives;
   std::vector<BoxFaces> boxes;  // in increasing order of `first`

@@ -12,7 +12,7 @@ void BackwardEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& cou
   for (std::size_t k = 0; k < scene_.detectors.size(); ++k) {
     const PointDetector& det = scene_.detectors[k];
     WalkScore score;
-    const double ratio = options_.mirror_model ? 1.0 : 0.0;
+    const double ratio = options_.reweighted ? 1.0 : 0.0;
     // E = integral of L cos over the hemisphere. Next-event estimation: a point on a light.
     walker_.connect_to_sampled_light(
         det.position, -1, det.normal, detector_response(det.normal),
@@ -32,11 +32,11 @@ void BackwardEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& cou
     s.pdf = dot(s.dir, det.normal) / kPi;
     s.from_detector = true;
     s.chain = 0;  // the detector connected by images
-    s.mirror_ratio = ratio;
+    s.reweight = ratio;
     walker_.walk(s, rng, score, counters);
     scores.pol[k] += score.pol;
     scores.scalar[k] += score.scalar;
-    scores.mirror[k] += score.mirror;
+    scores.reweighted[k] += score.reweighted;
     scores.direct[k] += score.direct;
   }
 }

@@ -9,8 +9,8 @@ namespace stokeslux {
 
 void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters& counters) const {
   const bool pol_on = options_.polarized, scalar_on = options_.scalar;
-  const double start = std::max(
-      {pol_on ? s.pol.row[0] : 0.0, scalar_on ? s.scalar : 0.0, s.scalar * s.mirror_ratio});
+  const double start =
+      std::max({pol_on ? s.pol.row[0] : 0.0, scalar_on ? s.scalar : 0.0, s.scalar * s.reweight});
   if (start <= 0) return;
   log_path_event("detector walk, from its first hit", s.origin, s.primitive, -1, -1, s.pol.row[0],
                  s.scalar);
@@ -37,7 +37,7 @@ void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters&
       const double scalar = scalar_on ? s.scalar * light.radiance() * w : 0;
       score.pol += pol;
       score.scalar += scalar;
-      score.mirror += scalar * s.mirror_ratio;
+      score.reweighted += scalar * s.reweight;
       ++counters.contributions;
       if (s.from_detector) score.direct += pol_on ? pol : scalar;
     }
@@ -57,7 +57,7 @@ void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters&
             if (pol_on) imp = interact_adjoint(s.pol, sf, d_in, f.m);
             if (scalar_on) sc = s.scalar * f.scalar;
           },
-          [&](const Vec3& d_in) { return m.pdf(sf, s.dir, -d_in); }, rng, score, s.mirror_ratio,
+          [&](const Vec3& d_in) { return m.pdf(sf, s.dir, -d_in); }, rng, score, s.reweight,
           counters);
     }
     const BxdfSample smp =
@@ -67,8 +67,8 @@ void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters&
     s.scalar *= smp.scalar_weight;
     log_path_event("vertex (detector walk)", hit.point, hit.primitive, hit.material, smp.lobe,
                    s.pol.row[0], s.scalar);
-    if (smp.delta() && s.mirror_ratio > 0)
-      s.mirror_ratio *= scene_.mirror_factor(hit.material, smp.lobe, dot(s.dir, sf.n));
+    if (smp.delta() && s.reweight > 0)
+      s.reweight *= scene_.reweighted.factor(hit.material, smp.lobe, dot(s.dir, sf.n));
     if (smp.flags & kNull) {
       // Through a thin sheet: the direction, its density and what kind of light this is
       // (direct or not) stay those of the last real vertex.
@@ -89,9 +89,9 @@ void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters&
     s.primitive = hit.primitive;
     s.dir = smp.direction;
 
-    const double throughput = std::max({pol_on ? s.pol.row[0] : 0.0, scalar_on ? s.scalar : 0.0,
-                                        s.scalar * s.mirror_ratio}) /
-                              start;
+    const double throughput =
+        std::max({pol_on ? s.pol.row[0] : 0.0, scalar_on ? s.scalar : 0.0, s.scalar * s.reweight}) /
+        start;
     if (throughput <= 0) return;
     if (bounce + 1 >= options_.roulette_depth && throughput < options_.roulette_threshold) {
       const double survive = throughput / options_.roulette_threshold;

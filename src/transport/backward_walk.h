@@ -31,11 +31,11 @@ struct WalkState {
   // intervened. An area light hit with 1 <= chain <= specular_chain_depth is skipped: the
   // images counted that path.
   int chain = -1;
-  double mirror_ratio = 0;  // the mirror model's importance / the scalar one (0: off)
+  double reweight = 0;  // the reweighted model's importance / the scalar one (0: off)
 };
 
 struct WalkScore {
-  double pol = 0, scalar = 0, mirror = 0;
+  double pol = 0, scalar = 0, reweighted = 0;
   double direct = 0;  // the part from light reaching the detector without reflection
 };
 
@@ -63,11 +63,11 @@ class BackwardWalker {
   // before the cosine, and the scalar twin). `pdf_of` gives the solid-angle density with
   // which the walk itself would sample the reversed direction, for the MIS weight. Point-like
   // lights are also connected through every planar specular facet by their mirror images
-  // (one reflection), the only way to find that light from this side. mirror_ratio is the
-  // mirror model's importance as a multiple of the scalar one (0: no mirror model).
+  // (one reflection), the only way to find that light from this side. reweight is the
+  // reweighted model's importance as a multiple of the scalar one (0: none, Scene::reweighted).
   template <class Response, class Pdf>
   void connect_to_light(const Vec3& x, int primitive, const Vec3& n, Response&& response,
-                        Pdf&& pdf_of, Rng& rng, WalkScore& score, double mirror_ratio,
+                        Pdf&& pdf_of, Rng& rng, WalkScore& score, double reweight,
                         PathCounters& counters) const;
 
   // The two parts of connect_to_light() on their own: a sampled point of a light (direct
@@ -75,7 +75,7 @@ class BackwardWalker {
   // needs those alone at the detector, where it does no next-event estimation of its own).
   template <class Response, class Pdf>
   void connect_to_sampled_light(const Vec3& x, int primitive, const Vec3& n, Response&& response,
-                                Pdf&& pdf_of, Rng& rng, WalkScore& score, double mirror_ratio,
+                                Pdf&& pdf_of, Rng& rng, WalkScore& score, double reweight,
                                 PathCounters& counters) const;
   // Mirror images: light reaching x through chains of 1 to specular_chain_depth planar
   // specular facets (point-like lights: at least 1), each chain found by reflecting the
@@ -85,7 +85,7 @@ class BackwardWalker {
   enum class Images { all, point_lights, area_lights };
   template <class Response>
   void connect_via_mirrors(const Vec3& x, int primitive, const Vec3& n, Response&& response,
-                           Rng& rng, WalkScore& score, double mirror_ratio, PathCounters& counters,
+                           Rng& rng, WalkScore& score, double reweight, PathCounters& counters,
                            Images which = Images::all) const;
 
   static constexpr int kMaxChain = 4;
@@ -101,7 +101,7 @@ class BackwardWalker {
   template <class Response>
   void connect_chain(const Vec3& x, int primitive, const Vec3& n, Response&& response,
                      const ImageTarget& target, const int* chain, int k, WalkScore& score,
-                     double mirror_ratio, PathCounters& counters) const;
+                     double reweight, PathCounters& counters) const;
 
   const Scene& scene_;
   TransportOptions options_;
@@ -126,15 +126,15 @@ inline double mis_weight(double a, double b) {
 template <class Response, class Pdf>
 void BackwardWalker::connect_to_light(const Vec3& x, int primitive, const Vec3& n,
                                       Response&& response, Pdf&& pdf_of, Rng& rng, WalkScore& score,
-                                      double mirror_ratio, PathCounters& counters) const {
-  connect_to_sampled_light(x, primitive, n, response, pdf_of, rng, score, mirror_ratio, counters);
-  if (images_) connect_via_mirrors(x, primitive, n, response, rng, score, mirror_ratio, counters);
+                                      double reweight, PathCounters& counters) const {
+  connect_to_sampled_light(x, primitive, n, response, pdf_of, rng, score, reweight, counters);
+  if (images_) connect_via_mirrors(x, primitive, n, response, rng, score, reweight, counters);
 }
 
 template <class Response, class Pdf>
 void BackwardWalker::connect_to_sampled_light(const Vec3& x, int primitive, const Vec3& n,
                                               Response&& response, Pdf&& pdf_of, Rng& rng,
-                                              WalkScore& score, double mirror_ratio,
+                                              WalkScore& score, double reweight,
                                               PathCounters& counters) const {
   const LightPoint lp = scene_.sample_light_point(scene_.lights.size() > 1 ? rng.uniform() : 0.0,
                                                   rng.uniform(), rng.uniform());
@@ -163,13 +163,13 @@ void BackwardWalker::connect_to_sampled_light(const Vec3& x, int primitive, cons
   const double g = cos_x * cos_light / d2 / lp.pdf_area * mis;
   score.pol += measure(imp, t.apply(light.emitted(w, emitted))) * g;
   score.scalar += imp_scalar * emitted * g * t.scalar;
-  score.mirror += imp_scalar * emitted * g * t.scalar * mirror_ratio;
+  score.reweighted += imp_scalar * emitted * g * t.scalar * reweight;
 }
 
 template <class Response>
 void BackwardWalker::connect_via_mirrors(const Vec3& x, int primitive, const Vec3& n,
                                          Response&& response, Rng& rng, WalkScore& score,
-                                         double mirror_ratio, PathCounters& counters,
+                                         double reweight, PathCounters& counters,
                                          Images which) const {
   if (scene_.mirrors.empty()) return;
   const int depth = options_.specular_chain_depth;
@@ -178,7 +178,7 @@ void BackwardWalker::connect_via_mirrors(const Vec3& x, int primitive, const Vec
   // directions to x and to the light's point (the tree; every plane when there is none).
   const auto one_reflection = [&](const ImageTarget& t, int fixed) {
     auto one = [&](const int* chain) {
-      connect_chain(x, primitive, n, response, t, chain, 1, score, mirror_ratio, counters);
+      connect_chain(x, primitive, n, response, t, chain, 1, score, reweight, counters);
     };
     if (scene_.mirror_tree.empty()) {
       for_each_chain(1, primitive, one);
@@ -202,7 +202,7 @@ void BackwardWalker::connect_via_mirrors(const Vec3& x, int primitive, const Vec
                    li < scene_.mirror_point_slot.size() ? scene_.mirror_point_slot[li] : -1);
     for (int k = 2; k <= depth; ++k)
       for_each_chain(k, primitive, [&](const int* chain) {
-        connect_chain(x, primitive, n, response, target, chain, k, score, mirror_ratio, counters);
+        connect_chain(x, primitive, n, response, target, chain, k, score, reweight, counters);
       });
   }
   // Area lights: one sampled point for every chain, which then owns those paths (the walks
@@ -214,7 +214,7 @@ void BackwardWalker::connect_via_mirrors(const Vec3& x, int primitive, const Vec
     one_reflection(target, -1);
     for (int k = 2; k <= depth; ++k)
       for_each_chain(k, primitive, [&](const int* chain) {
-        connect_chain(x, primitive, n, response, target, chain, k, score, mirror_ratio, counters);
+        connect_chain(x, primitive, n, response, target, chain, k, score, reweight, counters);
       });
   }
 }
@@ -247,7 +247,7 @@ void BackwardWalker::for_each_chain(int k, int primitive, Visit&& visit) const {
 template <class Response>
 void BackwardWalker::connect_chain(const Vec3& x, int primitive, const Vec3& n, Response&& response,
                                    const ImageTarget& target, const int* chain, int k,
-                                   WalkScore& score, double mirror_ratio,
+                                   WalkScore& score, double reweight,
                                    PathCounters& counters) const {
   const Light& light = scene_.lights[target.light];
   // The light's images through f_k, ..., f_1; the unfolded path runs straight from x to the
@@ -310,8 +310,8 @@ void BackwardWalker::connect_chain(const Vec3& x, int primitive, const Vec3& n, 
     const LobeValue lobe = scene_.materials[f.material].delta_reflection(sf, d_in);
     if (options_.polarized) light_stokes = leg.apply(interact(light_stokes, sf, d_out, lobe.m));
     scalar *= lobe.scalar * leg.scalar;
-    if (mirror_ratio > 0)
-      factor *= scene_.mirror_factor_reflection(f.material, dot(d_in, f.normal));
+    if (reweight > 0)
+      factor *= scene_.reweighted.factor_reflection(f.material, dot(d_in, f.normal));
     d_in = d_out;
   }
   ++counters.contributions;
@@ -319,7 +319,7 @@ void BackwardWalker::connect_chain(const Vec3& x, int primitive, const Vec3& n, 
   if (options_.scalar) {
     const double sc = imp_scalar * scalar * amount * g;
     score.scalar += sc;
-    score.mirror += sc * mirror_ratio * factor;
+    score.reweighted += sc * reweight * factor;
   }
 }
 

@@ -91,7 +91,7 @@ CompleteEstimator::CompleteEstimator(const Scene& scene, const TransportOptions&
   for (std::size_t k = 0; k < scene.detectors.size(); ++k) {
     const PointDetector& det = scene.detectors[k];
     walker_.connect_via_mirrors(det.position, -1, det.normal, detector_response(det.normal), unused,
-                                point_images_[k], options.mirror_model ? 1.0 : 0.0, counters,
+                                point_images_[k], options.reweighted ? 1.0 : 0.0, counters,
                                 BackwardWalker::Images::point_lights);
   }
 }
@@ -111,11 +111,11 @@ void CompleteEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& cou
       // point-like lights are the constant computed once.
       WalkScore image = point_images_[k];
       walker_.connect_via_mirrors(det.position, -1, det.normal, detector_response(det.normal), rng,
-                                  image, options_.mirror_model ? 1.0 : 0.0, counters,
+                                  image, options_.reweighted ? 1.0 : 0.0, counters,
                                   BackwardWalker::Images::area_lights);
       scores.pol[k] += image.pol;
       scores.scalar[k] += image.scalar;
-      scores.mirror[k] += image.mirror;
+      scores.reweighted[k] += image.reweighted;
     }
     // split_k passes: the whole part, a fraction of it with that probability. Without a
     // delta or null lobe in the scene the part is empty: no pass.
@@ -168,15 +168,15 @@ void CompleteEstimator::specular_pass(std::size_t k, double weight, Rng& rng, Hi
       s.delta = true;
       // The detector connected by images: a planar reflection is the chain's first link.
       s.chain = flags & kReflection && scene_.planar(hit.primitive) ? 1 : -1;
-      if (options_.mirror_model)
-        s.mirror_ratio = scene_.mirror_factor(hit.material, j, dot(dir, sf.n));
+      if (options_.reweighted)
+        s.reweight = scene_.reweighted.factor(hit.material, j, dot(dir, sf.n));
       WalkScore score;
       walker_.walk(s, rng, score, counters);
       scores.pol[k] += weight * score.pol;
       scores.scalar[k] += weight * score.scalar;
       scores.split_pol[k] += weight * score.pol;
       scores.split_scalar[k] += weight * score.scalar;
-      scores.mirror[k] += weight * score.mirror;
+      scores.reweighted[k] += weight * score.reweighted;
     }
     if (!m.has_null()) break;
     const LobeValue through = m.null_transmission(sf, -dir);

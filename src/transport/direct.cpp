@@ -29,7 +29,7 @@ void DirectEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& count
           const double scalar = scalar_on ? q * inv_area : 0;
           scores.pol[k] += pol;
           scores.scalar[k] += scalar;
-          scores.mirror[k] += qm * inv_area;
+          scores.reweighted[k] += qm * inv_area;
           if (first) scores.direct[k] += pol_on ? pol : scalar;
         }
       },

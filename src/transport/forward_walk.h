@@ -11,7 +11,8 @@
 //   on_collision(hit, material, d_in, Q, q, qm) at every collision, before sampling
 // Thin sheets are collisions like any other: their null lobe carries the path on along its
 // own direction, and the estimators' shadow rays pass them with their Mueller matrices.
-// with Q the Stokes weight, q the scalar one and qm the mirror model's (0 when off).
+// with Q the Stokes weight, q the scalar one and qm the reweighted model's
+// (Scene::reweighted; 0 when off).
 
 #include <algorithm>
 #include <vector>
@@ -44,12 +45,12 @@ void forward_walk(const Scene& scene, const TransportOptions& options,
   const bool pol_on = options.polarized, scalar_on = options.scalar;
   Stokes Q = light.emitted(d0, flux * emission_weight);
   double q = flux * emission_weight;
-  double mirror_ratio = options.mirror_model ? 1.0 : 0.0;  // the mirror model's weight / q
+  double reweight = options.reweighted ? 1.0 : 0.0;  // the reweighted model's weight / q
   if (q <= 0) return;
   Ray ray{p0, d0};
   for (int bounce = 0; bounce < options.max_bounces; ++bounce) {
     const Hit hit = scene.intersect(ray, prim);
-    on_segment(ray, hit.found() ? hit.t : kInfinity, Q, q, q * mirror_ratio, bounce == 0);
+    on_segment(ray, hit.found() ? hit.t : kInfinity, Q, q, q * reweight, bounce == 0);
     if (!hit.found()) {
       ++counters.leaked;
       log_path_event("left the scene", ray.origin + ray.dir);
@@ -63,7 +64,7 @@ void forward_walk(const Scene& scene, const TransportOptions& options,
     ++counters.collisions;
     const Material& m = scene.materials[hit.material];
     const SurfaceFrame sf = hit.surface();
-    on_collision(hit, m, ray.dir, Q, q, q * mirror_ratio);
+    on_collision(hit, m, ray.dir, Q, q, q * reweight);
     const BxdfSample s =
         m.sample(sf, ray.dir, rng.uniform(), rng.uniform(), rng.uniform(), TransportMode::flux);
     if (!s.valid) {
@@ -73,13 +74,13 @@ void forward_walk(const Scene& scene, const TransportOptions& options,
     if (pol_on) Q = interact(Q, sf, s.direction, s.weight);
     q *= s.scalar_weight;
     log_path_event("collision", hit.point, hit.primitive, hit.material, s.lobe, Q.L[0], q);
-    if (s.delta() && options.mirror_model)
-      mirror_ratio *= scene.mirror_factor(hit.material, s.lobe, dot(ray.dir, sf.n));
+    if (s.delta() && options.reweighted)
+      reweight *= scene.reweighted.factor(hit.material, s.lobe, dot(ray.dir, sf.n));
 
-    // The mirror model rides on these paths too: the roulette must not end a path that
+    // The reweighted model rides on these paths too: the roulette must not end a path that
     // still carries much of its weight.
     const double throughput =
-        std::max({pol_on ? Q.L[0] : 0.0, scalar_on ? q : 0.0, q * mirror_ratio}) / flux;
+        std::max({pol_on ? Q.L[0] : 0.0, scalar_on ? q : 0.0, q * reweight}) / flux;
     if (throughput <= 0) return;
     if (bounce + 1 >= options.roulette_depth && throughput < options.roulette_threshold) {
       const double survive = throughput / options.roulette_threshold;

@@ -28,8 +28,8 @@ namespace {
 // leaving along w as a Stokes vector, which the sheets' matrix then acts on.
 template <class Kernel, class StokesTowards>
 void score_detectors(const Scene& scene, const Vec3& p, int prim, Kernel&& kernel,
-                     StokesTowards&& stokes, bool pol_on, double mirror_ratio,
-                     HistoryScores& scores, PathCounters& counters) {
+                     StokesTowards&& stokes, bool pol_on, double reweight, HistoryScores& scores,
+                     PathCounters& counters) {
   for (std::size_t k = 0; k < scene.detectors.size(); ++k) {
     const PointDetector& det = scene.detectors[k];
     Vec3 w = det.position - p;
@@ -57,7 +57,7 @@ void score_detectors(const Scene& scene, const Vec3& p, int prim, Kernel&& kerne
     const double g = d2 < R * R ? cos_det * 3 / (R * R) : cos_det / d2;
     scores.pol[k] += pol * g;
     scores.scalar[k] += scalar * g;
-    scores.mirror[k] += scalar * g * mirror_ratio;
+    scores.reweighted[k] += scalar * g * reweight;
   }
 }
 
@@ -81,7 +81,7 @@ void LocalEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& counte
               scalar = scalar_on ? e : 0;
             },
             [&](const Vec3& w) { return light.emitted(w, flux * light.emission_kernel(w)); },
-            pol_on, options_.mirror_model ? 1.0 : 0.0, scores, counters);
+            pol_on, options_.reweighted ? 1.0 : 0.0, scores, counters);
         // Everything scored so far is direct light (the scores arrive cleared).
         scores.direct = pol_on ? scores.pol : scores.scalar;
       },

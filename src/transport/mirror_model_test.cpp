@@ -66,7 +66,7 @@ TEST(MirrorModel, RidesOnFresnelPathsWithTheMirrorsAnswer) {
   for (std::size_t i = 0; i < f.scene.detectors.size(); ++i) {
     const double expected = 0.35 * image_illuminance(f.scene.detectors[i].position, L);
     const DetectorResult& d = c.detectors[i];
-    EXPECT_NEAR(d.mirror.mean, expected, 4 * d.mirror.err) << f.scene.detectors[i].name;
+    EXPECT_NEAR(d.reweighted.mean, expected, 4 * d.reweighted.err) << f.scene.detectors[i].name;
     // dE_angular is Fresnel's angular dependence against the mirror, paired on the same
     // paths: (R_u(theta) - 0.35) times the image's radiance over the disc, with an error
     // below that of two independent runs (the terms move together).
@@ -76,12 +76,12 @@ TEST(MirrorModel, RidesOnFresnelPathsWithTheMirrorsAnswer) {
           const double dist = length(det - image), c = 1.5 / dist;
           return (fresnel_amplitudes(1.5, c).unpolarized() - 0.35) * L * c * c / (dist * dist);
         });
-    EXPECT_NEAR(d.angular.mean, angular, 4 * d.angular.err + 1e-6 * expected)
+    EXPECT_NEAR(d.reweighted_diff.mean, angular, 4 * d.reweighted_diff.err + 1e-6 * expected)
         << f.scene.detectors[i].name;
-    EXPECT_LT(d.angular.err, std::hypot(d.scalar.err, d.mirror.err));
+    EXPECT_LT(d.reweighted_diff.err, std::hypot(d.scalar.err, d.reweighted.err));
   }
   for (const DetectorResult& d : c.detectors)
-    EXPECT_LT(d.angular.mean, -4 * d.angular.err);
+    EXPECT_LT(d.reweighted_diff.mean, -4 * d.reweighted_diff.err);
 }
 
 TEST(MirrorModel, AgreesWithASeparateRunOfTheMirrorMaterial) {
@@ -97,7 +97,7 @@ TEST(MirrorModel, AgreesWithASeparateRunOfTheMirrorMaterial) {
   const RunResult a = run(ride, EstimatorKind::complete, 30000);
   const RunResult b = run(alone, EstimatorKind::complete, 30000);
   for (std::size_t i = 0; i < a.detectors.size(); ++i) {
-    const Estimate &x = a.detectors[i].mirror, &y = b.detectors[i].scalar;
+    const Estimate &x = a.detectors[i].reweighted, &y = b.detectors[i].scalar;
     EXPECT_NEAR(x.mean, y.mean, 4 * std::hypot(x.err, y.err)) << i;
     EXPECT_GT(x.mean, 1.2 * a.detectors[i].scalar.mean);  // far brighter than Fresnel glass
   }
@@ -110,8 +110,8 @@ TEST(MirrorModel, WithoutASpecularPartTheThreeModelsAgreeExactly) {
     const RunResult r = run(f, k, 20000);
     for (const DetectorResult& d : r.detectors) {
       EXPECT_EQ(d.pol.mean, d.scalar.mean) << estimator_name(k);
-      EXPECT_EQ(d.mirror.mean, d.scalar.mean) << estimator_name(k);
-      EXPECT_EQ(d.angular.mean, 0) << estimator_name(k);
+      EXPECT_EQ(d.reweighted.mean, d.scalar.mean) << estimator_name(k);
+      EXPECT_EQ(d.reweighted_diff.mean, 0) << estimator_name(k);
     }
   }
 }
