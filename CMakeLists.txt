@@ -45,6 +45,7 @@ add_subdirectory(src/io)
 add_subdirectory(src/transport)
 add_subdirectory(src/run)
 add_subdirectory(src/cli)
+add_subdirectory(src/scenarios)
 
 # Formatting is part of the suite, so CI fails on unformatted code.
 find_program(CLANG_FORMAT clang-format)

@@ -13,8 +13,8 @@
 
 #include "io/scene_file.h"
 #include "run/runner.h"
+#include "scenarios/test_scenes.h"
 #include "transport/estimator_factory.h"
-#include "transport/test_scenes.h"
 
 namespace stokeslux {
 namespace {

@@ -58,6 +58,23 @@ LightPoint Scene::sample_area_light_point(double u_light, double u1, double u2) 
   return p;
 }
 
+void add_box(Scene& scene, const Vec3& lo, const Vec3& hi, int material, bool inward) {
+  scene.boxes.emplace_back(lo, hi, static_cast<int>(scene.primitives.size()));
+  const Vec3 c = 0.5 * (lo + hi), h = 0.5 * (hi - lo);
+  const Vec3 e[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (int a = 0; a < 3; ++a) {
+    const int b = (a + 1) % 3, cc = (a + 2) % 3;  // e[b] x e[cc] = e[a]
+    const Vec3 u = h[b] * e[b], v = h[cc] * e[cc];
+    for (int side = 0; side < 2; ++side) {
+      // The min face's inward normal is +e[a]; u x v gives it.
+      const bool plus_normal = (side == 0) == inward;
+      const Vec3 center = c + (side == 0 ? -h[a] : h[a]) * e[a];
+      scene.primitives.push_back(plus_normal ? make_rect(center, u, v, material, false)
+                                             : make_rect(center, v, u, material, false));
+    }
+  }
+}
+
 void Scene::build() {
   accelerator = meshes.empty() ? nullptr : std::make_shared<const MeshAccelerator>(meshes);
   mirrors.clear();

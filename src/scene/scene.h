@@ -124,4 +124,8 @@ struct Scene {
   }
 };
 
+// Adds an axis-aligned box of six one-sided rectangles whose normals face into (inward) or
+// out of it, with its BoxFaces (the shadow rays' shortcut).
+void add_box(Scene& scene, const Vec3& lo, const Vec3& hi, int material, bool inward);
+
 }  // namespace stokeslux

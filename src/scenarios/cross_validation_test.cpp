@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "transport/test_scenes.h"
+#include "scenarios/test_scenes.h"
 
 namespace stokeslux {
 namespace {

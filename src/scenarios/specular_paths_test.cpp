@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 
 #include "optics/interaction.h"
-#include "transport/test_scenes.h"
+#include "scenarios/test_scenes.h"
 
 namespace stokeslux {
 namespace {

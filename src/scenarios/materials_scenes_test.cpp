@@ -12,7 +12,7 @@
 #include <fmt/format.h>
 
 #include "optics/fresnel.h"
-#include "transport/test_scenes.h"
+#include "scenarios/test_scenes.h"
 
 namespace stokeslux {
 namespace {

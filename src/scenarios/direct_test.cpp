@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "transport/test_scenes.h"
+#include "scenarios/test_scenes.h"
 
 namespace stokeslux {
 namespace {

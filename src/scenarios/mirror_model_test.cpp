@@ -8,8 +8,8 @@
 #include <numbers>
 
 #include "optics/fresnel.h"
+#include "scenarios/test_scenes.h"
 #include "transport/local_estimate.h"
-#include "transport/test_scenes.h"
 
 namespace stokeslux {
 namespace {

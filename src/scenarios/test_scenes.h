@@ -11,6 +11,7 @@
 
 #include "io/scene_file.h"
 #include "run/runner.h"
+#include "transport/test_support.h"
 
 namespace stokeslux::testing {
 
@@ -54,33 +55,6 @@ inline RunResult run(const SceneFile& f, EstimatorKind k, std::uint64_t historie
   s.simulation.estimator = k;
   s.simulation.histories = histories;
   return run_simulation(f.scene, s);
-}
-
-// MODEL.md section 6: a Lambertian disc (radius R, luminance L) seen from a point on a
-// parallel plane at distance h and horizontal offset d from its axis.
-inline double disc_illuminance(double L, double R, double h, double d) {
-  const double a = h * h + d * d;
-  return std::numbers::pi * L / 2 *
-         (1 - (a - R * R) / std::sqrt(std::pow(a + R * R, 2) - 4 * d * d * R * R));
-}
-
-// Integrates f(y) over a disc (centre c, unit normal n, radius r) with the midpoint rule
-// in polar coordinates.
-inline double integrate_disc(const Vec3& c, const Vec3& n, double r,
-                             const std::function<double(const Vec3&)>& f) {
-  constexpr double kPi = std::numbers::pi;
-  Vec3 t, b;
-  orthonormal_basis(n, t, b);
-  const int nr = 300, nphi = 300;
-  double sum = 0;
-  for (int i = 0; i < nr; ++i) {
-    const double rho = r * (i + 0.5) / nr;
-    for (int j = 0; j < nphi; ++j) {
-      const double phi = 2 * kPi * (j + 0.5) / nphi;
-      sum += f(c + rho * (std::cos(phi) * t + std::sin(phi) * b)) * rho;
-    }
-  }
-  return sum * (r / nr) * (2 * kPi / nphi);
 }
 
 // `text` with its first `key` replaced by `value` (scene templates).

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <string>
 
-#include "transport/test_scenes.h"
+#include "scenarios/test_scenes.h"
 
 namespace stokeslux {
 namespace {
