@@ -103,35 +103,46 @@ std::string checks_table(const Scene& scene, const RunResult& r) {
   std::size_t width = 8;
   for (const PointDetector& d : scene.detectors)
     width = std::max(width, d.name.size());
-  std::string s =
-      fmt::format("{:<{}}  {:>6}  {:>9}  {:>9}  {:>9}  {:>10}  {:>10}  {:>9}\n", "detector", width,
-                  "checks", "R", "VOV", "tail", "R decline", "FOM trend", "FOM");
   const auto mark = [](double v, bool ok, const char* f) {
     return fmt::format(fmt::runtime(f), v) + (ok ? " " : "!");
   };
-  for (std::size_t i = 0; i < r.detectors.size(); ++i) {
-    const TallyChecks& c = r.detectors[i].checks;
-    const bool t = c.trends_judged();
-    s += fmt::format("{:<{}}  {:>6}  {:>9}  {:>9}  {:>9}  {:>10}  {:>10}  {:>9.3g}\n",
-                     scene.detectors[i].name, width,
-                     !c.scored  ? "never"
-                     : c.passed ? "passed"
-                                : "FAILED",
-                     mark(c.R, c.r_ok, "{:.3g}"), mark(c.vov, c.vov_ok, "{:.3g}"),
-                     mark(c.tail_slope, c.tail_ok, "{:.2f}"),
-                     t ? mark(c.r_decline, c.r_decline_ok, "{:.2f}") : std::string("-"),
-                     t ? mark(c.fom_trend, c.fom_trend_ok, "{:.2f}") : std::string("-"), c.fom);
-  }
+  // One table per checked channel: E, then dE where the run has it.
+  const auto table = [&](const char* what, auto&& checks_of, bool diff) {
+    std::string s =
+        fmt::format("{:<{}}  {:>6}  {:>9}  {:>9}  {:>9}  {:>10}  {:>10}  {:>9}\n", what, width,
+                    "checks", "R", "VOV", "tail", "R decline", "FOM trend", "FOM");
+    for (std::size_t i = 0; i < r.detectors.size(); ++i) {
+      const TallyChecks& c = checks_of(r.detectors[i]);
+      const bool t = c.trends_judged();
+      s += fmt::format("{:<{}}  {:>6}  {:>9}  {:>9}  {:>9}  {:>10}  {:>10}  {:>9.3g}\n",
+                       scene.detectors[i].name, width,
+                       !c.scored  ? "never"
+                       : c.passed ? "passed"
+                                  : "FAILED",
+                       mark(c.R, c.r_ok || diff, "{:.3g}"), mark(c.vov, c.vov_ok, "{:.3g}"),
+                       mark(c.tail_slope, c.tail_ok, "{:.2f}"),
+                       t ? mark(c.r_decline, c.r_decline_ok, "{:.2f}") : std::string("-"),
+                       t ? mark(c.fom_trend, c.fom_trend_ok, "{:.2f}") : std::string("-"), c.fom);
+    }
+    return s;
+  };
+  std::string s = table(
+      "E", [](const DetectorResult& d) -> const TallyChecks& { return d.checks; }, false);
+  if (!r.detectors.empty() && r.detectors[0].diff_checks)
+    s += table(
+        "dE", [](const DetectorResult& d) -> const TallyChecks& { return *d.diff_checks; }, true);
   return s +
          "(R < 0.05, VOV < 0.1, tail slope >= 3, R decline -0.75..-0.25, |FOM trend| <= "
-         "0.5 over the second half; ! marks a failure, - not judged)\n";
+         "0.5 over the second half; ! marks a failure, - not judged; dE passes whatever its R, "
+         "and where it is zero in every history: \"never\")\n";
 }
 
 std::vector<std::string> failed_checks(const Scene& scene, const RunResult& r) {
-  const auto reasons = [](const TallyChecks& c) {
+  // dE's R is not judged (results/checks.h).
+  const auto reasons = [](const TallyChecks& c, bool diff = false) {
     std::vector<std::string> why;
     if (!c.scored) return std::vector<std::string>{"never scored"};
-    if (!c.r_ok) why.push_back(fmt::format("R {:.3g} >= 0.05", c.R));
+    if (!c.r_ok && !diff) why.push_back(fmt::format("R {:.3g} >= 0.05", c.R));
     if (!c.vov_ok) why.push_back(fmt::format("VOV {:.3g} >= 0.1", c.vov));
     if (!c.tail_ok) why.push_back(fmt::format("tail slope {:.2f} < 3", c.tail_slope));
     if (c.trends_judged() && !c.r_decline_ok)
@@ -142,7 +153,7 @@ std::vector<std::string> failed_checks(const Scene& scene, const RunResult& r) {
   };
   const auto describe = [&](const std::string& name, const TallyChecks& c) {
     const std::vector<std::string> why = reasons(c);
-    std::string s = name + ": ";
+    std::string s = "statistical checks failed at " + name + ": ";
     for (std::size_t k = 0; k < why.size(); ++k)
       s += (k ? ", " : "") + why[k];
     return s;
@@ -159,6 +170,25 @@ std::vector<std::string> failed_checks(const Scene& scene, const RunResult& r) {
       grid_of[k] = static_cast<int>(g);
   for (std::size_t i = 0; i < r.detectors.size(); ++i)
     if (grid_of[i] < 0 && !r.detectors[i].checks.passed) out.push_back(line(i));
+  // dE's, in one line: where its largest differences are few, its error is less certain
+  // than E's.
+  std::string diff;
+  std::size_t diff_failed = 0;
+  for (std::size_t i = 0; i < r.detectors.size(); ++i) {
+    const auto& c = r.detectors[i].diff_checks;
+    if (grid_of[i] >= 0 || !c || c->passed) continue;
+    std::string why;
+    for (const std::string& w : reasons(*c, true))
+      why += (why.empty() ? "" : ", ") + w;
+    if (diff_failed++ < 3)
+      diff += fmt::format("{}{} ({})", diff_failed > 1 ? "; " : "", scene.detectors[i].name, why);
+  }
+  if (diff_failed > 3) diff += fmt::format("; and {} more", diff_failed - 3);
+  if (diff_failed)
+    out.push_back(fmt::format(
+        "dE = E_pol - E_scalar fails its checks at {} detector{}, so its error is less certain "
+        "than E's (more histories help; run --checks): {}",
+        diff_failed, diff_failed == 1 ? "" : "s", diff));
   // A grid's points in one line: how many failed, and the first of them.
   for (std::size_t g = 0; g < scene.grids.size(); ++g) {
     std::size_t failed = 0, first = 0;
@@ -167,8 +197,11 @@ std::vector<std::string> failed_checks(const Scene& scene, const RunResult& r) {
     for (std::size_t k = grid.first; k < grid.first + n; ++k)
       if (!r.detectors[k].checks.passed && failed++ == 0) first = k;
     if (failed)
-      out.push_back(fmt::format("{} of the {} points of grid {} (run --checks for each; first {})",
-                                failed, n, grid.name, line(first)));
+      out.push_back(fmt::format(
+          "statistical checks failed at {} of the {} points of grid {} (run --checks for each; "
+          "first {})",
+          failed, n, grid.name,
+          line(first).substr(std::string("statistical checks failed at ").size())));
     if (g < r.grids.size() && !r.grids[g].checks.passed)
       out.push_back(describe("the average E_avg of grid " + grid.name, r.grids[g].checks));
   }

@@ -79,7 +79,7 @@ int run(const RunArgs& a) {
   fmt::print("{}", results_table(file.scene, result));
   if (a.checks) fmt::print("{}", checks_table(file.scene, result));
   for (const std::string& w : failed_checks(file.scene, result))
-    fmt::print(stderr, "stokeslux: warning: statistical checks failed at {}\n", w);
+    fmt::print(stderr, "stokeslux: warning: {}\n", w);
   if (!a.out.empty()) {
     try {
       write_file_atomically(

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -71,7 +73,12 @@ TEST(RunCommand, OfficeExampleWritesGridPictures) {
   const auto r = run_stokeslux("run " + office + " --histories 3000 --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("grid workplane (18 x 14 points)"), std::string::npos) << r.output;
-  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;  // a closed mesh
+  // A closed mesh: no warning about the scene (3000 histories may leave dE's checks failed).
+  std::istringstream lines(r.output);
+  for (std::string line; std::getline(lines, line);)
+    if (line.find("warning") != std::string::npos) {
+      EXPECT_NE(line.find("fails its checks"), std::string::npos) << line;
+    }
   const std::string stem = (out.parent_path() / out.stem()).string();
   for (const char* picture :
        {"_workplane_E_pol.png", "_workplane_E_scalar.png", "_workplane_rel_diff.png"}) {

@@ -84,6 +84,7 @@ nlohmann::ordered_json detector_json(const Scene& scene, const RunResult& r, std
   o["R"] = R;
   o["FOM"] = figure_of_merit(R, r.seconds);
   o["checks"] = checks_to_json(d.checks);
+  if (d.diff_checks) o["checks"]["dE"] = checks_to_json(*d.diff_checks);
   return o;
 }
 

@@ -41,9 +41,10 @@ const ChannelDef& channel_def(Channel c) {
   return kDefs[static_cast<int>(c)];
 }
 
-TallyLayout make_layout(bool polarized, bool local, bool split, bool reweighted) {
+TallyLayout make_layout(bool polarized, bool scalar, bool local, bool split, bool reweighted) {
   TallyLayout l;
   l.polarized = polarized;
+  l.paired = polarized && scalar;
   l.col.fill(-1);
   for (const ChannelDef& d : kDefs) {
     const Channel c = d.id;

@@ -68,6 +68,7 @@ struct TallyLayout {
   std::vector<Channel> channels;       // in tally order
   std::array<int, kChannelCount> col;  // column of each channel, -1 if not kept
   bool polarized = true;               // E is E_pol (else E_scalar)
+  bool paired = false;                 // E_pol and E_scalar both computed: dE is checked too
 
   bool has(Channel c) const { return col[static_cast<int>(c)] >= 0; }
   int column(Channel c) const { return col[static_cast<int>(c)]; }
@@ -75,8 +76,9 @@ struct TallyLayout {
   std::size_t size() const { return channels.size(); }
 };
 
+// polarized / scalar: which transports the run computes (E is E_pol when polarized);
 // local: the estimate contains the local estimate (local, complete); split: complete's
 // split passes; reweighted: a reweighted scalar model rides along.
-TallyLayout make_layout(bool polarized, bool local, bool split, bool reweighted);
+TallyLayout make_layout(bool polarized, bool scalar, bool local, bool split, bool reweighted);
 
 }  // namespace stokeslux

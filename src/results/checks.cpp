@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 
 namespace stokeslux {
 
@@ -36,8 +37,8 @@ double fitted_slope(const std::vector<double>& x, const std::vector<double>& y) 
 
 }  // namespace
 
-double bin_rel_error(const TallyArray& t, std::size_t bin, std::uint64_t n) {
-  const SampleSum& s = t.sum(bin, t.layout().primary());
+double bin_rel_error(const TallyArray& t, std::size_t bin, std::uint64_t n, Checked c) {
+  const SampleSum& s = t.sum(bin, t.channel(c));
   const double mean = s.mean(n);
   return mean != 0 ? std::fabs(s.standard_error(n) / mean) : 0;
 }
@@ -49,29 +50,39 @@ void ErrorHistory::chunk_merged(std::uint64_t chunks, std::uint64_t n, double t,
   t_.push_back(t);
   for (std::size_t b = 0; b < bins_; ++b)
     r_.push_back(static_cast<float>(bin_rel_error(total, b, n)));
+  for (std::size_t b = 0; b < diff_bins_; ++b)
+    r_.push_back(static_cast<float>(bin_rel_error(total, b, n, Checked::dE)));
   if (n_.size() < kMaxSnapshots) return;
   // Keep every second snapshot (those at multiples of the doubled step).
+  const std::size_t row = bins_ + diff_bins_;
   std::size_t kept = 0;
   for (std::size_t i = 1; i < n_.size(); i += 2, ++kept) {
     n_[kept] = n_[i];
     t_[kept] = t_[i];
-    std::copy_n(r_.begin() + static_cast<std::ptrdiff_t>(i * bins_), bins_,
-                r_.begin() + static_cast<std::ptrdiff_t>(kept * bins_));
+    std::copy_n(r_.begin() + static_cast<std::ptrdiff_t>(i * row), row,
+                r_.begin() + static_cast<std::ptrdiff_t>(kept * row));
   }
   n_.resize(kept);
   t_.resize(kept);
-  r_.resize(kept * bins_);
+  r_.resize(kept * row);
   step_ *= 2;
 }
 
+float ErrorHistory::rel_error(std::size_t i, std::size_t bin, Checked c) const {
+  const std::size_t row = bins_ + diff_bins_;
+  if (c == Checked::E) return r_[i * row + bin];
+  return bin < diff_bins_ ? r_[i * row + bins_ + bin] : std::numeric_limits<float>::quiet_NaN();
+}
+
 TallyChecks check_tally(const TallyArray& t, std::size_t bin, std::uint64_t n, double seconds,
-                        double traced_seconds, const ErrorHistory& history) {
+                        double traced_seconds, const ErrorHistory& history, Checked which) {
   TallyChecks c;
-  const SampleSum& s = t.sum(bin, t.layout().primary());
+  const int w = static_cast<int>(which);
+  const SampleSum& s = t.sum(bin, t.channel(which));
   const double dn = static_cast<double>(n);
   c.mean = s.mean(n);
   c.scored = s.sum != 0 || s.sum2 != 0;
-  c.R = bin_rel_error(t, bin, n);
+  c.R = bin_rel_error(t, bin, n, which);
   c.fom = figure_of_merit(c.R, seconds);
   c.r_ok = c.scored && c.R < kMaxRelError;
   // VOV from the power sums about the origin, moved to the mean.
@@ -79,12 +90,12 @@ TallyChecks check_tally(const TallyArray& t, std::size_t bin, std::uint64_t n, d
     const double m = s.sum / dn;
     const PowerSums& p = t.power_sums(bin);
     const double c2 = s.sum2 - dn * m * m;
-    const double c4 = p.sum4 - 4 * m * p.sum3 + 6 * m * m * s.sum2 - 3 * dn * m * m * m * m;
+    const double c4 = p.sum4[w] - 4 * m * p.sum3[w] + 6 * m * m * s.sum2 - 3 * dn * m * m * m * m;
     c.vov = c2 > 0 ? std::max(0.0, c4 / (c2 * c2) - 1 / dn) : 0;
   }
   c.vov_ok = c.scored && c.vov < kMaxVov;
   // Hill's estimate of the tail index over the largest positive scores.
-  std::vector<double> top = t.largest(bin);
+  std::vector<double> top = t.largest(bin, which);
   std::erase_if(top, [](double x) { return !(x > 0); });
   std::sort(top.begin(), top.end(), std::greater<>());
   if (n < kMinTailHistories) {
@@ -111,7 +122,7 @@ TallyChecks check_tally(const TallyArray& t, std::size_t bin, std::uint64_t n, d
   };
   for (std::size_t i = 0; i < history.size(); ++i)
     if (2 * history.histories(i) >= n && history.histories(i) < n)
-      point(static_cast<double>(history.histories(i)), history.rel_error(i, bin),
+      point(static_cast<double>(history.histories(i)), history.rel_error(i, bin, which),
             history.seconds(i));
   point(dn, c.R, traced_seconds);
   c.trend_points = static_cast<int>(ln_n.size());
@@ -126,8 +137,13 @@ TallyChecks check_tally(const TallyArray& t, std::size_t bin, std::uint64_t n, d
     c.trend_points = 0;
     c.tail_ok = c.vov_ok = true;
   }
-  c.passed = c.scored && c.r_ok && c.vov_ok && c.tail_ok &&
-             (!c.trends_judged() || (c.r_decline_ok && c.fom_trend_ok));
+  const bool trends_ok = !c.trends_judged() || (c.r_decline_ok && c.fom_trend_ok);
+  if (which == Checked::dE) {
+    // dE = 0 in every history: nothing to check. Else R's size is not a criterion.
+    c.passed = !c.scored || (c.vov_ok && c.tail_ok && trends_ok);
+    return c;
+  }
+  c.passed = c.scored && c.r_ok && c.vov_ok && c.tail_ok && trends_ok;
   return c;
 }
 

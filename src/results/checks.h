@@ -18,7 +18,13 @@
 //  - FOM stable over the second half: the slope of ln FOM against ln N within +-0.5.
 // The trend checks need four snapshots in the second half; with fewer (short runs) they
 // are not judged and do not fail the bin.
+// dE (where E_pol and E_scalar are both computed) gets the same figures, its tail from the
+// largest |dE| and its trends for the first TallyArray::kTailBins bins; its `passed`
+// leaves R < 0.05 out (a difference may be zero in truth, so its R may be anything: the
+// other checks say whether its error can be trusted), and a dE that is zero in every
+// history passes (nothing to check).
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -27,33 +33,37 @@
 
 namespace stokeslux {
 
-// Snapshots of every bin's R of E as chunks are merged: at every `step` chunks, thinned by
-// half (step doubled) when 32 are held, so 16 to 32 snapshots span the run evenly.
+// Snapshots of every bin's R of E (and of dE's for the first kTailBins bins, when paired)
+// as chunks are merged: at every `step` chunks, thinned by half (step doubled) when 32 are
+// held, so 16 to 32 snapshots span the run evenly.
 class ErrorHistory {
  public:
-  explicit ErrorHistory(std::size_t bins = 0) : bins_(bins) {}
+  explicit ErrorHistory(std::size_t bins = 0, bool paired = false)
+      : bins_(bins), diff_bins_(paired ? std::min(bins, TallyArray::kTailBins) : 0) {}
   // After `chunks` chunks (n histories, t seconds) merged into `total`.
   void chunk_merged(std::uint64_t chunks, std::uint64_t n, double t, const TallyArray& total);
   std::size_t size() const { return n_.size(); }
   std::uint64_t histories(std::size_t i) const { return n_[i]; }
   double seconds(std::size_t i) const { return t_[i]; }
-  float rel_error(std::size_t i, std::size_t bin) const { return r_[i * bins_ + bin]; }
+  // The R snapshot i holds for the bin; NaN where none is kept (dE past diff_bins_).
+  float rel_error(std::size_t i, std::size_t bin, Checked c = Checked::E) const;
 
  private:
   static constexpr std::size_t kMaxSnapshots = 32;
-  std::size_t bins_;
+  std::size_t bins_, diff_bins_;
   std::uint64_t step_ = 1;
   std::vector<std::uint64_t> n_;
   std::vector<double> t_;
-  std::vector<float> r_;  // snapshot i, bin b at [i * bins + b]
+  std::vector<float> r_;  // snapshot i: bins_ of E, then diff_bins_ of dE
 };
 
-// R of E in a bin after n histories (0 where E = 0).
-double bin_rel_error(const TallyArray& t, std::size_t bin, std::uint64_t n);
+// R of a checked channel in a bin after n histories (0 where its mean is 0).
+double bin_rel_error(const TallyArray& t, std::size_t bin, std::uint64_t n, Checked c = Checked::E);
 
 // seconds: the run's, for the FOM; traced_seconds: since the first history, the clock of
 // the snapshots.
 TallyChecks check_tally(const TallyArray& t, std::size_t bin, std::uint64_t n, double seconds,
-                        double traced_seconds, const ErrorHistory& history);
+                        double traced_seconds, const ErrorHistory& history,
+                        Checked which = Checked::E);
 
 }  // namespace stokeslux

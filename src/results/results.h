@@ -4,6 +4,7 @@
 // the direct and the indirect part, and counters of what the paths did.
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "results/simulation.h"
@@ -42,6 +43,8 @@ struct DetectorResult {
   Estimate reweighted, reweighted_diff;
   double cov_diff_scalar = 0;  // covariance of the means of dE and E_scalar
   TallyChecks checks;
+  // dE's (runs with both transports; results/checks.h says how they differ from E's).
+  std::optional<TallyChecks> diff_checks;
 };
 
 // dE / E_scalar, the relative effect of polarization, with its standard error (first-order

@@ -12,9 +12,13 @@ TallyArray::TallyArray(const TallyLayout& layout, std::size_t bins)
       bins_(bins),
       sums_(bins * layout.size()),
       powers_(bins),
-      tail_(std::min(bins, kTailBins) * kTailSize),
-      tail_count_(std::min(bins, kTailBins)),
-      tail_floor_(std::min(bins, kTailBins), -std::numeric_limits<double>::infinity()) {
+      tail_bins_(std::min(bins, kTailBins)) {
+  for (int c = 0; c < kCheckedCount; ++c) {
+    const std::size_t n = c == 0 || layout.paired ? tail_bins_ : 0;
+    tail_[c].resize(n * kTailSize);
+    tail_count_[c].resize(n);
+    tail_floor_[c].assign(n, -std::numeric_limits<double>::infinity());
+  }
   primary_col_ = layout.column(layout.primary());
   diff_col_ = layout.column(Channel::diff);
   scalar_col_ = layout.column(Channel::scalar);
@@ -37,40 +41,47 @@ TallyArray::TallyArray(const TallyLayout& layout, std::size_t bins)
   }
 }
 
-std::vector<double> TallyArray::largest(std::size_t bin) const {
-  if (bin >= tail_count_.size()) return {};
-  const double* h = &tail_[bin * kTailSize];
-  return {h, h + tail_count_[bin]};
+std::vector<double> TallyArray::largest(std::size_t bin, Checked checked) const {
+  const int c = static_cast<int>(checked);
+  if (bin >= tail_count_[c].size()) return {};
+  const double* h = &tail_[c][bin * kTailSize];
+  return {h, h + tail_count_[c][bin]};
 }
 
 void TallyArray::clear() {
   std::fill(sums_.begin(), sums_.end(), SampleSum{});
   std::fill(powers_.begin(), powers_.end(), PowerSums{});
-  std::fill(tail_count_.begin(), tail_count_.end(), 0);
+  for (auto& count : tail_count_)
+    std::fill(count.begin(), count.end(), 0);
 }
 
 void TallyArray::set_tail_floor(const TallyArray& total) {
-  for (std::size_t b = 0; b < tail_floor_.size(); ++b)
-    tail_floor_[b] = total.tail_count_[b] == kTailSize ? total.tail_[b * kTailSize]
-                                                       : -std::numeric_limits<double>::infinity();
+  for (int c = 0; c < kCheckedCount; ++c)
+    for (std::size_t b = 0; b < tail_floor_[c].size(); ++b)
+      tail_floor_[c][b] = total.tail_count_[c][b] == kTailSize
+                              ? total.tail_[c][b * kTailSize]
+                              : -std::numeric_limits<double>::infinity();
 }
 
 void TallyArray::merge(const TallyArray& o) {
   for (std::size_t i = 0; i < sums_.size(); ++i)
     sums_[i].merge(o.sums_[i]);
   for (std::size_t b = 0; b < bins_; ++b) {
-    powers_[b].sum3 += o.powers_[b].sum3;
-    powers_[b].sum4 += o.powers_[b].sum4;
+    for (int c = 0; c < kCheckedCount; ++c) {
+      powers_[b].sum3[c] += o.powers_[b].sum3[c];
+      powers_[b].sum4[c] += o.powers_[b].sum4[c];
+    }
     powers_[b].diff_scalar += o.powers_[b].diff_scalar;
   }
-  for (std::size_t b = 0; b < tail_count_.size(); ++b)
-    for (std::size_t i = 0; i < o.tail_count_[b]; ++i)
-      keep_large(b, o.tail_[b * kTailSize + i]);
+  for (int c = 0; c < kCheckedCount; ++c)
+    for (std::size_t b = 0; b < tail_count_[c].size(); ++b)
+      for (std::size_t i = 0; i < o.tail_count_[c][b]; ++i)
+        keep_large(c, b, o.tail_[c][b * kTailSize + i]);
 }
 
-void TallyArray::keep_large(std::size_t bin, double x) {
-  double* h = &tail_[bin * kTailSize];
-  std::uint16_t& n = tail_count_[bin];
+void TallyArray::keep_large(int c, std::size_t bin, double x) {
+  double* h = &tail_[c][bin * kTailSize];
+  std::uint16_t& n = tail_count_[c][bin];
   if (n < kTailSize) {
     h[n++] = x;
     std::push_heap(h, h + n, std::greater<>());

@@ -1,12 +1,14 @@
 #pragma once
 // Tallies over histories: for every bin (detectors, then one per grid for its average)
 // and every channel of the run's layout (channels.h) the sums of the per-history scores
-// and of their squares, and for E (E_pol, or E_scalar without polarized transport) what
-// the statistical checks need (checks.h): the third and fourth power sums (the variance
-// of the variance) and, for the first kTailBins bins, the kTailSize largest scores (the
-// slope of the tail of the score distribution). Memory: channels x bins sums.
+// and of their squares, and for the checked channels (E: E_pol, or E_scalar without
+// polarized transport; and dE where both are computed) what the statistical checks need
+// (checks.h): the third and fourth power sums (the variance of the variance) and, for the
+// first kTailBins bins, the kTailSize largest scores (of |dE| for dE: the slope of the
+// tail of the score distribution). Memory: channels x bins sums.
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -24,9 +26,13 @@ enum class LocalPart {
   separate,  // in HistoryScores::local_* (complete)
 };
 
+// The channels whose statistics are checked.
+enum class Checked : int { E = 0, dE = 1 };
+constexpr int kCheckedCount = 2;
+
 struct PowerSums {
-  double sum3 = 0, sum4 = 0;  // of E
-  double diff_scalar = 0;     // of dE * E_scalar, for their covariance
+  std::array<double, kCheckedCount> sum3{}, sum4{};  // of E and of dE
+  double diff_scalar = 0;                            // of dE * E_scalar, for their covariance
 };
 
 class TallyArray {
@@ -47,9 +53,11 @@ class TallyArray {
     return layout_.has(c) ? sum(bin, c) : SampleSum{};
   }
   const PowerSums& power_sums(std::size_t bin) const { return powers_[bin]; }
-  // E's largest scores so far in the bin (at most kTailSize, in no particular order);
-  // empty past kTailBins.
-  std::vector<double> largest(std::size_t bin) const;
+  // The checked channel's largest scores so far in the bin (|dE| for dE; at most
+  // kTailSize, in no particular order); empty past kTailBins, and for dE unless paired.
+  std::vector<double> largest(std::size_t bin, Checked c = Checked::E) const;
+  // The channel a checked one is.
+  Channel channel(Checked c) const { return c == Checked::E ? layout_.primary() : Channel::diff; }
 
   // Each column as value[a] - value[b] over one array (add_history): the base scores, a
   // zero, then the channels by id; fixed by the layout.
@@ -72,19 +80,28 @@ class TallyArray {
     for (std::size_t c = 0; c < layout_.size(); ++c)
       row[c].add(values[c]);
     const double e = values[primary_col_], e2 = e * e;
+    const double d = values[diff_col_], d2 = d * d;
     PowerSums& p = powers_[bin];
-    p.sum3 += e2 * e;
-    p.sum4 += e2 * e2;
-    p.diff_scalar += values[diff_col_] * values[scalar_col_];
-    // Most scores are below the smallest kept one (the heap's root), or below the floor:
-    // one comparison.
-    if (bin < tail_count_.size() && e > tail_floor_[bin] &&
-        (tail_count_[bin] < kTailSize || e > tail_[bin * kTailSize]))
-      keep_large(bin, e);
+    p.sum3[0] += e2 * e;
+    p.sum4[0] += e2 * e2;
+    p.sum3[1] += d2 * d;
+    p.sum4[1] += d2 * d2;
+    p.diff_scalar += d * values[scalar_col_];
+    if (bin < tail_bins_) {
+      offer(0, bin, e);
+      if (layout_.paired) offer(1, bin, std::fabs(d));
+    }
   }
 
  private:
-  void keep_large(std::size_t bin, double x);
+  // Most scores are below the smallest kept one (the heap's root), or below the floor:
+  // one comparison.
+  void offer(int c, std::size_t bin, double x) {
+    if (x > tail_floor_[c][bin] &&
+        (tail_count_[c][bin] < kTailSize || x > tail_[c][bin * kTailSize]))
+      keep_large(c, bin, x);
+  }
+  void keep_large(int c, std::size_t bin, double x);
 
   TallyLayout layout_;
   int primary_col_ = 0, diff_col_ = 0, scalar_col_ = 0;
@@ -93,10 +110,13 @@ class TallyArray {
   std::size_t bins_ = 0;
   std::vector<SampleSum> sums_;
   std::vector<PowerSums> powers_;
-  // Per tail bin a min-heap of up to kTailSize scores; tail_count_ how many it holds.
-  std::vector<double> tail_;
-  std::vector<std::uint16_t> tail_count_;
-  std::vector<double> tail_floor_;  // per tail bin: keep only scores above (set_tail_floor)
+  // Per checked channel and tail bin a min-heap of up to kTailSize scores; tail_count_ how
+  // many it holds.
+  std::size_t tail_bins_ = 0;
+  std::array<std::vector<double>, kCheckedCount> tail_;
+  std::array<std::vector<std::uint16_t>, kCheckedCount> tail_count_;
+  // Per tail bin: keep only scores above (set_tail_floor).
+  std::array<std::vector<double>, kCheckedCount> tail_floor_;
 };
 
 // The sources of a history's channels: the rows of its HistoryScores, the local estimate's

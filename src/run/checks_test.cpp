@@ -69,7 +69,7 @@ TEST(Checks, VarianceOfTheVarianceMatchesItsDefinition) {
   // Scores 0 and 1 with probability 1/2 (a light that hits one of two detectors): VOV =
   // sum (x - m)^4 / (sum (x - m)^2)^2 - 1/N = 1/N - 1/N = 0 for a symmetric two-point law,
   // and for 1 with probability p: (1 - 3p + 3p^2) / (N p (1 - p)) - 1 / N.
-  const TallyLayout layout = make_layout(true, false, false, false);
+  const TallyLayout layout = make_layout(true, true, false, false, false);
   TallyArray t(layout, 1);
   const std::uint64_t n = 10000;
   std::uint64_t ones = 0;
@@ -93,7 +93,7 @@ TEST(Checks, VarianceOfTheVarianceMatchesItsDefinition) {
 TEST(Checks, TailSlopeOfParetoScoresIsFound) {
   // Scores with density ~ x^-(a + 1) above 1: MCNP's slope is a + 1.
   for (double a : {1.5, 3.0}) {
-    const TallyLayout layout = make_layout(true, false, false, false);
+    const TallyLayout layout = make_layout(true, true, false, false, false);
     TallyArray t(layout, 1);
     Rng rng(7, 0);
     std::vector<double> v(layout.size(), 0.0);
@@ -107,6 +107,51 @@ TEST(Checks, TailSlopeOfParetoScoresIsFound) {
     EXPECT_NEAR(c.tail_slope, a + 1, 0.4 * a) << a;
     EXPECT_EQ(c.tail_ok, a + 1 >= 3) << a;
   }
+}
+
+TEST(Checks, DifferencesAreCheckedOnTheirOwn) {
+  // E bounded and well behaved; dE = E_pol - E_scalar, in turn with a heavy tail of either
+  // sign (|dE| with density ~ x^-2.5: slope 2.5), bounded around zero (its R is huge, which
+  // is no failure for a difference), and zero in every history.
+  const TallyLayout layout = make_layout(true, true, false, false, false);
+  ASSERT_TRUE(layout.paired);
+  for (int kind = 0; kind < 3; ++kind) {
+    TallyArray t(layout, 1);
+    Rng rng(9, kind);
+    std::vector<double> v(layout.size(), 0.0);
+    const std::uint64_t n = 200000;
+    for (std::uint64_t i = 0; i < n; ++i) {
+      const double sign = rng.uniform() < 0.5 ? -1 : 1;
+      const double d = kind == 0   ? sign * std::pow(1 - rng.uniform(), -1 / 1.5)
+                       : kind == 1 ? 0.01 * (rng.uniform() - 0.5)
+                                   : 0.0;
+      v[layout.column(Channel::scalar)] = 10 + rng.uniform();
+      v[layout.column(Channel::pol)] = v[layout.column(Channel::scalar)] + d;
+      v[layout.column(Channel::diff)] = d;
+      t.add(0, v.data());
+    }
+    ErrorHistory h(1, true);
+    const TallyChecks e = check_tally(t, 0, n, 1.0, 1.0, h);
+    const TallyChecks c = check_tally(t, 0, n, 1.0, 1.0, h, Checked::dE);
+    if (kind != 0) {
+      EXPECT_TRUE(e.passed) << kind;
+    }
+    if (kind == 0) {
+      EXPECT_NEAR(c.tail_slope, 2.5, 0.6);
+      EXPECT_FALSE(c.tail_ok);
+      EXPECT_FALSE(c.passed);
+    } else if (kind == 1) {
+      EXPECT_FALSE(c.r_ok);  // R of a mean near zero
+      EXPECT_TRUE(c.tail_ok && c.vov_ok);
+      EXPECT_TRUE(c.passed);
+    } else {
+      EXPECT_FALSE(c.scored);
+      EXPECT_TRUE(c.passed);
+    }
+  }
+  // Without both transports dE is not checked: no largest scores are kept for it.
+  TallyArray single(make_layout(true, false, false, false, false), 1);
+  EXPECT_TRUE(single.largest(0, Checked::dE).empty());
 }
 
 TEST(Checks, ADetectorNothingReachesNeverMeetsTheTarget) {

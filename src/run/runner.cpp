@@ -237,7 +237,7 @@ LocalPart local_part(EstimatorKind k) {
 
 TallyLayout run_layout(const SimulationSettings& sim) {
   const LocalPart local = local_part(sim.estimator);
-  return make_layout(sim.transport.polarized, local != LocalPart::none,
+  return make_layout(sim.transport.polarized, sim.transport.scalar, local != LocalPart::none,
                      local == LocalPart::separate, sim.transport.reweighted);
 }
 
@@ -299,7 +299,7 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
 
   TallyArray total(layout, n_tally);
   PathCounters counters;
-  ErrorHistory history(n_tally);
+  ErrorHistory history(n_tally, layout.paired);
   // The FOM trend's clock starts with the histories, not with the estimator's set-up.
   const auto trace_start = std::chrono::steady_clock::now();
   ChunkMerger merger(layout, n_tally, pool_limit(threads, layout, n_tally), total, counters,
@@ -422,6 +422,9 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
       d.cov_diff_scalar = cross * n / (n - 1) / n;
     }
     d.checks = check_tally(total, k, done, r.seconds, seconds_since(trace_start), history);
+    if (layout.paired)
+      d.diff_checks =
+          check_tally(total, k, done, r.seconds, seconds_since(trace_start), history, Checked::dE);
     r.detectors.push_back(d);
   }
   for (std::size_t g = 0; g < scene.grids.size(); ++g) {

@@ -56,7 +56,7 @@ inline Traced trace(const Scene& scene, EstimatorKind kind, const TransportOptio
                           : kind == EstimatorKind::complete ? LocalPart::separate
                                                             : LocalPart::none;
   Traced t;
-  t.tallies = TallyArray(make_layout(options.polarized, local != LocalPart::none,
+  t.tallies = TallyArray(make_layout(options.polarized, options.scalar, local != LocalPart::none,
                                      local == LocalPart::separate, options.reweighted),
                          scene.detectors.size());
   const auto estimator = make_estimator(kind, scene, options);
