@@ -1,4 +1,4 @@
-add_library(stokeslux_cli STATIC fresnel_command.cpp run_command.cpp sweep_command.cpp
+add_library(stokeslux_cli STATIC fresnel_command.cpp light_table.cpp run_command.cpp sweep_command.cpp
                                  run_options.cpp results_table.cpp python_tool.cpp)
 target_link_libraries(stokeslux_cli PUBLIC stokeslux_run stokeslux_io CLI11::CLI11)
 target_compile_definitions(stokeslux_cli PRIVATE STOKESLUX_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")

@@ -141,7 +141,7 @@ std::vector<std::string> failed_checks(const Scene& scene, const RunResult& r) {
   // dE's R is not judged (results/checks.h).
   const auto reasons = [](const TallyChecks& c, bool diff = false) {
     std::vector<std::string> why;
-    if (!c.scored) return std::vector<std::string>{"never scored"};
+    if (!c.scored) return std::vector<std::string>{"no light reached it (never scored)"};
     if (!c.r_ok && !diff) why.push_back(fmt::format("R {:.3g} >= 0.05", c.R));
     if (!c.vov_ok) why.push_back(fmt::format("VOV {:.3g} >= 0.1", c.vov));
     if (!c.tail_ok) why.push_back(fmt::format("tail slope {:.2f} < 3", c.tail_slope));

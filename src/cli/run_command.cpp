@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "cli/light_table.h"
 #include "cli/python_tool.h"
 #include "cli/results_table.h"
 #include "cli/run_options.h"
@@ -76,6 +77,7 @@ int run(const RunArgs& a) {
     return 1;
   }
   progress.finish();
+  fmt::print("{}", light_table(file.scene));
   fmt::print("{}", results_table(file.scene, result));
   if (a.checks) fmt::print("{}", checks_table(file.scene, result));
   for (const std::string& w : failed_checks(file.scene, result))

@@ -143,8 +143,8 @@ std::shared_ptr<const Photometry> read_ies(const std::string& path) {
   } else if (tilt.find("NONE") == std::string::npos) {
     in.fail("TILT=<file> (tilt data in another file) is not supported; use TILT=NONE or INCLUDE");
   }
-  in.next("the number of lamps");
-  in.next("the lumens per lamp");
+  const double lamps = in.next("the number of lamps");
+  const double lumens_per_lamp = in.next("the lumens per lamp");
   const double multiplier = in.next("the candela multiplier");
   const long nv = in.count("the number of vertical angles", 1, kMaxAngles);
   const long nh = in.count("the number of horizontal angles", 1, kMaxAngles);
@@ -152,9 +152,11 @@ std::shared_ptr<const Photometry> read_ies(const std::string& path) {
   if (type != 1)
     in.fail(fmt::format("photometric type {} (B or A) is not supported; only type C",
                         type == 2 ? "B" : "A"));
-  in.count("the units type", 1, 2);
+  const long units = in.count("the units type", 1, 2);
+  double size[3];
+  int k = 0;
   for (const char* what : {"the width", "the length", "the height"})
-    in.next(what);
+    size[k++] = in.next(what) * (units == 1 ? 0.3048 : 1.0);  // feet or metres
   const double ballast = in.next("the ballast factor");
   in.next("the ballast-lamp photometric factor");
   in.next("the input watts");
@@ -192,7 +194,20 @@ std::shared_ptr<const Photometry> read_ies(const std::string& path) {
       cd.pop_back();
     }
   }
-  return std::make_shared<Photometry>(c, gamma, cd);
+  auto p = std::make_shared<Photometry>(c, gamma, cd);
+  p->info.file = path;
+  const std::string first = lines.empty() ? "" : lines[0];
+  p->info.format = first.rfind("IESNA", 0) == 0 ? "IES " + first.substr(first.find(':') + 1)
+                                                : std::string("IES LM-63-1986");
+  // Lumens per lamp -1: absolute photometry (an LED luminaire measured whole).
+  p->info.lamp_lumens = lumens_per_lamp > 0 ? lamps * lumens_per_lamp : 0;
+  p->info.ballast_factor = ballast;
+  // Negative width and length: a round opening of that diameter (LM-63-2002).
+  p->info.round = size[0] < 0 && size[1] < 0;
+  p->info.width = std::fabs(size[0]);
+  p->info.length = std::fabs(size[1]);
+  p->info.height = std::fabs(size[2]);
+  return p;
 }
 
 std::shared_ptr<const Photometry> read_eulumdat(const std::string& path) {
@@ -255,7 +270,25 @@ std::shared_ptr<const Photometry> read_eulumdat(const std::string& path) {
     mirror_planes(c, cd, 90);
     mirror_planes(c, cd, 0);
   }
-  return std::make_shared<Photometry>(c, gamma, cd);
+  auto p = std::make_shared<Photometry>(c, gamma, cd);
+  p->info.file = path;
+  p->info.format = "EULUMDAT";
+  p->info.lamp_lumens = lamp_flux;
+  // Fields only reported: a file that leaves them blank or garbled still reads (as 0).
+  const auto reported = [&](std::size_t index) {
+    double v;
+    return index < lines.size() && parse_double(lines[index], v) && std::isfinite(v) && v >= 0
+               ? v
+               : 0.0;
+  };
+  p->info.declared_lor = reported(22) / 100;  // field 23, LORL in %
+  // The luminous area (fields 16-18, mm): length or diameter, width (0: round), height.
+  const double area_length = reported(15), area_width = reported(16);
+  p->info.round = area_width == 0;
+  p->info.width = (area_width == 0 ? area_length : area_width) / 1000;
+  p->info.length = area_length / 1000;
+  p->info.height = reported(17) / 1000;
+  return p;
 }
 
 std::shared_ptr<const Photometry> read_photometric_file(const std::string& path) {

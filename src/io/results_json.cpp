@@ -117,9 +117,51 @@ nlohmann::ordered_json grids_json(const Scene& scene, const RunResult& r) {
 
 }  // namespace
 
+nlohmann::ordered_json light_json(const LightReport& l) {
+  nlohmann::ordered_json o;
+  o["type"] = l.kind;
+  o["position"] = vec(l.position);
+  o["flux"] = l.flux;
+  o["I_max"] = l.i_max;
+  o["I_max_direction"] = vec(l.i_max_direction);
+  o["beam_angle"] = {l.beam_angle[0], l.beam_angle[1]};
+  o["field_angle"] = {l.field_angle[0], l.field_angle[1]};
+  if (l.file) {
+    o["file"] = l.file->file;
+    o["format"] = l.file->format;
+    o["table_flux"] = l.table_flux;
+    o["lamp_lumens"] = l.file->lamp_lumens > 0 ? nlohmann::ordered_json(l.file->lamp_lumens)
+                                               : nlohmann::ordered_json(nullptr);
+    o["light_output_ratio"] =
+        l.lor > 0 ? nlohmann::ordered_json(l.lor) : nlohmann::ordered_json(nullptr);
+    if (l.file->declared_lor > 0) o["declared_light_output_ratio"] = l.file->declared_lor;
+    o["ballast_factor"] = l.file->ballast_factor;
+    o["I_max_C"] = l.i_max_c;
+    o["I_max_gamma"] = l.i_max_gamma;
+    o["opening"] = {{"shape", l.file->round ? "round" : "rectangular"},
+                    {"width", l.file->width},
+                    {"length", l.file->length},
+                    {"height", l.file->height}};
+  }
+  if (l.area > 0) {
+    o["area"] = l.area;
+    o["luminance"] = l.luminance;
+    o["size"] = {l.size_u, l.size_v};
+  }
+  return o;
+}
+
+nlohmann::ordered_json lights_json(const Scene& scene) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for (const Light& l : scene.lights)
+    a.push_back(light_json(describe_light(l)));
+  return a;
+}
+
 nlohmann::ordered_json results_to_json(const Scene& scene, const RunResult& r,
                                        const std::string& scene_path) {
   nlohmann::ordered_json j = results_head(r, scene_path);
+  j["lights"] = lights_json(scene);
   nlohmann::ordered_json dets = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < r.detectors.size(); ++i)
     dets.push_back(detector_json(scene, r, i));
@@ -141,7 +183,8 @@ void write_results_json(std::ostream& out, const Scene& scene, const RunResult& 
     }
     return out;
   };
-  out << head << ",\n  \"detectors\": [";
+  const std::string lights = indented(lights_json(scene).dump(2), "  ");
+  out << head << ",\n  \"lights\": " << lights.substr(2) << ",\n  \"detectors\": [";
   for (std::size_t i = 0; i < r.detectors.size(); ++i)
     out << (i ? ",\n" : "\n") << indented(detector_json(scene, r, i).dump(2), "    ");
   out << (r.detectors.empty() ? "],\n" : "\n  ],\n");

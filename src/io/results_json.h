@@ -6,6 +6,7 @@
 #include <string>
 
 #include "results/results.h"
+#include "scene/light_report.h"
 #include "scene/scene.h"
 
 namespace stokeslux {
@@ -22,6 +23,9 @@ nlohmann::ordered_json results_to_json(const Scene& scene, const RunResult& r,
 // million points does not need its whole document in memory.
 void write_results_json(std::ostream& out, const Scene& scene, const RunResult& r,
                         const std::string& scene_path);
+
+// The luminaire report of every light (scene/light_report.h): the JSON `lights`.
+nlohmann::ordered_json lights_json(const Scene& scene);
 
 // passed, scored, mean, R, R_ok, VOV, VOV_ok, FOM, tail_slope, tail_points, tail_slope_ok,
 // trend_points, R_decline, R_decline_ok, FOM_trend, FOM_trend_ok (null when not judged).

@@ -13,6 +13,7 @@
 #include "core/rotation.h"
 #include "io/obj_file.h"
 #include "io/photometric_file.h"
+#include "scene/light_report.h"
 #include "scene/mirror_model.h"
 
 namespace stokeslux {
@@ -62,6 +63,17 @@ class SceneBuilder {
                           constant_mirror_model(out.scene.materials, out.settings.compare_mirror));
     }
     out.scene.build();
+    // A light whose flux cannot leave it: mounted above the ceiling, inside a wall, or
+    // facing a surface right in front of it.
+    for (std::size_t i = 0; i < out.scene.lights.size(); ++i) {
+      const double blocked = blocked_fraction(out.scene, static_cast<int>(i));
+      if (blocked > 0.5)
+        warnings_.push_back(fmt::format(
+            "lights.{} ({}): {:.0f} % of its flux is stopped at once, by a surface closer than "
+            "1 cm or by the back of a one-sided surface: is it above the ceiling or inside a "
+            "wall?",
+            i, describe_light(out.scene.lights[i]).kind, 100 * blocked));
+    }
     limit_chain_depth(out);
     out.warnings = warnings_;
     return out;

@@ -67,6 +67,38 @@ TEST(SceneFile, ReadsEveryShapeMaterialLightAndDetector) {
   EXPECT_EQ(f.settings.max_histories(), 100000u);  // histories given: the cap
 }
 
+// A light above the ceiling of a closed room shines on the ceiling's back: warned (89 %:
+// the rest passes beside the room, some 68 degrees and more from the nadir). The
+// paper room's disc, 0.1 mm below its ceiling but facing down, is not.
+TEST(SceneFile, ALightWhoseFluxCannotLeaveIsWarnedOf) {
+  const char* room = R"(materials: {wall: {type: lambert, reflectance: 0.5}}
+surfaces: [{type: box, min: [0, 0, 0], max: [1, 1, 1], material: wall, facing: inward}]
+lights:
+  - {type: disc, center: [0.5, 0.5, 0.9999], normal: [0, 0, -1], radius: 0.05, flux: 1000}
+  - {type: point, position: [0.5, 0.5, 0.5], flux: 100}
+detectors: [{name: centre, position: [0.5, 0.5, 0], normal: [0, 0, 1]}]
+)";
+  const auto blocked = [](const SceneFile& f) {
+    int n = 0;
+    for (const std::string& w : f.warnings)
+      n += w.find("stopped at once") != std::string::npos;
+    return n;
+  };
+  EXPECT_EQ(blocked(load_scene_text(room, "room.yaml")), 0);
+  const SceneFile above =
+      load_scene_text(room, "room.yaml", {{"lights.0.center", "[0.5, 0.5, 1.2]"}});
+  ASSERT_EQ(blocked(above), 1);
+  bool named = false;
+  for (const std::string& w : above.warnings)
+    named = named || w.find("lights.0 (disc): 89 %") != std::string::npos;
+  EXPECT_TRUE(named) << above.warnings.back();
+  // A point light 5 mm under the ceiling: the quarter of its flux within 60 degrees of the
+  // zenith hits it within 1 cm, not enough to warn.
+  const SceneFile plate =
+      load_scene_text(room, "room.yaml", {{"lights.1.position", "[0.5, 0.5, 0.995]"}});
+  EXPECT_EQ(blocked(plate), 0);  // at most half: no warning
+}
+
 TEST(SceneFile, InwardBoxFacesPointIntoTheBox) {
   const SceneFile f = load_scene_text(kGood, "good.yaml");
   const Vec3 centre{0.5, 0.5, 0.5};

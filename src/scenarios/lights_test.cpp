@@ -130,6 +130,30 @@ TEST(Luminaire, EulumdatAndIesOfTheSameLuminaireGiveTheSameIlluminance) {
                 1e-9 * (1 + ra.detectors[i].pol.mean));
 }
 
+// The ballast factor scales the file's candela values: half the ballast, half the flux
+// and half the illuminance at every detector, history by history.
+TEST(Luminaire, TheBallastFactorHalvesTheIlluminance) {
+  std::string half = ies_text(cosine_law);
+  half.replace(half.find("\n1.0 1.0 20\n"), 12, "\n0.5 1.0 20\n");
+  const fs::path full_file = write_temp("ballast1.ies", ies_text(cosine_law));
+  const fs::path half_file = write_temp("ballast05.ies", half);
+  const auto scene = [](const fs::path& p) {
+    return load_scene_text(
+        open_scene(fmt::format("{{type: luminaire, file: {}, position: [0, 0, 2]}}", p.string())),
+        "b.yaml");
+  };
+  const SceneFile a = scene(full_file), b = scene(half_file);
+  EXPECT_EQ(b.scene.lights[0].photometry->info.ballast_factor, 0.5);
+  EXPECT_NEAR(b.scene.lights[0].flux, a.scene.lights[0].flux / 2, 1e-12 * a.scene.lights[0].flux);
+  const RunResult ra = run(a, EstimatorKind::complete, 1000);
+  const RunResult rb = run(b, EstimatorKind::complete, 1000);
+  for (std::size_t i = 0; i < ra.detectors.size(); ++i) {
+    EXPECT_GT(ra.detectors[i].pol.mean, 0);
+    EXPECT_NEAR(rb.detectors[i].pol.mean, ra.detectors[i].pol.mean / 2,
+                1e-12 * ra.detectors[i].pol.mean);
+  }
+}
+
 TEST(Luminaire, SampledEmissionAgreesWithTheTabulatedKernel) {
   // Forward photons drawn from the intensity table (local) against the table evaluated
   // towards the floor (backward, next-event estimation) via a diffuse floor: the ceiling

@@ -103,4 +103,16 @@ Vec3 Photometry::sample(double u1, double u2, double& weight) const {
   return d;
 }
 
+double Photometry::peak(double& c_deg, double& gamma_deg) const {
+  double best = -1;
+  for (std::size_t i = 0; i < cd_.size(); ++i)
+    for (std::size_t j = 0; j < cd_[i].size(); ++j)
+      if (cd_[i][j] > best) {
+        best = cd_[i][j];
+        c_deg = c_[i];
+        gamma_deg = gamma_[j];
+      }
+  return best;
+}
+
 }  // namespace stokeslux

@@ -13,6 +13,19 @@
 
 namespace stokeslux {
 
+// What a photometric file declares beside its table, for the luminaire report.
+struct PhotometricInfo {
+  std::string file;           // the path read
+  std::string format;         // "IES LM-63-2002", "EULUMDAT", ...
+  double lamp_lumens = 0;     // the lamps' declared flux (lm); 0: absolute photometry
+  double ballast_factor = 1;  // applied to the table's values (IES); 1 where none is declared
+  double declared_lor = 0;    // the light output ratio the file states (EULUMDAT), 0: none
+  // The luminous opening (m): a rectangle width x length, or a disc of diameter `width`
+  // (round), with a height for luminous sides; 0 where the file gives none.
+  double width = 0, length = 0, height = 0;
+  bool round = false;
+};
+
 class Photometry {
  public:
   // c_angles ascending in [0, 360), gamma_angles ascending in [0, 180] (degrees);
@@ -21,17 +34,23 @@ class Photometry {
   Photometry(std::vector<double> c_angles, std::vector<double> gamma_angles,
              std::vector<std::vector<double>> candela);
 
-  // Intensity (cd) in the luminaire's local direction d (unit).
+  // Intensity (cd) in the luminaire's local direction d (unit), and at (C, gamma) in
+  // degrees.
   double intensity(const Vec3& local_dir) const;
+  double intensity(double c_deg, double gamma_deg) const;
   // The flux the table emits (lm).
   double flux() const { return flux_; }
   // A local direction drawn with density proportional to the tabulated intensity, and
   // intensity(d) / (flux() * pdf(d)), the weight that corrects for the table's 1-degree steps.
   Vec3 sample(double u1, double u2, double& weight) const;
 
- private:
-  double intensity(double c_deg, double gamma_deg) const;
+  // The largest tabulated intensity (cd) and its (C, gamma) in degrees: bilinear
+  // interpolation takes its largest value at a node of the table.
+  double peak(double& c_deg, double& gamma_deg) const;
 
+  PhotometricInfo info;
+
+ private:
   std::vector<double> c_, gamma_;
   std::vector<std::vector<double>> cd_;
   std::vector<double> cell_cdf_;    // over kCells gamma x C cells of 1 degree

@@ -1,0 +1,56 @@
+#include "cli/light_table.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "scene/light_report.h"
+
+namespace stokeslux {
+
+namespace {
+
+std::string angles(const double a[2]) {
+  return a[0] == a[1] ? fmt::format("{:.1f}", a[0]) : fmt::format("{:.1f}/{:.1f}", a[0], a[1]);
+}
+
+}  // namespace
+
+std::string light_table(const Scene& scene) {
+  std::string s;
+  for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+    const LightReport r = describe_light(scene.lights[i]);
+    s += fmt::format("light {} {}", i, r.kind);
+    if (r.file) {
+      const PhotometricInfo& f = *r.file;
+      s += fmt::format(" {} ({})", std::filesystem::path(f.file).filename().string(), f.format);
+    }
+    s += fmt::format(": {:.6g} lm", r.flux);
+    if (r.file) {
+      const PhotometricInfo& f = *r.file;
+      s += fmt::format(
+          " (table {:.6g} lm; lamps {}; LOR {}; ballast factor {:.3g} applied)", r.table_flux,
+          f.lamp_lumens > 0 ? fmt::format("{:.6g} lm", f.lamp_lumens)
+                            : std::string("absolute photometry"),
+          r.lor > 0 ? fmt::format("{:.3f}", r.lor) : std::string("-"), f.ballast_factor);
+    }
+    s += fmt::format(", I_max {:.4g} cd", r.i_max);
+    if (r.file) s += fmt::format(" at C {:g} gamma {:g}", r.i_max_c, r.i_max_gamma);
+    if (r.beam_angle[0] < 360)
+      s += fmt::format(", beam {} deg, field {} deg", angles(r.beam_angle), angles(r.field_angle));
+    else
+      s += ", isotropic";
+    if (r.area > 0)
+      s += fmt::format(", {:.4g} m^2 ({:.3g} x {:.3g} m), luminance {:.4g} cd/m^2", r.area,
+                       r.size_u, r.size_v, r.luminance);
+    if (r.file && r.file->width > 0)
+      s += r.file->round
+               ? fmt::format(", opening {:.3g} m round", r.file->width)
+               : fmt::format(", opening {:.3g} x {:.3g} m", r.file->width, r.file->length);
+    s += "\n";
+  }
+  return s;
+}
+
+}  // namespace stokeslux

@@ -1,0 +1,127 @@
+#include "scene/light_report.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "core/rng.h"
+
+namespace stokeslux {
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+constexpr int kSteps = 3600;  // 0.1 degree around a plane
+
+// The full angle around the plane's peak within which I stays at or above `fraction` of
+// it, crossings interpolated linearly between the 0.1-degree samples.
+double spread(const std::vector<double>& I, double fraction) {
+  std::size_t peak = 0;
+  for (std::size_t k = 1; k < I.size(); ++k)
+    if (I[k] > I[peak]) peak = k;
+  const double level = fraction * I[peak];
+  if (!(I[peak] > 0)) return 0;
+  const auto at = [&](long k) {
+    return I[static_cast<std::size_t>((k % kSteps + kSteps) % kSteps)];
+  };
+  double width = 0;
+  for (int dir : {-1, 1}) {
+    long k = static_cast<long>(peak);
+    int steps = 0;
+    while (steps < kSteps && at(k + dir) >= level) {
+      k += dir;
+      ++steps;
+    }
+    if (steps >= kSteps) return 360;
+    // Between sample k (>= level) and the next (< level).
+    const double a = at(k), b = at(k + dir);
+    width += (steps + (a > b ? (a - level) / (a - b) : 0)) * 0.1;
+  }
+  return std::min(width, 360.0);
+}
+
+}  // namespace
+
+LightReport describe_light(const Light& light) {
+  LightReport r;
+  r.flux = light.flux;
+  r.position = light.center;
+  const auto intensity = [&](const Vec3& w) { return light.flux * light.emission_kernel(w); };
+  Vec3 axis, plane[2];
+  switch (light.kind) {
+    case LightKind::disc:
+    case LightKind::rect: {
+      r.kind = light.kind == LightKind::disc ? "disc" : "rect";
+      r.area = light.area();
+      r.luminance = light.radiance();
+      r.size_u = light.kind == LightKind::disc ? 2 * light.radius : 2 * light.half_u;
+      r.size_v = light.kind == LightKind::disc ? 2 * light.radius : 2 * light.half_v;
+      axis = light.normal;
+      if (light.kind == LightKind::rect) {
+        plane[0] = light.u_axis;
+        plane[1] = light.v_axis;
+      } else {
+        orthonormal_basis(axis, plane[0], plane[1]);
+      }
+      r.i_max = light.flux / std::numbers::pi;  // L A along the normal
+      r.i_max_direction = axis;
+      break;
+    }
+    case LightKind::point:
+      r.kind = "point";
+      axis = {0, 0, -1};
+      plane[0] = {1, 0, 0};
+      plane[1] = {0, 1, 0};
+      r.i_max = light.flux / (4 * std::numbers::pi);
+      r.i_max_direction = axis;
+      break;
+    case LightKind::luminaire: {
+      r.kind = "luminaire";
+      const Photometry& p = *light.photometry;
+      r.file = &p.info;
+      r.table_flux = p.flux();
+      if (p.info.lamp_lumens > 0) r.lor = p.flux() / (p.info.lamp_lumens * p.info.ballast_factor);
+      const double peak = p.peak(r.i_max_c, r.i_max_gamma);
+      r.i_max = peak * light.flux / p.flux();
+      const double c = r.i_max_c * kDeg, g = r.i_max_gamma * kDeg;
+      const Vec3 local{std::sin(g) * std::cos(c), std::sin(g) * std::sin(c), -std::cos(g)};
+      r.i_max_direction = local.x * light.u_axis + local.y * light.v_axis + local.z * light.normal;
+      axis = -light.normal;  // the nadir, gamma = 0
+      plane[0] = light.u_axis;
+      plane[1] = light.v_axis;
+      break;
+    }
+  }
+  for (int k = 0; k < 2; ++k) {
+    std::vector<double> I(kSteps);
+    for (int s = 0; s < kSteps; ++s) {
+      const double t = (s * 0.1 - 180) * kDeg;
+      I[s] = intensity(std::cos(t) * axis + std::sin(t) * plane[k]);
+    }
+    r.beam_angle[k] = spread(I, 0.5);
+    r.field_angle[k] = spread(I, 0.1);
+  }
+  return r;
+}
+
+double blocked_fraction(const Scene& scene, int index, int samples) {
+  const Light& light = scene.lights[index];
+  int body = -1;
+  for (std::size_t p = 0; p < scene.primitives.size(); ++p)
+    if (scene.primitives[p].light == index) body = static_cast<int>(p);
+  double blocked = 0, total = 0;
+  for (int i = 0; i < samples; ++i) {
+    Rng rng(0x11647, static_cast<std::uint64_t>(index) * samples + i);
+    const Vec3 p = light.sample_point(rng.uniform(), rng.uniform());
+    double w;
+    const Vec3 d = light.sample_direction(rng.uniform(), rng.uniform(), w);
+    total += w;
+    const Hit h = scene.intersect({p, d}, body);
+    if (!h.found()) continue;
+    if (h.t < 0.01 ||
+        (!h.front && !h.two_sided && (h.material < 0 || !scene.materials[h.material].transmits())))
+      blocked += w;
+  }
+  return total > 0 ? blocked / total : 0;
+}
+
+}  // namespace stokeslux
