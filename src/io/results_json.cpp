@@ -83,6 +83,15 @@ nlohmann::ordered_json detector_json(const Scene& scene, const RunResult& r, std
   const double R = relative_error(d, t.polarized);
   o["R"] = R;
   o["FOM"] = figure_of_merit(R, r.seconds);
+  if (!r.direct_by_light.empty()) {
+    // Computed exactly, without error; null for area lights (their direct light is in the
+    // histories).
+    nlohmann::ordered_json by = nlohmann::ordered_json::array();
+    for (const std::vector<double>& light : r.direct_by_light)
+      by.push_back(light.empty() ? nlohmann::ordered_json(nullptr)
+                                 : nlohmann::ordered_json(light[i]));
+    o["E_direct_by_light"] = by;
+  }
   o["checks"] = checks_to_json(d.checks);
   if (d.diff_checks) o["checks"]["dE"] = checks_to_json(*d.diff_checks);
   return o;

@@ -39,7 +39,7 @@ double fitted_slope(const std::vector<double>& x, const std::vector<double>& y) 
 
 double bin_rel_error(const TallyArray& t, std::size_t bin, std::uint64_t n, Checked c) {
   const SampleSum& s = t.sum(bin, t.channel(c));
-  const double mean = s.mean(n);
+  const double mean = t.mean(bin, t.channel(c), n);
   return mean != 0 ? std::fabs(s.standard_error(n) / mean) : 0;
 }
 
@@ -80,8 +80,10 @@ TallyChecks check_tally(const TallyArray& t, std::size_t bin, std::uint64_t n, d
   const int w = static_cast<int>(which);
   const SampleSum& s = t.sum(bin, t.channel(which));
   const double dn = static_cast<double>(n);
-  c.mean = s.mean(n);
-  c.scored = s.sum != 0 || s.sum2 != 0;
+  c.mean = t.mean(bin, t.channel(which), n);
+  // Scored by a history, or computed exactly (a detector lit only by point-like lights'
+  // direct light has a mean without variance).
+  c.scored = s.sum != 0 || s.sum2 != 0 || c.mean != 0;
   c.R = bin_rel_error(t, bin, n, which);
   c.fom = figure_of_merit(c.R, seconds);
   c.r_ok = c.scored && c.R < kMaxRelError;

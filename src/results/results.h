@@ -111,6 +111,10 @@ struct RunResult {
   PathCounters counters;
   // complete: the specular-part passes per history at each detector (specular_split).
   std::vector<double> specular_split;
+  // The point-like lights' direct light computed exactly (estimators local, complete,
+  // backward): [light][detector] E (E_pol, or E_scalar without polarized transport), an
+  // empty row for an area light; empty where nothing was computed exactly.
+  std::vector<std::vector<double>> direct_by_light;
 };
 
 }  // namespace stokeslux

@@ -41,6 +41,12 @@ TallyArray::TallyArray(const TallyLayout& layout, std::size_t bins)
   }
 }
 
+void TallyArray::set_offsets(const TallyArray& exact) {
+  offsets_.resize(sums_.size());
+  for (std::size_t i = 0; i < sums_.size(); ++i)
+    offsets_[i] = exact.sums_[i].sum;
+}
+
 std::vector<double> TallyArray::largest(std::size_t bin, Checked checked) const {
   const int c = static_cast<int>(checked);
   if (bin >= tail_count_[c].size()) return {};

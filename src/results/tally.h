@@ -52,6 +52,19 @@ class TallyArray {
   SampleSum sum_or_zero(std::size_t bin, Channel c) const {
     return layout_.has(c) ? sum(bin, c) : SampleSum{};
   }
+  // A constant per bin and channel that belongs to every history but is not in the sums:
+  // what the estimator computes exactly (Estimator::exact_part), taken from the sums of
+  // `exact`, an array of the same layout holding that part as its one history. Only the
+  // run's total has offsets; merging leaves them alone.
+  void set_offsets(const TallyArray& exact);
+  double offset(std::size_t bin, Channel c) const {
+    return offsets_.empty() || !layout_.has(c) ? 0.0
+                                               : offsets_[bin * layout_.size() + layout_.column(c)];
+  }
+  // The channel's mean after n histories, its offset included.
+  double mean(std::size_t bin, Channel c, std::uint64_t n) const {
+    return sum(bin, c).mean(n) + offset(bin, c);
+  }
   const PowerSums& power_sums(std::size_t bin) const { return powers_[bin]; }
   // The checked channel's largest scores so far in the bin (|dE| for dE; at most
   // kTailSize, in no particular order); empty past kTailBins, and for dE unless paired.
@@ -109,6 +122,7 @@ class TallyArray {
   std::array<ColumnSource, kChannelCount> sources_{};
   std::size_t bins_ = 0;
   std::vector<SampleSum> sums_;
+  std::vector<double> offsets_;  // bins x columns, or empty
   std::vector<PowerSums> powers_;
   // Per checked channel and tail bin a min-heap of up to kTailSize scores; tail_count_ how
   // many it holds.

@@ -81,7 +81,7 @@ TargetError target_error(const TallyArray& total, const std::vector<std::size_t>
   TargetError e;
   for (std::size_t k : bins) {
     const SampleSum& s = total.sum(k, channel);
-    const double mean = s.mean(n);
+    const double mean = total.mean(k, channel, n);
     if (mean == 0) {
       ++e.unscored;
       e.worst = std::numeric_limits<double>::infinity();
@@ -298,6 +298,11 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   const Channel target = target_channel(sim, layout);
 
   TallyArray total(layout, n_tally);
+  if (const ExactDirect* exact = estimator->exact_part()) {
+    TallyArray part(layout, n_tally);
+    add_history(exact->scores, local, scene.grids, part);
+    total.set_offsets(part);
+  }
   PathCounters counters;
   ErrorHistory history(n_tally, layout.paired);
   // The FOM trend's clock starts with the histories, not with the estimator's set-up.
@@ -402,9 +407,15 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   r.stop_reason = reason;
   r.counters = counters;
   r.specular_split = estimator->specular_split();
+  if (const ExactDirect* exact = estimator->exact_part()) r.direct_by_light = exact->per_light;
   r.has_local_part = local != LocalPart::none;
   for (std::size_t k = 0; k < n_det; ++k) {
-    const auto e = [&](Channel c) { return estimate(total.sum_or_zero(k, c), done); };
+    // The histories' estimate plus the part computed exactly (without error).
+    const auto e = [&](Channel c) {
+      Estimate x = estimate(total.sum_or_zero(k, c), done);
+      x.mean += total.offset(k, c);
+      return x;
+    };
     DetectorResult d;
     d.pol = e(Channel::pol);
     d.scalar = e(Channel::scalar);
@@ -418,7 +429,10 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
     d.reweighted_diff = e(Channel::reweighted_diff);
     if (done > 1) {
       const double n = static_cast<double>(done);
-      const double cross = total.power_sums(k).diff_scalar / n - d.diff.mean * d.scalar.mean;
+      // Of the histories' scores: the exact part adds no covariance.
+      const double cross =
+          total.power_sums(k).diff_scalar / n -
+          total.sum(k, Channel::diff).mean(done) * total.sum(k, Channel::scalar).mean(done);
       d.cov_diff_scalar = cross * n / (n - 1) / n;
     }
     d.checks = check_tally(total, k, done, r.seconds, seconds_since(trace_start), history);
@@ -428,7 +442,11 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
     r.detectors.push_back(d);
   }
   for (std::size_t g = 0; g < scene.grids.size(); ++g) {
-    const auto avg = [&](Channel c) { return estimate(total.sum(n_det + g, c), done); };
+    const auto avg = [&](Channel c) {
+      Estimate x = estimate(total.sum(n_det + g, c), done);
+      x.mean += total.offset(n_det + g, c);
+      return x;
+    };
     r.grids.push_back(
         {grid_metrics(scene.grids[g], r.detectors, avg(Channel::pol), true),
          grid_metrics(scene.grids[g], r.detectors, avg(Channel::scalar), false),

@@ -370,5 +370,54 @@ simulation: {seed: 3}
   }
 }
 
+// Four point lights under a black ceiling: all light is direct and computed exactly, E is
+// the sum of I cos / d^2 with no error, and the per-light parts add up to it. A grey
+// ceiling adds indirect light, with an error, on top of the same exact direct part.
+TEST(PointLight, DirectLightOfPointLikeLightsIsExact) {
+  const char* text = R"(materials: {grey: {type: lambert, reflectance: 0.5}}
+surfaces: [{type: rect, center: [0, 0, 3], u: [0, 3, 0], v: [3, 0, 0], material: grey}]
+lights:
+  - {type: point, position: [-1, -1, 2.5], flux: 1000}
+  - {type: point, position: [1, -1, 2.5], flux: 1000}
+  - {type: point, position: [-1, 1, 2.5], flux: 1000}
+  - {type: point, position: [1, 1, 2.8], flux: 2000}
+detectors:
+  - {name: centre, position: [0, 0, 0.8], normal: [0, 0, 1]}
+  - {name: side, position: [1.5, 0.3, 0.8], normal: [0, 0, 1]}
+  - {name: tilted, position: [0.2, -0.4, 0.8], normal: [0.3, 0.2, 1]}
+)";
+  const SceneFile grey = load_scene_text(text, "four.yaml");
+  const SceneFile black = load_scene_text(text, "four.yaml", {{"materials.grey.reflectance", "0"}});
+  for (EstimatorKind k : {EstimatorKind::local, EstimatorKind::complete, EstimatorKind::backward}) {
+    const RunResult rb = run(black, k, 2000), rg = run(grey, k, 20000);
+    ASSERT_EQ(rb.direct_by_light.size(), 4u);
+    for (std::size_t i = 0; i < black.scene.detectors.size(); ++i) {
+      const PointDetector& det = black.scene.detectors[i];
+      double expected = 0, parts = 0;
+      for (std::size_t j = 0; j < 4; ++j) {
+        const Light& l = black.scene.lights[j];
+        const Vec3 w = det.position - l.center;
+        const double d = length(w);
+        expected +=
+            l.flux / (4 * kPi) * std::max(0.0, -dot(w / d, normalize(det.normal))) / (d * d);
+        parts += rb.direct_by_light[j][i];
+      }
+      const DetectorResult& d = rb.detectors[i];
+      EXPECT_NEAR(d.pol.mean, expected, 1e-12 * expected) << det.name << " " << estimator_name(k);
+      EXPECT_EQ(d.pol.err, 0) << det.name;
+      EXPECT_EQ(d.direct.err, 0) << det.name;
+      EXPECT_NEAR(parts, expected, 1e-12 * expected) << det.name;
+      // The grey ceiling adds light, with an error; the direct part is the same.
+      const DetectorResult& g = rg.detectors[i];
+      EXPECT_EQ(g.direct.mean, d.direct.mean) << det.name;
+      EXPECT_GT(g.pol.mean, 1.05 * d.pol.mean) << det.name;
+      EXPECT_GT(g.pol.err, 0) << det.name;
+    }
+  }
+  // The estimators agree on the grey ceiling's indirect light.
+  testing::expect_agreement(run(grey, EstimatorKind::local, 40000),
+                            run(grey, EstimatorKind::backward, 20000), "grey ceiling");
+}
+
 }  // namespace
 }  // namespace stokeslux

@@ -13,11 +13,12 @@ void BackwardEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& cou
     const PointDetector& det = scene_.detectors[k];
     WalkScore score;
     const double ratio = options_.reweighted ? 1.0 : 0.0;
-    // E = integral of L cos over the hemisphere. Next-event estimation: a point on a light.
+    // E = integral of L cos over the hemisphere. Next-event estimation: a point on a light;
+    // a point-like light's direct light is the exact part (exact_part), not scored here.
     walker_.connect_to_sampled_light(
         det.position, -1, det.normal, detector_response(det.normal),
         [&](const Vec3& d_in) { return std::fabs(dot(d_in, det.normal)) / kPi; }, rng, score, ratio,
-        counters);
+        counters, /*area_only=*/true);
     score.direct = options_.polarized ? score.pol : score.scalar;
     // Point-like lights seen in specular facets (not direct light).
     if (walker_.uses_images())

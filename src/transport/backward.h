@@ -13,13 +13,18 @@ namespace stokeslux {
 class BackwardEstimator : public Estimator {
  public:
   BackwardEstimator(const Scene& scene, const TransportOptions& options)
-      : scene_(scene), options_(options), walker_(scene, options) {}
+      : scene_(scene),
+        options_(options),
+        walker_(scene, options),
+        exact_(exact_direct_light(scene, options)) {}
   void trace(Rng& rng, HistoryScores& scores, PathCounters& counters) const override;
+  const ExactDirect* exact_part() const override { return exact_.any ? &exact_ : nullptr; }
 
  private:
   const Scene& scene_;
   TransportOptions options_;
   BackwardWalker walker_;
+  ExactDirect exact_;  // the point-like lights' direct light, not scored per history
 };
 
 }  // namespace stokeslux

@@ -74,9 +74,10 @@ class BackwardWalker {
   // light, when x is a detector), and the mirror-image connections (the complete estimator
   // needs those alone at the detector, where it does no next-event estimation of its own).
   template <class Response, class Pdf>
+  // area_only: a point-like light drawn scores nothing (its part is computed exactly).
   void connect_to_sampled_light(const Vec3& x, int primitive, const Vec3& n, Response&& response,
                                 Pdf&& pdf_of, Rng& rng, WalkScore& score, double reweight,
-                                PathCounters& counters) const;
+                                PathCounters& counters, bool area_only = false) const;
   // Mirror images: light reaching x through chains of 1 to specular_chain_depth planar
   // specular facets (point-like lights: at least 1), each chain found by reflecting the
   // light's point through the facets' planes, every leg's visibility checked. The part of
@@ -135,9 +136,10 @@ template <class Response, class Pdf>
 void BackwardWalker::connect_to_sampled_light(const Vec3& x, int primitive, const Vec3& n,
                                               Response&& response, Pdf&& pdf_of, Rng& rng,
                                               WalkScore& score, double reweight,
-                                              PathCounters& counters) const {
+                                              PathCounters& counters, bool area_only) const {
   const LightPoint lp = scene_.sample_light_point(scene_.lights.size() > 1 ? rng.uniform() : 0.0,
                                                   rng.uniform(), rng.uniform());
+  if (area_only && lp.delta) return;
   const Light& light = scene_.lights[lp.light];
   Vec3 w = x - lp.point;  // the light's direction of travel
   const double d2 = length_squared(w);

@@ -199,11 +199,12 @@ void CompleteEstimator::balance(const TallyArray& tallies, std::uint64_t n,
   // The rest is the local part and the mirror images, which are not split.
   const std::size_t n_det = split_.size();
   std::vector<double> a(n_det, 0), b(n_det, 0), m(n_det, 0), floor(n_det, kMinSplit);
-  const auto parts = [n](const SampleSum& total, const SampleSum& rest, const SampleSum& split,
-                         double& a_k, double& b_k, double& m_k) {
+  // total_mean: with the part computed exactly (TallyArray::offset).
+  const auto parts = [n](const SampleSum& total, double total_mean, const SampleSum& rest,
+                         const SampleSum& split, double& a_k, double& b_k, double& m_k) {
     // A quantity known to better than its own size counts; one lost in its noise (or zero,
     // as dE without specular surfaces) does not steer the balance.
-    const double mean = std::fabs(total.mean(n));
+    const double mean = std::fabs(total_mean);
     if (!(mean > 0) || total.standard_error(n) > 0.5 * mean) return false;
     const auto rel_variance = [&](const SampleSum& x) {
       const double r = x.standard_error(n) / mean;
@@ -216,12 +217,13 @@ void CompleteEstimator::balance(const TallyArray& tallies, std::uint64_t n,
   };
   for (std::size_t k = 0; k < n_det; ++k) {
     const auto t = [&](Channel c) -> const SampleSum& { return tallies.sum(k, c); };
-    const SampleSum& primary = t(options_.polarized ? Channel::pol : Channel::scalar);
-    parts(primary, t(Channel::rest), t(Channel::split), a[k], b[k], m[k]);
+    const Channel pc = options_.polarized ? Channel::pol : Channel::scalar;
+    const SampleSum& primary = t(pc);
+    const double e = std::fabs(tallies.mean(k, pc, n));
+    parts(primary, e, t(Channel::rest), t(Channel::split), a[k], b[k], m[k]);
     if (!(options_.polarized && options_.scalar)) continue;
     // No dE to protect where the pilot bounds it (4 standard errors) below a millionth of
     // the illuminance: rounding, not polarization (one reflection, or no specular path).
-    const double e = std::fabs(primary.mean(n));
     const double d = t(Channel::split_diff).mean(n),
                  d_err = t(Channel::split_diff).standard_error(n);
     if (std::fabs(d) + 4 * d_err < 1e-6 * e) continue;
@@ -229,10 +231,11 @@ void CompleteEstimator::balance(const TallyArray& tallies, std::uint64_t n,
     // measure rests on rare paths (a light hit after several reflections): those keep
     // every pass, or its error would rest on too few of them.
     double ad = 0, bd = 0, md = 0;
-    floor[k] =
-        parts(t(Channel::diff), t(Channel::rest_diff), t(Channel::split_diff), ad, bd, md) && bd > 0
-            ? (bd + md) / (2 * bd + md)
-            : kRarePathSplit;
+    floor[k] = parts(t(Channel::diff), tallies.mean(k, Channel::diff, n), t(Channel::rest_diff),
+                     t(Channel::split_diff), ad, bd, md) &&
+                       bd > 0
+                   ? (bd + md) / (2 * bd + md)
+                   : kRarePathSplit;
   }
   const std::vector<double> balanced = balanced_splits(a, b, m, c_local, c_split);
   for (std::size_t k = 0; k < n_det; ++k) {

@@ -41,6 +41,8 @@ class CompleteEstimator : public Estimator {
   std::vector<double> specular_split() const override {
     return specular_part_ ? split_ : std::vector<double>{};
   }
+  // The local part's: the point-like lights' direct light.
+  const ExactDirect* exact_part() const override { return local_.exact_part(); }
 
  private:
   // The forced walks of one pass for detector k, added to scores with factor `weight`.

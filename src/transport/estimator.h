@@ -10,6 +10,7 @@
 #include "results/results.h"
 #include "results/simulation.h"
 #include "results/tally.h"
+#include "transport/exact_direct.h"
 
 namespace stokeslux {
 
@@ -28,6 +29,10 @@ class Estimator {
   }
   // complete: the specular-part passes per history and detector; empty for the others.
   virtual std::vector<double> specular_split() const { return {}; }
+  // What the estimator computes exactly and leaves out of its histories (the point-like
+  // lights' direct light, transport/exact_direct.h): the run adds it to every mean. Null
+  // where it leaves nothing out.
+  virtual const ExactDirect* exact_part() const { return nullptr; }
 };
 
 }  // namespace stokeslux

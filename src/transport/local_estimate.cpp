@@ -16,55 +16,16 @@
 #include <cmath>
 
 #include "optics/interaction.h"
+#include "transport/detector_scoring.h"
 #include "transport/forward_walk.h"
 
 namespace stokeslux {
 
-namespace {
-
-// Scores every detector from point p (on primitive `prim`). `kernel(w, pol, scalar)` gives
-// the polarized and scalar intensities leaving p towards unit direction w; when the shadow
-// ray crosses thin sheets (Scene::transmission), `stokes(w)` gives the polarized light
-// leaving along w as a Stokes vector, which the sheets' matrix then acts on.
-template <class Kernel, class StokesTowards>
-void score_detectors(const Scene& scene, const Vec3& p, int prim, Kernel&& kernel,
-                     StokesTowards&& stokes, bool pol_on, double reweight, HistoryScores& scores,
-                     PathCounters& counters) {
-  for (std::size_t k = 0; k < scene.detectors.size(); ++k) {
-    const PointDetector& det = scene.detectors[k];
-    Vec3 w = det.position - p;
-    const double d2 = length_squared(w);
-    if (d2 == 0) continue;
-    w = w / std::sqrt(d2);
-    const double cos_det = -dot(w, det.normal);
-    if (cos_det <= 0) continue;
-    double pol = 0, scalar = 0;
-    kernel(w, pol, scalar);
-    if (pol == 0 && scalar == 0) continue;
-    ++counters.shadow_rays;
-    const SegmentTransmission t = scene.transmission(p, det.position, prim, false);
-    if (t.blocked) continue;
-    if (!t.identity) {
-      if (pol_on) pol = t.apply(stokes(w)).L[0];
-      scalar *= t.scalar;
-    }
-    ++counters.contributions;
-    // Inside the exclusion ball 1 / r^2 becomes its average over the ball, 3 / R^2: over
-    // a uniform density of points in the ball the integral is the same (4 pi R), but the
-    // score stays bounded. Points on a surface near the detector are not uniform in the
-    // ball, and there the average is biased (README: exclusion radius).
-    const double R = det.exclusion_radius;
-    const double g = d2 < R * R ? cos_det * 3 / (R * R) : cos_det / d2;
-    scores.pol[k] += pol * g;
-    scores.scalar[k] += scalar * g;
-    scores.reweighted[k] += scalar * g * reweight;
-  }
-}
-
-}  // namespace
-
 LocalEstimator::LocalEstimator(const Scene& scene, const TransportOptions& options)
-    : scene_(scene), options_(options), light_primitive_(light_primitives(scene)) {}
+    : scene_(scene),
+      options_(options),
+      exact_(exact_direct_light(scene, options)),
+      light_primitive_(light_primitives(scene)) {}
 
 void LocalEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& counters) const {
   const bool pol_on = options_.polarized, scalar_on = options_.scalar;
@@ -72,7 +33,9 @@ void LocalEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& counte
   forward_walk(
       scene_, options_, light_primitive_, rng, counters,
       // n = 0: the source's own emission distribution is the kernel (cos / pi per flux).
+      // A point-like light's is computed exactly once (exact_part), not per history.
       [&](const Vec3& p0, int prim, const Light& light) {
+        if (!light.has_area()) return;
         score_detectors(
             scene_, p0, prim,
             [&](const Vec3& w, double& pol, double& scalar) {

@@ -12,10 +12,12 @@ class LocalEstimator : public Estimator {
  public:
   LocalEstimator(const Scene& scene, const TransportOptions& options);
   void trace(Rng& rng, HistoryScores& scores, PathCounters& counters) const override;
+  const ExactDirect* exact_part() const override { return exact_.any ? &exact_ : nullptr; }
 
  private:
   const Scene& scene_;
   TransportOptions options_;
+  ExactDirect exact_;                 // the point-like lights' direct light, not scored per history
   std::vector<int> light_primitive_;  // the body primitive of each light, -1 if none
 };
 
