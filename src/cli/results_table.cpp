@@ -20,6 +20,15 @@ std::size_t display_width(const std::string& s) {
 
 }  // namespace
 
+std::string units_line(const SimulationSettings& s) {
+  return s.maintenance_factor < 1
+             ? fmt::format("Illuminance in lx, ± one standard error; maintained values "
+                           "(maintenance factor {:g} applied to every light's flux).",
+                           s.maintenance_factor)
+             : std::string("Illuminance in lx, ± one standard error; values as new "
+                           "(maintenance factor 1).");
+}
+
 std::string results_table(const Scene& scene, const RunResult& r) {
   const TransportOptions& t = r.settings.transport;
   std::vector<bool> in_grid(r.detectors.size(), false);
@@ -96,6 +105,7 @@ std::string results_table(const Scene& scene, const RunResult& r) {
   if (r.counters.truncated)
     s += fmt::format("; WARNING: {} histories hit the bounce limit (biased low)",
                      r.counters.truncated);
+  s += fmt::format("\n{}", units_line(r.settings));
   return s + "\n";
 }
 

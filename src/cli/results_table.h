@@ -10,6 +10,9 @@
 
 namespace stokeslux {
 
+// How the table's numbers are to be read: units, and maintained or as-new values.
+std::string units_line(const SimulationSettings& s);
+
 std::string results_table(const Scene& scene, const RunResult& r);
 
 // The statistical checks of every detector (`run --checks`), a line each.

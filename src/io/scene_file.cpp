@@ -62,6 +62,10 @@ class SceneBuilder {
           ReweightedModel(out.scene.materials,
                           constant_mirror_model(out.scene.materials, out.settings.compare_mirror));
     }
+    // Maintained values (EN 12464-1): every light's flux times the maintenance factor, so
+    // every illuminance, luminance and intensity reported is the maintained one.
+    for (Light& l : out.scene.lights)
+      l.flux *= out.settings.maintenance_factor;
     out.scene.build();
     // A light whose flux cannot leave it: mounted above the ceiling, inside a wall, or
     // facing a surface right in front of it.
@@ -578,7 +582,11 @@ class SceneBuilder {
         s, path,
         {"histories", "seed", "polarization", "estimator", "roulette_threshold", "roulette_depth",
          "specular_chain_depth", "specular_split", "max_bounces", "target_rel_error",
-         "target_quantity", "target_detectors", "time_limit", "compare_mirror"});
+         "target_quantity", "target_detectors", "time_limit", "compare_mirror",
+         "maintenance_factor"});
+    if (s["maintenance_factor"])
+      rs.maintenance_factor =
+          r_.in_range(s["maintenance_factor"], join(path, "maintenance_factor"), 1e-6, 1);
     if (s["histories"]) {
       rs.histories = r_.integer(s["histories"], join(path, "histories"), 1, std::uint64_t(1) << 53);
       rs.histories_given = true;

@@ -13,8 +13,12 @@ namespace stokeslux {
 std::string sweep_markdown(const Scene& scene, const Sweep& sweep) {
   std::string s = fmt::format(
       "# Sweep of `{}` in `{}`\n\n"
-      "Illuminance in lux, ± one standard error.\n",
-      sweep.key, sweep.scene_path);
+      "Illuminance in lux, ± one standard error{}.\n",
+      sweep.key, sweep.scene_path,
+      !sweep.points.empty() && sweep.points[0].result.settings.maintenance_factor < 1
+          ? fmt::format("; maintained values (maintenance factor {:g})",
+                        sweep.points[0].result.settings.maintenance_factor)
+          : std::string());
   if (sweep.points.empty()) return s;
   // The columns and the legend come from the quantities table (results/quantities.h), as
   // the first run computed them; every point of a sweep computes the same ones.

@@ -58,6 +58,9 @@ struct SimulationSettings {
   std::vector<std::string> target_detectors;
   double time_limit = 0;      // seconds of wall time; 0: off
   double compare_mirror = 0;  // > 0: the mirror model's reflectance (transport.reweighted)
+  // EN 12464-1's maintenance factor: the lights' flux is multiplied by it, so that every
+  // value reported is maintained (at the end of the maintenance cycle). 1: as new.
+  double maintenance_factor = 1;
 
   std::uint64_t seed = 1;
   EstimatorKind estimator = EstimatorKind::local;

@@ -419,5 +419,27 @@ detectors:
                             run(grey, EstimatorKind::backward, 20000), "grey ceiling");
 }
 
+// EN 12464-1's maintenance factor: every light's flux, so every value, times it.
+TEST(Luminaire, TheMaintenanceFactorScalesEveryValue) {
+  const fs::path p = write_temp("maintained.ies", ies_text(cosine_law));
+  const std::string text =
+      open_scene(fmt::format("{{type: luminaire, file: {}, position: [0, 0, 2]}}", p.string()),
+                 "surfaces: [{type: rect, center: [0, 0, 3], u: [0, 3, 0], v: [3, 0, 0], "
+                 "material: grey}]\nmaterials: {grey: {type: lambert, reflectance: 0.5}}\n");
+  const SceneFile a = load_scene_text(text, "m.yaml");
+  const SceneFile b =
+      load_scene_text(text, "m.yaml", {{"simulation.maintenance_factor", "0.8"}});
+  EXPECT_EQ(b.settings.maintenance_factor, 0.8);
+  EXPECT_NEAR(b.scene.lights[0].flux, 0.8 * a.scene.lights[0].flux, 1e-12 * a.scene.lights[0].flux);
+  const RunResult ra = run(a, EstimatorKind::complete, 2000);
+  const RunResult rb = run(b, EstimatorKind::complete, 2000);
+  for (std::size_t i = 0; i < ra.detectors.size(); ++i) {
+    EXPECT_NEAR(rb.detectors[i].pol.mean, 0.8 * ra.detectors[i].pol.mean,
+                1e-12 * ra.detectors[i].pol.mean);
+    EXPECT_NEAR(rb.detectors[i].pol.err, 0.8 * ra.detectors[i].pol.err,
+                1e-9 * ra.detectors[i].pol.err + 1e-15);
+  }
+}
+
 }  // namespace
 }  // namespace stokeslux
