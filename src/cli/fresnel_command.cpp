@@ -59,7 +59,7 @@ void print_one_angle(Complex n, double deg) {
                m(i, 3) + 0.0);
 }
 
-void print_table(Complex n, double brewster_deg) {
+void print_table(Complex n, double brewster_deg, bool metal) {
   fmt::print("{:>9} {:>10} {:>10} {:>10} {:>8} {:>11}\n", "angle", "R_s", "R_p", "R", "DoP",
              "retardance");
   auto row = [&](double deg, const char* note) {
@@ -70,7 +70,7 @@ void print_table(Complex n, double brewster_deg) {
   bool brewster_done = false;
   for (int deg = 0; deg <= 90; deg += 5) {
     if (!brewster_done && brewster_deg < deg) {
-      row(brewster_deg, "  (Brewster)");
+      row(brewster_deg, metal ? "  (pseudo-Brewster)" : "  (Brewster)");
       brewster_done = true;
     }
     row(deg, "");
@@ -83,14 +83,16 @@ int run_fresnel(const std::string& ior_text, const std::string& angle_text) {
   const Complex n = ior.value;
   const bool metal = n.imag() != 0;
   const double brewster_deg = brewster_angle(n) / kDeg;
+  // Every check before the first line printed.
+  const double angle = angle_text.empty() ? -1 : parse_angle(angle_text);
   fmt::print("Fresnel reflection from air into n = {} ({})\n", format_ior(n),
              metal ? "absorbing: metal" : "dielectric");
   fmt::print("{} angle: {:.4f} deg\n", metal ? "pseudo-Brewster (minimum R_p)" : "Brewster",
              brewster_deg);
   if (angle_text.empty())
-    print_table(n, brewster_deg);
+    print_table(n, brewster_deg, metal);
   else
-    print_one_angle(n, parse_angle(angle_text));
+    print_one_angle(n, angle);
   return 0;
 }
 

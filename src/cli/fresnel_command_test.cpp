@@ -34,6 +34,10 @@ TEST(FresnelCommand, Metal) {
   const Result r = run("fresnel --ior 0.96+6.69i --angle 45");
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("metal"), std::string::npos) << r.output;
+  // A metal has no Brewster angle, only the minimum of R_p: its table row says so.
+  const Result t = run("fresnel --ior 0.96+6.69i");
+  EXPECT_NE(t.output.find("(pseudo-Brewster)"), std::string::npos) << t.output;
+  EXPECT_EQ(t.output.find("  (Brewster)"), std::string::npos) << t.output;
 }
 
 TEST(FresnelCommand, BadInputExitsWithStatusTwoAndAMessage) {
@@ -60,6 +64,9 @@ TEST(FresnelCommand, BadInputExitsWithStatusTwoAndAMessage) {
     EXPECT_EQ(r.status, 2) << c.args << "\n" << r.output;
     EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
   }
+  // Nothing is printed before the error.
+  const Result r = run("fresnel --ior 1.5 --angle 95");
+  EXPECT_EQ(r.output.rfind("stokeslux: error:", 0), 0u) << r.output;
 }
 
 }  // namespace

@@ -147,4 +147,20 @@ TEST(RunCommand, ReplayHistoryPrintsItsPathAndScores) {
   EXPECT_EQ(r.output.find("histories in"), std::string::npos);  // no run after it
 }
 
+TEST(RunCommand, MessagesSayWhatIsWrong) {
+  const std::string scene = std::string(STOKESLUX_SOURCE_DIR) + "/examples/paper_room.yaml";
+  const auto zero = run_stokeslux("run " + scene + " --histories 0");
+  EXPECT_EQ(zero.status, 2);
+  EXPECT_NE(zero.output.find("--histories: must be at least 1"), std::string::npos) << zero.output;
+  // A missing file: the path given, the path it resolved to, and the system's reason.
+  const auto missing = run_stokeslux("run no_such_dir/scene.yaml");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.output.find("no_such_dir/scene.yaml: cannot read the scene file (/"),
+            std::string::npos)
+      << missing.output;
+  EXPECT_NE(missing.output.find("No such file or directory"), std::string::npos) << missing.output;
+  const auto directory = run_stokeslux("run " + std::string(STOKESLUX_SOURCE_DIR));
+  EXPECT_NE(directory.output.find("it is a directory"), std::string::npos) << directory.output;
+}
+
 }  // namespace

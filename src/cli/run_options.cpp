@@ -11,8 +11,15 @@ namespace stokeslux {
 void RunOptions::add_to(CLI::App& cmd) {
   cmd.add_option("--set", sets, "override a scene key, e.g. materials.wall.specular_fraction=0.6")
       ->take_all();
-  cmd.add_option("--histories", histories, "number of histories (overrides the scene file)")
-      ->check(CLI::PositiveNumber);
+  cmd.add_option_function<std::uint64_t>(
+      "--histories",
+      [this](const std::uint64_t& n) {
+        if (n < 1) throw CLI::ValidationError("--histories", "must be at least 1, got 0");
+        if (n > (std::uint64_t(1) << 53))
+          throw CLI::ValidationError("--histories", fmt::format("must be at most 2^53, got {}", n));
+        histories = n;
+      },
+      "number of histories (overrides the scene file)");
   cmd.add_option_function<std::uint64_t>(
       "--seed",
       [this](const std::uint64_t& s) {

@@ -1,5 +1,7 @@
 #include "io/obj_file.h"
 
+#include "io/input_file.h"
+
 #include <tiny_obj_loader.h>
 
 #include <filesystem>
@@ -54,9 +56,7 @@ void check_face_indices(const std::string& path) {
 TriangleMesh read_obj(
     const std::string& path, const MeshTransform& transform,
     const std::function<int(const std::string&, const std::string&)>& material_of) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(fmt::format("{}: cannot read the mesh file", path));
+  check_readable(path, "mesh file");
   check_face_indices(path);
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;

@@ -1,5 +1,7 @@
 #include "io/photometric_file.h"
 
+#include "io/input_file.h"
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -20,9 +22,7 @@ namespace {
 constexpr long kMaxAngles = 100000;
 
 std::vector<std::string> read_lines(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(fmt::format("{}: cannot read the photometric file", path));
+  check_readable(path, "photometric file");
   std::ifstream in(path, std::ios::binary);
   std::vector<std::string> lines;
   std::string line;

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "core/rotation.h"
+#include "io/input_file.h"
 #include "io/obj_file.h"
 #include "io/photometric_file.h"
 #include "scene/light_report.h"
@@ -578,12 +579,11 @@ class SceneBuilder {
 
   void simulation(const YAML::Node& s, SimulationSettings& rs, const Scene& scene) {
     const std::string path = "simulation";
-    r_.check_map(
-        s, path,
-        {"histories", "seed", "polarization", "estimator", "roulette_threshold", "roulette_depth",
-         "specular_chain_depth", "specular_split", "max_bounces", "target_rel_error",
-         "target_quantity", "target_detectors", "time_limit", "compare_mirror",
-         "maintenance_factor"});
+    r_.check_map(s, path,
+                 {"histories", "seed", "polarization", "estimator", "roulette_threshold",
+                  "roulette_depth", "specular_chain_depth", "specular_split", "max_bounces",
+                  "target_rel_error", "target_quantity", "target_detectors", "time_limit",
+                  "compare_mirror", "maintenance_factor"});
     if (s["maintenance_factor"])
       rs.maintenance_factor =
           r_.in_range(s["maintenance_factor"], join(path, "maintenance_factor"), 1e-6, 1);
@@ -691,11 +691,7 @@ SceneFile load_scene_text(const std::string& text, const std::string& name,
 }
 
 SceneFile load_scene_file(const std::string& path, const std::vector<Override>& overrides) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(
-        fmt::format("{}: cannot read the scene file: {}", path,
-                    std::filesystem::exists(path, ec) ? "not a regular file" : "no such file"));
+  check_readable(path, "scene file");
   std::ifstream in(path, std::ios::binary);
   std::stringstream buf;
   buf << in.rdbuf();
