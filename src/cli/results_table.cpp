@@ -22,11 +22,13 @@ std::size_t display_width(const std::string& s) {
 
 std::string units_line(const SimulationSettings& s) {
   return s.maintenance_factor < 1
-             ? fmt::format("Illuminance in lx, ± one standard error; maintained values "
-                           "(maintenance factor {:g} applied to every light's flux).",
-                           s.maintenance_factor)
-             : std::string("Illuminance in lx, ± one standard error; values as new "
-                           "(maintenance factor 1).");
+             ? fmt::format(
+                   "Illuminance in lx, ± one standard error; maintained values "
+                   "(maintenance factor {:g} applied to every light's flux).",
+                   s.maintenance_factor)
+             : std::string(
+                   "Illuminance in lx, ± one standard error; values as new "
+                   "(maintenance factor 1).");
 }
 
 std::string results_table(const Scene& scene, const RunResult& r) {

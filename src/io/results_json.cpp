@@ -61,8 +61,12 @@ nlohmann::ordered_json results_head(const RunResult& r, const std::string& scene
   if (r.settings.time_limit > 0) j["time_limit"] = r.settings.time_limit;
   if (t.reweighted) j["mirror_reflectance"] = r.settings.compare_mirror;
   j["maintenance_factor"] = r.settings.maintenance_factor;
-  j["units"] = {{"illuminance", "lx"},         {"luminance", "cd/m^2"}, {"intensity", "cd"},
-                {"flux", "lm"},                {"length", "m"},         {"angle", "degree"},
+  j["units"] = {{"illuminance", "lx"},
+                {"luminance", "cd/m^2"},
+                {"intensity", "cd"},
+                {"flux", "lm"},
+                {"length", "m"},
+                {"angle", "degree"},
                 {"values", r.settings.maintenance_factor < 1 ? "maintained" : "as new"}};
   j["histories_per_second"] = r.seconds > 0 ? static_cast<double>(r.histories) / r.seconds : 0.0;
   j["counters"] = {

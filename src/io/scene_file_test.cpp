@@ -299,7 +299,7 @@ TEST(SceneFile, UnreadableFiles) {
     load_scene_file(std::filesystem::temp_directory_path().string());
     ADD_FAILURE();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("it is a directory"), std::string::npos);
   }
 }
 

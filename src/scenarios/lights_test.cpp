@@ -427,8 +427,7 @@ TEST(Luminaire, TheMaintenanceFactorScalesEveryValue) {
                  "surfaces: [{type: rect, center: [0, 0, 3], u: [0, 3, 0], v: [3, 0, 0], "
                  "material: grey}]\nmaterials: {grey: {type: lambert, reflectance: 0.5}}\n");
   const SceneFile a = load_scene_text(text, "m.yaml");
-  const SceneFile b =
-      load_scene_text(text, "m.yaml", {{"simulation.maintenance_factor", "0.8"}});
+  const SceneFile b = load_scene_text(text, "m.yaml", {{"simulation.maintenance_factor", "0.8"}});
   EXPECT_EQ(b.settings.maintenance_factor, 0.8);
   EXPECT_NEAR(b.scene.lights[0].flux, 0.8 * a.scene.lights[0].flux, 1e-12 * a.scene.lights[0].flux);
   const RunResult ra = run(a, EstimatorKind::complete, 2000);
