@@ -10,6 +10,7 @@
 #include "cli/results_table.h"
 #include "cli/run_options.h"
 #include "cli/usage_error.h"
+#include "io/grid_csv.h"
 #include "io/output_file.h"
 #include "io/results_json.h"
 #include "run/progress_reporter.h"
@@ -23,6 +24,7 @@ struct RunArgs {
   std::string scene;
   std::string out;
   bool checks = false;
+  bool no_smooth = false;
   std::int64_t replay = -1;
   RunOptions options;
 };
@@ -91,11 +93,23 @@ int run(const RunArgs& a) {
     }
     fmt::print("results written to {}\n", a.out);
     if (!file.scene.grids.empty()) {
-      // Pictures of each grid beside the JSON: OUT_GRID_E_pol.png and so on.
+      // Each grid beside the JSON: OUT_GRID.csv, and its pictures OUT_GRID_E_pol.png etc.
       const std::string prefix =
           (std::filesystem::path(a.out).parent_path() / std::filesystem::path(a.out).stem())
               .string();
-      if (!run_python_tool("plot_grid.py", {a.out, prefix})) return 1;
+      std::vector<std::string> args;
+      if (a.no_smooth) args.push_back("--no-smooth");
+      for (std::size_t g = 0; g < file.scene.grids.size(); ++g) {
+        const std::string csv = fmt::format("{}_{}.csv", prefix, file.scene.grids[g].name);
+        try {
+          write_file_atomically(csv, grid_csv(file.scene, result, g));
+        } catch (const OutputError& e) {
+          throw UsageError(e.what());
+        }
+        args.push_back(csv);
+      }
+      fmt::print("grid tables written to {}_*.csv\n", prefix);
+      if (!run_python_tool("plot_grid.py", args)) return 1;
       fmt::print("grid pictures written to {}_*.png\n", prefix);
     }
   }
@@ -109,6 +123,8 @@ void add_run_command(CLI::App& app, int& status) {
   auto args = std::make_shared<RunArgs>();
   cmd->add_option("scene", args->scene, "scene file (YAML)")->required();
   cmd->add_option("--out", args->out, "write the results JSON here");
+  cmd->add_flag("--no-smooth", args->no_smooth,
+                "grid pictures: one flat colour per point instead of interpolated shading");
   cmd->add_flag("--checks", args->checks,
                 "print the statistical checks of every detector (R, VOV, tail slope, trends)");
   cmd->add_option("--replay-history", args->replay,

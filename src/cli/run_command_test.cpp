@@ -91,6 +91,33 @@ TEST(RunCommand, OfficeExampleWritesGridPictures) {
   ASSERT_EQ(j["grids"].size(), 1u);
   EXPECT_GT(j["grids"][0]["U0_pol"].get<double>(), 0.2);
   EXPECT_EQ(j["detectors"].size(), 18u * 14 + 2);
+  // The grid's table: a row per point in room coordinates, with the JSON's values.
+  std::ifstream csv(stem + "_workplane.csv");
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(csv, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
+    std::stringstream cs(line);
+    for (std::string c; std::getline(cs, c, ',');)
+      cells.push_back(c);
+    if (header.empty())
+      header = cells;
+    else
+      rows.push_back(cells);
+  }
+  ASSERT_EQ(rows.size(), 18u * 14);
+  ASSERT_GE(header.size(), 9u);
+  EXPECT_EQ(header[2], "x");
+  EXPECT_EQ(header[5], "E_pol");
+  const std::size_t first = j["grids"][0]["first_detector"].get<std::size_t>();
+  for (std::size_t k : {std::size_t(0), std::size_t(17), rows.size() - 1}) {
+    const nlohmann::json& d = j["detectors"][first + k];
+    EXPECT_NEAR(std::stod(rows[k][2]), d["position"][0].get<double>(), 1e-9);
+    EXPECT_NEAR(std::stod(rows[k][3]), d["position"][1].get<double>(), 1e-9);
+    EXPECT_NEAR(std::stod(rows[k][5]), d["E_pol"].get<double>(), 1e-6 * d["E_pol"].get<double>());
+  }
+  fs::remove(stem + "_workplane.csv");
   fs::remove(out);
 }
 

@@ -58,6 +58,40 @@ LightPoint Scene::sample_area_light_point(double u_light, double u1, double u2) 
   return p;
 }
 
+bool surface_bounds(const Scene& scene, Vec3& lo, Vec3& hi) {
+  lo = {kInfinity, kInfinity, kInfinity};
+  hi = -lo;
+  const auto extend = [&](const Vec3& c, const Vec3& r) {
+    lo = {std::min(lo.x, c.x - r.x), std::min(lo.y, c.y - r.y), std::min(lo.z, c.z - r.z)};
+    hi = {std::max(hi.x, c.x + r.x), std::max(hi.y, c.y + r.y), std::max(hi.z, c.z + r.z)};
+  };
+  const auto abs3 = [](const Vec3& v) {
+    return Vec3{std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)};
+  };
+  for (const Primitive& p : scene.primitives) {
+    if (p.light >= 0) continue;
+    switch (p.kind) {
+      case ShapeKind::rect:
+        extend(p.center, p.half_u * abs3(p.u_axis) + p.half_v * abs3(p.v_axis));
+        break;
+      case ShapeKind::disc: {
+        // A disc's extent along axis i: r sqrt(1 - n_i^2).
+        const Vec3& n = p.normal;
+        extend(p.center, p.radius * Vec3{std::sqrt(std::max(0.0, 1 - n.x * n.x)),
+                                         std::sqrt(std::max(0.0, 1 - n.y * n.y)),
+                                         std::sqrt(std::max(0.0, 1 - n.z * n.z))});
+        break;
+      }
+      default:
+        extend(p.center, {p.radius, p.radius, p.radius});
+    }
+  }
+  for (const TriangleMesh& m : scene.meshes)
+    for (const Vec3& v : m.vertices)
+      extend(v, {0, 0, 0});
+  return lo.x <= hi.x;
+}
+
 void add_box(Scene& scene, const Vec3& lo, const Vec3& hi, int material, bool inward) {
   scene.boxes.emplace_back(lo, hi, static_cast<int>(scene.primitives.size()));
   const Vec3 c = 0.5 * (lo + hi), h = 0.5 * (hi - lo);

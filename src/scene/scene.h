@@ -124,6 +124,10 @@ struct Scene {
   }
 };
 
+// The smallest axis-aligned box holding every surface (lights' bodies left out); false if
+// the scene has none.
+bool surface_bounds(const Scene& scene, Vec3& lo, Vec3& hi);
+
 // Adds an axis-aligned box of six one-sided rectangles whose normals face into (inward) or
 // out of it, with its BoxFaces (the shadow rays' shortcut).
 void add_box(Scene& scene, const Vec3& lo, const Vec3& hi, int material, bool inward);

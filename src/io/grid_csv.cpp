@@ -1,0 +1,52 @@
+#include "io/grid_csv.h"
+
+#include <fmt/format.h>
+
+#include "results/quantities.h"
+
+namespace stokeslux {
+
+std::string grid_csv(const Scene& scene, const RunResult& r, std::size_t g) {
+  const DetectorGrid& grid = scene.grids[g];
+  const TransportOptions& t = r.settings.transport;
+  const auto v3 = [](const Vec3& v) { return fmt::format("{:.9g} {:.9g} {:.9g}", v.x, v.y, v.z); };
+  std::string s = fmt::format("# grid: {}\n# nx ny: {} {}\n# corner: {}\n# u: {}\n# v: {}\n",
+                              grid.name, grid.nx, grid.ny, v3(grid.corner), v3(grid.u), v3(grid.v));
+  s +=
+      fmt::format("# estimator: {}\n# histories: {}\n# maintenance_factor: {:g}\n",
+                  estimator_name(r.settings.estimator), r.histories, r.settings.maintenance_factor);
+  if (g < r.grids.size()) {
+    const auto metrics = [&](const GridMetrics& m, const char* suffix) {
+      s += fmt::format(
+          "# E_avg_{0} E_avg_{0}_err E_min_{0} E_max_{0} U0_{0} U0_{0}_err: {1:.9g} {2:.3g} "
+          "{3:.9g} {4:.9g} {5:.6g} {6:.3g}\n",
+          suffix, m.avg.mean, m.avg.err, m.min.mean, m.max.mean, m.u0.mean, m.u0.err);
+    };
+    if (t.polarized) metrics(r.grids[g].pol, "pol");
+    if (t.scalar) metrics(r.grids[g].scalar, "scalar");
+  }
+  Vec3 lo, hi;
+  if (surface_bounds(scene, lo, hi)) s += fmt::format("# scene_box: {} {}\n", v3(lo), v3(hi));
+  for (const Light& l : scene.lights)
+    s += fmt::format("# light: {}\n", v3(l.center));
+  s += "i,j,x,y,z";
+  const std::vector<Quantity>& quantities = reported_quantities();
+  for (const Quantity& q : quantities)
+    if (in_json(q, r)) s += fmt::format(",{0},{0}_err", q.csv_key ? q.csv_key : q.key);
+  s += "\n";
+  for (int i = 0; i < grid.nx; ++i)
+    for (int j = 0; j < grid.ny; ++j) {
+      const std::size_t k = grid.first + static_cast<std::size_t>(i) * grid.ny + j;
+      const Vec3 p = scene.detectors[k].position;
+      s += fmt::format("{},{},{:.9g},{:.9g},{:.9g}", i, j, p.x, p.y, p.z);
+      for (const Quantity& q : quantities) {
+        if (!in_json(q, r)) continue;
+        const Estimate e = q.get(r.detectors[k]);
+        s += fmt::format(",{:.{}g},{:.3g}", e.mean, q.digits, e.err);
+      }
+      s += "\n";
+    }
+  return s;
+}
+
+}  // namespace stokeslux
