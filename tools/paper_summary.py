@@ -32,7 +32,7 @@ def mirror_reflectance(csv_path):
 
 def main(csv_path, out_path):
     with open(csv_path, newline="") as f:
-        rows = list(csv.DictReader(f))
+        rows = [r for r in csv.DictReader(f) if r.get("kind", "point") == "point"]
     if not rows or not rows[0]["E_mirror"]:
         sys.exit(f"{csv_path}: needs a sweep run with simulation.compare_mirror")
     reflectance = mirror_reflectance(csv_path)

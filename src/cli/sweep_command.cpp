@@ -24,6 +24,55 @@ struct SweepArgs {
   RunOptions options;
 };
 
+// The values of KEY=...: a YAML list [V1, V2, ...] (whose items may be lists or maps
+// themselves: [[0, 0, 2], [0, 0, 3]]), or V1;V2;... when values hold commas, or V1,V2,...
+std::vector<std::string> split_values(const std::string& text, const std::string& all) {
+  std::vector<std::string> values;
+  const auto trim = [](std::string v) {
+    const auto a = v.find_first_not_of(" \t"), b = v.find_last_not_of(" \t");
+    return a == std::string::npos ? std::string() : v.substr(a, b - a + 1);
+  };
+  const std::string v = trim(all);
+  if (!v.empty() && v.front() == '[') {
+    if (v.back() != ']')
+      throw UsageError(fmt::format("--param {}: a list of values must end with ']'", text));
+    // Items at the top level of the outer brackets; brackets, braces and quotes nest.
+    int depth = 0;
+    char quote = 0;
+    std::string item;
+    for (std::size_t i = 1; i + 1 < v.size(); ++i) {
+      const char c = v[i];
+      if (quote) {
+        if (c == quote) quote = 0;
+      } else if (c == '"' || c == '\'') {
+        quote = c;
+      } else if (c == '[' || c == '{') {
+        ++depth;
+      } else if (c == ']' || c == '}') {
+        if (--depth < 0) throw UsageError(fmt::format("--param {}: unbalanced ']'", text));
+      } else if (c == ',' && depth == 0) {
+        values.push_back(trim(item));
+        item.clear();
+        continue;
+      }
+      item += c;
+    }
+    if (depth != 0 || quote) throw UsageError(fmt::format("--param {}: unbalanced list", text));
+    values.push_back(trim(item));
+  } else {
+    const char sep = v.find(';') != std::string::npos ? ';' : ',';
+    for (std::size_t start = 0;;) {
+      const auto at = v.find(sep, start);
+      values.push_back(trim(v.substr(start, at == std::string::npos ? at : at - start)));
+      if (at == std::string::npos) break;
+      start = at + 1;
+    }
+  }
+  for (const std::string& x : values)
+    if (x.empty()) throw UsageError(fmt::format("--param {}: empty value", text));
+  return values;
+}
+
 Override parse_param(const std::string& text, std::vector<std::string>& values) {
   Override key;
   try {
@@ -31,13 +80,7 @@ Override parse_param(const std::string& text, std::vector<std::string>& values) 
   } catch (const InputError&) {
     throw UsageError(fmt::format("--param {}: expected KEY=V1,V2,...", text));
   }
-  for (std::size_t start = 0;;) {
-    const auto comma = key.value.find(',', start);
-    values.push_back(key.value.substr(start, comma == std::string::npos ? comma : comma - start));
-    if (values.back().empty()) throw UsageError(fmt::format("--param {}: empty value", text));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
+  values = split_values(text, key.value);
   return key;
 }
 
@@ -81,14 +124,20 @@ int sweep(const SweepArgs& a) {
   } catch (const fs::filesystem_error& e) {
     throw UsageError(fmt::format("--out {}: {}", out_dir, e.what()));
   }
+  // The tables are written: a plot that fails (its tool's error is on stderr) keeps them.
+  const auto kept = [&] {
+    fmt::print(stderr, "stokeslux: table.md, sweep.csv and sweep.json are written to {}\n",
+               out_dir);
+    return 1;
+  };
   if (!run_python_tool("plot_sweep.py", {(fs::path(out_dir) / "sweep.csv").string(),
                                          (fs::path(out_dir) / "sweep.png").string()}))
-    return 1;
+    return kept();
   if (files.front().settings.transport.reweighted) {
     // Three surface models on the same paths: their own picture.
     if (!run_python_tool("plot_models.py", {(fs::path(out_dir) / "sweep.csv").string(),
                                             (fs::path(out_dir) / "models.png").string()}))
-      return 1;
+      return kept();
     fmt::print("models.png (polarized Fresnel, scalar Fresnel, mirror) written to {}\n", out_dir);
   }
   fmt::print("table.md, sweep.csv, sweep.json and sweep.png written to {}\n", out_dir);

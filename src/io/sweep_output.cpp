@@ -10,6 +10,32 @@
 
 namespace stokeslux {
 
+namespace {
+
+// Whether detector k is a point of a grid (grids are summarized by their metrics).
+std::vector<bool> grid_points(const Scene& scene) {
+  std::vector<bool> in(scene.detectors.size(), false);
+  for (const DetectorGrid& g : scene.grids)
+    for (std::size_t k = g.first; k < g.first + static_cast<std::size_t>(g.nx) * g.ny; ++k)
+      in[k] = true;
+  return in;
+}
+
+std::string pm(const Estimate& e) {
+  return format_with_error(e.mean, e.err);
+}
+
+// A CSV cell: quoted when it holds a comma, a quote or a line break (RFC 4180).
+std::string csv_cell(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s)
+    q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+}  // namespace
+
 std::string sweep_markdown(const Scene& scene, const Sweep& sweep) {
   std::string s = fmt::format(
       "# Sweep of `{}` in `{}`\n\n"
@@ -33,8 +59,10 @@ std::string sweep_markdown(const Scene& scene, const Sweep& sweep) {
   for (std::size_t i = 0; i < quantities.size() + 2; ++i)
     s += " --- |";
   s += "\n";
+  const std::vector<bool> in_grid = grid_points(scene);
   for (const SweepPoint& p : sweep.points)
     for (std::size_t i = 0; i < p.result.detectors.size(); ++i) {
+      if (in_grid[i]) continue;  // in the grids' table below, and in sweep.json
       s += fmt::format("| {} | {} |", p.value, scene.detectors[i].name);
       for (const Quantity* q : quantities) {
         const Estimate e = table_value(*q, p.result.detectors[i], p.result);
@@ -42,6 +70,28 @@ std::string sweep_markdown(const Scene& scene, const Sweep& sweep) {
       }
       s += "\n";
     }
+  if (!scene.grids.empty()) {
+    // The grids' metrics (EN 12464-1), with and without polarization.
+    const TransportOptions& t = first.settings.transport;
+    s += fmt::format("\n| {} | grid |", sweep.key);
+    for (const char* m : {"pol", "scalar"})
+      if (std::string_view(m) == "pol" ? t.polarized : t.scalar)
+        s += fmt::format(" E_avg_{0} (lx) | E_min_{0} (lx) | E_max_{0} (lx) | U0_{0} |", m);
+    s += "\n|";
+    for (int i = 0; i < 2 + 4 * ((t.polarized ? 1 : 0) + (t.scalar ? 1 : 0)); ++i)
+      s += " --- |";
+    s += "\n";
+    for (const SweepPoint& p : sweep.points)
+      for (std::size_t g = 0; g < scene.grids.size() && g < p.result.grids.size(); ++g) {
+        s += fmt::format("| {} | {} |", p.value, scene.grids[g].name);
+        const auto metrics = [&](const GridMetrics& m) {
+          s += fmt::format(" {} | {} | {} | {} |", pm(m.avg), pm(m.min), pm(m.max), pm(m.u0));
+        };
+        if (t.polarized) metrics(p.result.grids[g].pol);
+        if (t.scalar) metrics(p.result.grids[g].scalar);
+        s += "\n";
+      }
+  }
   s += "\n| " + sweep.key + " | estimator | histories | seconds | histories/s |\n";
   s += "| --- | --- | --- | --- | --- |\n";
   for (const SweepPoint& p : sweep.points)
@@ -52,18 +102,32 @@ std::string sweep_markdown(const Scene& scene, const Sweep& sweep) {
 }
 
 std::string sweep_csv(const Scene& scene, const Sweep& sweep) {
-  std::string s = "param,value,detector,x,y,z,";
+  // A row per point detector and value, then a row per grid and value: its average in the
+  // E_pol and E_scalar columns (the other quantities empty) and its metrics in their own
+  // columns, empty on the detectors' rows. Grid points are in sweep.json.
+  static const char* kMetrics[] = {"E_min", "E_max", "U0"};
+  std::string s = "param,value,kind,detector,x,y,z,";
   for (const Quantity& q : reported_quantities()) {
     const std::string key = q.csv_key ? q.csv_key : q.key;
     s += key + "," + key + "_err,";
   }
+  for (const char* m : {"pol", "scalar"})
+    for (const char* metric : kMetrics)
+      s += fmt::format("{0}_{1},{0}_{1}_err,", metric, m);
   s += "estimator,histories,seconds\n";
-  for (const SweepPoint& p : sweep.points)
+  const std::vector<bool> in_grid = grid_points(scene);
+  const std::size_t n_metric_cells = 2 * 2 * std::size(kMetrics);
+  for (const SweepPoint& p : sweep.points) {
+    const auto tail = [&] {
+      return fmt::format("{},{},{:.3f}\n", estimator_name(p.result.settings.estimator),
+                         p.result.histories, p.result.seconds);
+    };
     for (std::size_t i = 0; i < p.result.detectors.size(); ++i) {
+      if (in_grid[i]) continue;
       const DetectorResult& d = p.result.detectors[i];
       const PointDetector& det = scene.detectors[i];
-      s += fmt::format("{},{},{},{},{},{},", sweep.key, p.value, det.name, det.position.x,
-                       det.position.y, det.position.z);
+      s += fmt::format("{},{},point,{},{},{},{},", csv_cell(sweep.key), csv_cell(p.value),
+                       csv_cell(det.name), det.position.x, det.position.y, det.position.z);
       for (const Quantity& q : reported_quantities()) {
         if (!in_csv(q, p.result)) {
           s += ",,";
@@ -72,9 +136,33 @@ std::string sweep_csv(const Scene& scene, const Sweep& sweep) {
         const Estimate e = q.get(d);
         s += fmt::format("{:.{}g},{:.3g},", e.mean, q.digits, e.err);
       }
-      s += fmt::format("{},{},{:.3f}\n", estimator_name(p.result.settings.estimator),
-                       p.result.histories, p.result.seconds);
+      s += std::string(n_metric_cells, ',') + tail();
     }
+    const TransportOptions& t = p.result.settings.transport;
+    for (std::size_t g = 0; g < scene.grids.size() && g < p.result.grids.size(); ++g) {
+      const DetectorGrid& grid = scene.grids[g];
+      const Vec3 c = grid.corner + 0.5 * grid.u + 0.5 * grid.v;
+      const GridResult& m = p.result.grids[g];
+      s += fmt::format("{},{},grid,{},{},{},{},", csv_cell(sweep.key), csv_cell(p.value),
+                       csv_cell(grid.name), c.x, c.y, c.z);
+      for (const Quantity& q : reported_quantities()) {
+        const std::string key = q.key;
+        if (key == "E_pol" && t.polarized)
+          s += fmt::format("{:.9g},{:.3g},", m.pol.avg.mean, m.pol.avg.err);
+        else if (key == "E_scalar" && t.scalar)
+          s += fmt::format("{:.9g},{:.3g},", m.scalar.avg.mean, m.scalar.avg.err);
+        else
+          s += ",,";
+      }
+      for (int pass = 0; pass < 2; ++pass) {
+        const bool on = pass == 0 ? t.polarized : t.scalar;
+        const GridMetrics& x = pass == 0 ? m.pol : m.scalar;
+        for (const Estimate& e : {x.min, x.max, x.u0})
+          s += on ? fmt::format("{:.9g},{:.3g},", e.mean, e.err) : std::string(",,");
+      }
+      s += tail();
+    }
+  }
   return s;
 }
 
