@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include "cli/check_command.h"
 #include "cli/fresnel_command.h"
 #include "cli/run_command.h"
 #include "cli/sweep_command.h"
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
   add_run_command(app, status);
   add_sweep_command(app, status);
   add_fresnel_command(app, status);
+  add_check_command(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

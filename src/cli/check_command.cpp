@@ -1,0 +1,80 @@
+#include "cli/check_command.h"
+
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "cli/light_table.h"
+#include "cli/python_tool.h"
+#include "cli/run_options.h"
+#include "cli/usage_error.h"
+#include "io/output_file.h"
+#include "io/scene_geometry.h"
+#include "scene/scene_check.h"
+
+namespace stokeslux {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CheckArgs {
+  std::string scene;
+  std::string out;
+  std::vector<std::string> sets;
+};
+
+int check(const CheckArgs& a) {
+  RunOptions options;
+  options.sets = a.sets;
+  const SceneFile file = load_scene_or_usage_error(a.scene, options.overrides());
+  const Scene& scene = file.scene;
+  const SceneSummary s = summarize(scene);
+  fmt::print("{}: the scene reads without errors\n", a.scene);
+  if (s.bounded)
+    fmt::print("extent: x {:.4g} .. {:.4g}, y {:.4g} .. {:.4g}, z {:.4g} .. {:.4g} m\n", s.lo.x,
+               s.hi.x, s.lo.y, s.hi.y, s.lo.z, s.hi.z);
+  fmt::print(
+      "{} surfaces, {} meshes ({} triangles, {} open edges), {} lights, {} detectors, {} grids "
+      "({} points), {} materials\n",
+      s.surfaces, s.meshes, s.triangles, s.open_edges, s.lights, s.detectors, s.grids,
+      s.grid_points, scene.materials.size());
+  fmt::print("{}", light_table(scene));
+  // The scene's own warnings were printed as it was read; the detectors' follow.
+  std::vector<std::string> warnings = file.warnings;
+  for (const std::string& w : detector_warnings(scene)) {
+    fmt::print(stderr, "stokeslux: warning: {}\n", w);
+    warnings.push_back(w);
+  }
+  const std::string dir = a.out.empty() ? fs::path(a.scene).parent_path().string() : a.out;
+  const std::string prefix =
+      (fs::path(dir.empty() ? "." : dir) / fs::path(a.scene).stem()).string();
+  const std::string geometry = prefix + "_geometry.json";
+  try {
+    if (!a.out.empty()) fs::create_directories(a.out);
+    write_file_atomically(geometry, scene_geometry_json(scene).dump() + "\n");
+  } catch (const OutputError& e) {
+    throw UsageError(e.what());
+  } catch (const fs::filesystem_error& e) {
+    throw UsageError(fmt::format("--out {}: {}", a.out, e.what()));
+  }
+  if (!run_python_tool("plot_scene.py", {geometry, prefix})) return 1;
+  fmt::print("views written to {}_top.png and {}_side.png ({} warning{})\n", prefix, prefix,
+             warnings.size(), warnings.size() == 1 ? "" : "s");
+  return 0;
+}
+
+}  // namespace
+
+void add_check_command(CLI::App& app, int& status) {
+  CLI::App* cmd = app.add_subcommand(
+      "check", "Validate a scene without running it: extent, counts, lights, warnings, views");
+  auto args = std::make_shared<CheckArgs>();
+  cmd->add_option("scene", args->scene, "scene file (YAML)")->required();
+  cmd->add_option("--out", args->out,
+                  "folder for SCENE_top.png, SCENE_side.png (default: the scene's folder)");
+  cmd->add_option("--set", args->sets, "override a scene key, as for run")->take_all();
+  cmd->callback([args, &status] { status = check(*args); });
+}
+
+}  // namespace stokeslux
