@@ -10,6 +10,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -98,6 +99,7 @@ struct ChunkBuffer {
   TallyArray tallies;
   PathCounters counters;
   std::uint64_t histories = 0;
+  bool partial = false;  // cut short by the time limit
 };
 
 // The pool of chunk buffers and the merge in chunk order. A thread takes a buffer before
@@ -140,11 +142,12 @@ class ChunkMerger {
     free_.push_back(b);
     cv_.notify_all();
   }
-  // Chunk c of the round is done: merged now if every one before it is, else kept.
+  // Chunk c of the round is done: merged now if every one before it is, else kept. A chunk
+  // cut short by the time limit is the last merged: the histories merged stay a prefix.
   void hand_in(std::size_t c, ChunkBuffer* b) {
     std::lock_guard lock(m_);
     ready_[c] = b;
-    while (next_ < ready_.size() && ready_[next_]) {
+    while (!cut_ && next_ < ready_.size() && ready_[next_]) {
       ChunkBuffer* r = ready_[next_];
       total_.merge(r->tallies);
       counters_.merge(r->counters);
@@ -152,9 +155,12 @@ class ChunkMerger {
       ++next_;
       history_.chunk_merged(first_chunk_ + next_, merged_, seconds_since(start_), total_);
       free_.push_back(r);
+      if (r->partial) cut_ = stopping_ = true;
     }
     cv_.notify_all();
   }
+  // Histories merged since the run began.
+  std::uint64_t merged() const { return merged_; }
   // The largest scores a chunk need keep: those above the merged total's smallest kept.
   void set_tail_floor(TallyArray& t) {
     std::lock_guard lock(m_);
@@ -165,7 +171,6 @@ class ChunkMerger {
     stopping_ = true;
     cv_.notify_all();
   }
-  std::size_t merged_in_round() const { return next_; }
 
  private:
   const TallyLayout& layout_;
@@ -180,7 +185,7 @@ class ChunkMerger {
   std::vector<ChunkBuffer*> free_, ready_;
   std::uint64_t first_chunk_ = 0, merged_ = 0;
   std::size_t next_ = 0;
-  bool stopping_ = false;
+  bool stopping_ = false, cut_ = false;
 };
 
 // Buffers beyond one per thread (and one to spare) while they stay small: finished
@@ -241,17 +246,23 @@ TallyLayout run_layout(const SimulationSettings& sim) {
                      local == LocalPart::separate, sim.transport.reweighted);
 }
 
-std::uint64_t trace_histories(const Estimator& estimator, std::uint64_t seed, LocalPart local,
-                              std::uint64_t first, std::uint64_t count, HistoryScores& scratch,
-                              TallyArray& tallies, PathCounters& counters,
-                              const std::vector<DetectorGrid>& grids) {
+TraceEnd trace_histories(const Estimator& estimator, std::uint64_t seed, LocalPart local,
+                         std::uint64_t first, std::uint64_t count, HistoryScores& scratch,
+                         TallyArray& tallies, PathCounters& counters,
+                         const std::vector<DetectorGrid>& grids, TraceLimits limits) {
+  constexpr std::uint64_t kEvery = 16;
   for (std::uint64_t i = first; i < first + count; ++i) {
+    if ((i - first) % kEvery == 0 && i > first && limits.traced) *limits.traced += kEvery;
+    // At every history: a clock read is some 20 ns, and a slow history may take seconds.
+    if (limits.deadline && i > first && std::chrono::steady_clock::now() >= *limits.deadline)
+      return {i};
     Rng rng(seed, i);
     scratch.clear();
     estimator.trace(rng, scratch, counters);
-    if (!add_history(scratch, local, grids, tallies)) return i;
+    if (!add_history(scratch, local, grids, tallies)) return {i, true};
   }
-  return first + count;
+  if (limits.traced) *limits.traced += (count - 1) % kEvery + 1;
+  return {first + count};
 }
 
 HistoryScores replay_history(const Scene& scene, const SimulationSettings& sim,
@@ -319,6 +330,40 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   std::uint64_t converged_at = 0;  // histories when every scored target met the target
   std::uint64_t round_size = 0;
   std::atomic<std::uint64_t> bad_history{std::numeric_limits<std::uint64_t>::max()};
+  // Rounds may be long: the time limit is looked at within chunks, and the progress line
+  // is also refreshed every second from the histories traced (errors as of the last round).
+  const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                    std::chrono::duration<double>(sim.time_limit));
+  std::atomic<std::uint64_t> traced{0};
+  std::mutex progress_lock;
+  const auto report = [&](const Progress& p) {
+    std::lock_guard lock(progress_lock);
+    settings.progress(p);
+  };
+  std::atomic<bool> running{true};
+  // Not known before the first round ends.
+  std::atomic<double> last_error{std::numeric_limits<double>::quiet_NaN()};
+  std::thread ticker;
+  if (settings.progress)
+    ticker = std::thread([&] {
+      auto next = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+      while (running) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        if (std::chrono::steady_clock::now() < next) continue;
+        next += std::chrono::seconds(1);
+        report({std::min(traced.load(), max_n), max_n, seconds_since(start), last_error.load(),
+                sim.target_rel_error, sim.time_limit});
+      }
+    });
+  // Stops the ticker however the loop ends (an exception included).
+  struct Join {
+    std::atomic<bool>& running;
+    std::thread& t;
+    ~Join() {
+      running = false;
+      if (t.joinable()) t.join();
+    }
+  } join{running, ticker};
   for (std::uint64_t round_start = 0; round_start < n_chunks; round_start += round_size) {
     round_size = next_round_chunks(round_start, error.worst, sim.target_rel_error);
     const auto in_round = static_cast<std::int64_t>(std::min(round_size, n_chunks - round_start));
@@ -344,11 +389,15 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
         merger.set_tail_floor(buffer->tallies);
         buffer->counters = {};
         const std::uint64_t first = (round_start + c) * kChunk;
-        buffer->histories = std::min(kChunk, max_n - first);
-        const std::uint64_t bad =
-            trace_histories(*estimator, sim.seed, local, first, buffer->histories, mine,
-                            buffer->tallies, buffer->counters, scene.grids);
-        if (bad < first + buffer->histories) {
+        const std::uint64_t count = std::min(kChunk, max_n - first);
+        const TraceEnd end = trace_histories(*estimator, sim.seed, local, first, count, mine,
+                                             buffer->tallies, buffer->counters, scene.grids,
+                                             {sim.time_limit > 0 ? &deadline : nullptr, &traced});
+        buffer->histories = end.end - first;
+        buffer->partial = !end.bad && end.end < first + count;
+        if (buffer->partial) out_of_time = true;
+        if (end.bad) {
+          const std::uint64_t bad = end.end;
           // Every chunk before this one was taken before it and is finished: the smallest
           // index recorded is the run's first bad history.
           std::uint64_t seen = bad_history.load();
@@ -363,9 +412,9 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
     }
     if (bad_history.load() != std::numeric_limits<std::uint64_t>::max())
       throw NonFiniteScore(bad_history.load(), sim.seed);
-    const std::uint64_t completed = merger.merged_in_round();
-    done = std::min(max_n, (round_start + completed) * kChunk);
+    done = merger.merged();
     error = target_error(total, targets, target, done);
+    last_error = error.worst;
     if (settings.progress) {
       Progress p{done,          max_n, seconds_since(start), error.worst, sim.target_rel_error,
                  sim.time_limit};
@@ -373,7 +422,7 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
         p.predicted = std::max<std::uint64_t>(
             done, static_cast<std::uint64_t>(predicted_for_target(
                       static_cast<double>(done), error.worst, sim.target_rel_error)));
-      settings.progress(p);
+      report(p);
     }
     if (out_of_time) {
       reason = StopReason::time_limit;

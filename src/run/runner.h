@@ -13,6 +13,8 @@
 // more where they are small); a finished chunk waits there until the chunks before it
 // are merged, so memory is channels x bins times the pool, whatever the round's size.
 
+#include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -69,14 +71,27 @@ HistoryScores replay_history(const Scene& scene, const SimulationSettings& sim,
 GridMetrics grid_metrics(const DetectorGrid& g, const std::vector<DetectorResult>& points,
                          const Estimate& average, bool polarized);
 
-// Histories [first, first + count) on the calling thread, added to `tallies`; returns
-// the index of the first with a non-finite score (its scores not added, and the rest not
-// traced), or first + count.
 LocalPart local_part(EstimatorKind k);
-std::uint64_t trace_histories(const Estimator& estimator, std::uint64_t seed, LocalPart local,
-                              std::uint64_t first, std::uint64_t count, HistoryScores& scratch,
-                              TallyArray& tallies, PathCounters& counters,
-                              const std::vector<DetectorGrid>& grids = {});
+
+// Where trace_histories stopped: `end` is the first history not traced; `bad`: it scored
+// a NaN or an infinity (its scores not added), else the count was done or the deadline
+// passed.
+struct TraceEnd {
+  std::uint64_t end = 0;
+  bool bad = false;
+};
+// Optional limits of trace_histories: a deadline, looked at every history, and a
+// counter of the histories traced, for a progress line between merges.
+struct TraceLimits {
+  const std::chrono::steady_clock::time_point* deadline = nullptr;
+  std::atomic<std::uint64_t>* traced = nullptr;
+};
+
+// Histories [first, first + count) on the calling thread, added to `tallies`.
+TraceEnd trace_histories(const Estimator& estimator, std::uint64_t seed, LocalPart local,
+                         std::uint64_t first, std::uint64_t count, HistoryScores& scratch,
+                         TallyArray& tallies, PathCounters& counters,
+                         const std::vector<DetectorGrid>& grids = {}, TraceLimits limits = {});
 
 // The layout of a run's tallies.
 TallyLayout run_layout(const SimulationSettings& sim);

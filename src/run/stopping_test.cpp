@@ -61,10 +61,31 @@ TEST(Stopping, TimeLimitStopsAnOpenEndedRun) {
   const RunResult r = run({{"simulation.time_limit", "0.5"}});
   EXPECT_EQ(r.stop_reason, StopReason::time_limit);
   EXPECT_GE(r.seconds, 0.5);
-  EXPECT_LT(r.seconds, 30);  // one chunk past the limit at most; generous for a loaded machine
+  EXPECT_LT(r.seconds, 30);  // generous for a loaded machine
   EXPECT_GT(r.histories, 0u);
-  EXPECT_EQ(r.histories % 1024, 0u);  // whole chunks, a prefix of the history sequence
   EXPECT_GT(r.detectors[0].pol.mean, 0);
+}
+
+// A slow scene (a history scores 40,000 grid points: a chunk of 1024 histories takes far
+// longer than the limit) stops within 5 % of it, the limit being looked at within chunks;
+// the histories merged stay a prefix: the same numbers as a run of that many histories.
+TEST(Stopping, TimeLimitStopsASlowSceneOnTime) {
+  const std::string grid =
+      "{type: grid, name: g, corner: [0.005, 0.005, 0], u: [0.99, 0, 0], v: [0, 0.99, 0], "
+      "nx: 200, ny: 200}";
+  const RunResult r = run(
+      {{"detectors.2", grid}, {"simulation.time_limit", "5"}, {"simulation.estimator", "local"}});
+  EXPECT_EQ(r.stop_reason, StopReason::time_limit);
+  EXPECT_GE(r.seconds, 5);
+  EXPECT_LE(r.seconds, 5.25);
+  ASSERT_GT(r.histories, 0u);
+  EXPECT_LT(r.histories, 1024u * 2) << "the scene is not slow enough to test this";
+  const RunResult same = run({{"detectors.2", grid},
+                              {"simulation.histories", std::to_string(r.histories)},
+                              {"simulation.estimator", "local"}});
+  EXPECT_EQ(same.histories, r.histories);
+  for (std::size_t k = 0; k < 2; ++k)
+    EXPECT_EQ(same.detectors[k].pol.mean, r.detectors[k].pol.mean) << k;
 }
 
 }  // namespace
