@@ -114,7 +114,7 @@ TEST(Regression, RunJsonAndTableKeepEveryResult) {
   const fs::path out = fs::temp_directory_path() / "stokeslux_regression_run.json";
   const auto r = run_stokeslux("run " + kSource +
                                "/examples/paper_room.yaml --histories 4096 --threads 1 --set "
-                               "simulation.compare_mirror=0.5 --out " +
+                               "simulation.compare_mirror=0.5 --columns all --out " +
                                out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   expect_contains(nlohmann::json::parse(read(kGolden / "run.json")),

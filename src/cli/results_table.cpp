@@ -31,43 +31,99 @@ std::string units_line(const SimulationSettings& s) {
                    "(maintenance factor 1).");
 }
 
-std::string results_table(const Scene& scene, const RunResult& r) {
+std::vector<std::string> table_column_keys() {
+  std::vector<std::string> keys;
+  for (const Quantity& q : reported_quantities())
+    if (q.tabled) keys.push_back(q.key);
+  keys.push_back("R");
+  keys.push_back("FOM");
+  return keys;
+}
+
+std::string results_table(const Scene& scene, const RunResult& r,
+                          const std::vector<std::string>& columns) {
   const TransportOptions& t = r.settings.transport;
   std::vector<bool> in_grid(r.detectors.size(), false);
   for (const DetectorGrid& g : scene.grids)
     for (std::size_t k = g.first; k < g.first + static_cast<std::size_t>(g.nx) * g.ny; ++k)
       in_grid[k] = true;
-  // The columns: the name, the tabled quantities (results/quantities.h), R and the FOM.
-  std::vector<std::vector<std::string>> rows(1, {"detector"});
-  const std::vector<const Quantity*> quantities = table_quantities(r);
-  for (const Quantity* q : quantities)
-    rows[0].push_back(table_heading(*q));
-  rows[0].push_back("R (%)");
-  rows[0].push_back("FOM (1/s)");
-  for (std::size_t i = 0; i < r.detectors.size(); ++i) {
-    if (in_grid[i]) continue;  // grids are summarized below; their points are in the JSON
-    const DetectorResult& d = r.detectors[i];
-    std::vector<std::string> row{scene.detectors[i].name};
-    for (const Quantity* q : quantities) {
-      const Estimate e = table_value(*q, d, r);
-      row.push_back(format_with_error(e.mean, e.err));
-    }
-    const double R = relative_error(d, t.polarized);
-    row.push_back(fmt::format("{:.3g}", 100 * R));
-    row.push_back(fmt::format("{:.3g}", figure_of_merit(R, r.seconds)));
-    rows.push_back(row);
+  // Every column the run can show, each with its key, heading and cells: the tabled
+  // quantities (results/quantities.h), then R and the FOM.
+  struct Column {
+    std::string key;
+    std::vector<std::string> cells;  // the heading, then a cell per detector row
+    std::size_t width = 0;
+  };
+  std::vector<Column> all;
+  for (const Quantity* q : table_quantities(r)) {
+    Column c{q->key, {table_heading(*q)}};
+    for (std::size_t i = 0; i < r.detectors.size(); ++i)
+      if (!in_grid[i]) {
+        const Estimate e = table_value(*q, r.detectors[i], r);
+        c.cells.push_back(format_with_error(e.mean, e.err));
+      }
+    all.push_back(c);
   }
-  std::vector<std::size_t> width(rows[0].size(), 0);
-  for (const auto& row : rows)
-    for (std::size_t c = 0; c < row.size(); ++c)
-      width[c] = std::max(width[c], display_width(row[c]));
+  Column rc{"R", {"R (%)"}}, fom{"FOM", {"FOM (1/s)"}};
+  for (std::size_t i = 0; i < r.detectors.size(); ++i)
+    if (!in_grid[i]) {
+      const double R = relative_error(r.detectors[i], t.polarized);
+      rc.cells.push_back(fmt::format("{:.3g}", 100 * R));
+      fom.cells.push_back(fmt::format("{:.3g}", figure_of_merit(R, r.seconds)));
+    }
+  all.push_back(rc);
+  all.push_back(fom);
+  Column names{"detector", {"detector"}};
+  for (std::size_t i = 0; i < r.detectors.size(); ++i)
+    if (!in_grid[i]) names.cells.push_back(scene.detectors[i].name);
+  for (Column* c : {&names})
+    for (const std::string& x : c->cells)
+      c->width = std::max(c->width, display_width(x));
+  for (Column& c : all)
+    for (const std::string& x : c.cells)
+      c.width = std::max(c.width, display_width(x));
+  // The columns shown: those asked for, in their order ("all": every one), or by default
+  // E, R and the FOM and then the others in table order while the line fits kWidth.
+  constexpr std::size_t kWidth = 120;
+  std::vector<const Column*> shown{&names};
+  std::vector<std::string> left_out;
+  const bool every = columns.size() == 1 && columns[0] == "all";
+  if (!columns.empty() && !every) {
+    for (const std::string& key : columns)
+      for (const Column& c : all)
+        if (c.key == key) shown.push_back(&c);
+  } else {
+    const std::string primary = t.polarized ? "E_pol" : "E_scalar";
+    std::size_t used = names.width;
+    for (const Column& c : all)
+      if (c.key == primary || c.key == "R" || c.key == "FOM") used += 2 + c.width;
+    for (const Column& c : all) {
+      const bool needed = c.key == primary || c.key == "R" || c.key == "FOM";
+      if (needed || every || used + 2 + c.width <= kWidth) {
+        if (!needed) used += 2 + c.width;
+        shown.push_back(&c);
+      } else {
+        left_out.push_back(c.key);
+      }
+    }
+  }
   std::string s;
-  for (const auto& row : rows) {
-    for (std::size_t c = 0; c < row.size(); ++c) {
-      const std::string pad(width[c] - display_width(row[c]), ' ');
-      s += c == 0 ? fmt::format("{}{}", row[c], pad) : fmt::format("  {}{}", pad, row[c]);
+  for (std::size_t row = 0; row < names.cells.size(); ++row) {
+    for (std::size_t k = 0; k < shown.size(); ++k) {
+      const std::string& x = shown[k]->cells[row];
+      const std::string pad(shown[k]->width - display_width(x), ' ');
+      s += k == 0 ? fmt::format("{}{}", x, pad) : fmt::format("  {}{}", pad, x);
     }
     s += "\n";
+  }
+  if (!left_out.empty()) {
+    std::string list;
+    for (const std::string& k : left_out)
+      list += (list.empty() ? "" : ",") + k;
+    s += fmt::format(
+        "(not shown, to fit {} characters: {}; run --columns all, or --columns "
+        "KEY,..., and every value is in --out)\n",
+        kWidth, list);
   }
   for (std::size_t g = 0; g < r.grids.size(); ++g) {
     const GridResult& m = r.grids[g];

@@ -13,7 +13,13 @@ namespace stokeslux {
 // How the table's numbers are to be read: units, and maintained or as-new values.
 std::string units_line(const SimulationSettings& s);
 
-std::string results_table(const Scene& scene, const RunResult& r);
+// `columns`: the keys of the columns to show, in order (table_column_keys; "all": every
+// one); empty: E, R, the FOM and the others in order while a line fits 120 characters.
+std::string results_table(const Scene& scene, const RunResult& r,
+                          const std::vector<std::string>& columns = {});
+// The keys --columns takes: the tabled quantities' (E_pol, E_scalar, dE, rel_diff, ...), R
+// and FOM.
+std::vector<std::string> table_column_keys();
 
 // The statistical checks of every detector (`run --checks`), a line each.
 std::string checks_table(const Scene& scene, const RunResult& r);

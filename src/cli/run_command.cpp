@@ -2,8 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include "cli/light_table.h"
 #include "cli/python_tool.h"
@@ -25,6 +27,8 @@ struct RunArgs {
   std::string out;
   bool checks = false;
   bool no_smooth = false;
+  bool quiet = false;
+  std::string columns;
   std::int64_t replay = -1;
   RunOptions options;
 };
@@ -63,12 +67,33 @@ int replay(const RunArgs& a, const SceneFile& file, const RunSettings& settings)
   return finite ? 0 : 1;
 }
 
+// --columns KEY,KEY,... (or all), checked before the run.
+std::vector<std::string> parse_columns(const std::string& text) {
+  std::vector<std::string> keys;
+  if (text.empty()) return keys;
+  const std::vector<std::string> known = table_column_keys();
+  std::stringstream in(text);
+  for (std::string key; std::getline(in, key, ',');) {
+    if (key == "all" && text == "all") return {"all"};
+    if (std::find(known.begin(), known.end(), key) == known.end()) {
+      std::string list;
+      for (const std::string& k : known)
+        list += (list.empty() ? "" : ", ") + k;
+      throw UsageError(
+          fmt::format("--columns: no column '{}' (the columns: {}, or all)", key, list));
+    }
+    keys.push_back(key);
+  }
+  return keys;
+}
+
 int run(const RunArgs& a) {
+  const std::vector<std::string> columns = parse_columns(a.columns);
   const SceneFile file = load_scene_or_usage_error(a.scene, a.options.overrides());
   if (!a.out.empty()) check_output_folder(a.out);
   RunSettings settings = a.options.run_settings(file.settings);
   ProgressReporter progress;
-  settings.progress = [&](const Progress& p) { progress(p); };
+  if (!a.quiet) settings.progress = [&](const Progress& p) { progress(p); };
   if (a.replay >= 0) return replay(a, file, settings);
   RunResult result;
   try {
@@ -79,9 +104,13 @@ int run(const RunArgs& a) {
     return 1;
   }
   progress.finish();
-  fmt::print("{}", light_table(file.scene));
-  fmt::print("{}", results_table(file.scene, result));
-  if (a.checks) fmt::print("{}", checks_table(file.scene, result));
+  // --quiet: warnings and errors only (the results are in --out).
+  const auto say = [&](const std::string& text) {
+    if (!a.quiet) fmt::print("{}", text);
+  };
+  say(light_table(file.scene));
+  say(results_table(file.scene, result, columns));
+  if (a.checks) say(checks_table(file.scene, result));
   for (const std::string& w : failed_checks(file.scene, result))
     fmt::print(stderr, "stokeslux: warning: {}\n", w);
   if (!a.out.empty()) {
@@ -91,7 +120,7 @@ int run(const RunArgs& a) {
     } catch (const OutputError& e) {
       throw UsageError(e.what());
     }
-    fmt::print("results written to {}\n", a.out);
+    say(fmt::format("results written to {}\n", a.out));
     if (!file.scene.grids.empty()) {
       // Each grid beside the JSON: OUT_GRID.csv, and its pictures OUT_GRID_E_pol.png etc.
       const std::string prefix =
@@ -108,9 +137,9 @@ int run(const RunArgs& a) {
         }
         args.push_back(csv);
       }
-      fmt::print("grid tables written to {}_*.csv\n", prefix);
+      say(fmt::format("grid tables written to {}_*.csv\n", prefix));
       if (!run_python_tool("plot_grid.py", args)) return 1;
-      fmt::print("grid pictures written to {}_*.png\n", prefix);
+      say(fmt::format("grid pictures written to {}_*.png\n", prefix));
     }
   }
   return 0;
@@ -123,6 +152,11 @@ void add_run_command(CLI::App& app, int& status) {
   auto args = std::make_shared<RunArgs>();
   cmd->add_option("scene", args->scene, "scene file (YAML)")->required();
   cmd->add_option("--out", args->out, "write the results JSON here");
+  cmd->add_flag("--quiet,-q", args->quiet,
+                "print only warnings and errors (no progress line, no tables)");
+  cmd->add_option("--columns", args->columns,
+                  "the table's columns, e.g. E_pol,E_scalar,rel_diff,R (or all; default: what "
+                  "fits 120 characters)");
   cmd->add_flag("--no-smooth", args->no_smooth,
                 "grid pictures: one flat colour per point instead of interpolated shading");
   cmd->add_flag("--checks", args->checks,

@@ -190,4 +190,38 @@ TEST(RunCommand, MessagesSayWhatIsWrong) {
   EXPECT_NE(directory.output.find("it is a directory"), std::string::npos) << directory.output;
 }
 
+// The table fits 120 characters by default and says what it left out; --columns picks
+// the columns; --quiet prints nothing but warnings.
+TEST(RunCommand, TableColumnsAndQuiet) {
+  const std::string scene = std::string(STOKESLUX_SOURCE_DIR) + "/examples/paper_room.yaml";
+  const auto r = run_stokeslux("run " + scene + " --histories 2000");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::istringstream lines(r.output);
+  bool table = false;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("detector ", 0) == 0) table = true;
+    if (table && line.rfind("P", 0) == 0) {
+      std::size_t chars = 0;  // characters, not bytes: "±" is one
+      for (char c : line)
+        chars += (c & 0xC0) != 0x80;
+      EXPECT_LE(chars, 120u) << line;
+    }
+  }
+  EXPECT_TRUE(table) << r.output;
+  EXPECT_NE(r.output.find("not shown, to fit 120 characters: E_pol_local"), std::string::npos)
+      << r.output;
+  const auto picked = run_stokeslux("run " + scene + " --histories 2000 --columns rel_diff,R");
+  ASSERT_EQ(picked.status, 0) << picked.output;
+  EXPECT_NE(picked.output.find("detector  dE / E_scalar (%)  R (%)\n"), std::string::npos)
+      << picked.output;
+  const auto bad = run_stokeslux("run " + scene + " --histories 2000 --columns E_bogus");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.output.find("--columns: no column 'E_bogus'"), std::string::npos) << bad.output;
+  const auto quiet = run_stokeslux("run " + scene + " --histories 2000 --quiet");
+  ASSERT_EQ(quiet.status, 0) << quiet.output;
+  EXPECT_EQ(quiet.output.find("E_pol (lx)"), std::string::npos) << quiet.output;
+  EXPECT_EQ(quiet.output.find("histories in"), std::string::npos) << quiet.output;
+  EXPECT_EQ(quiet.output.find("% 2000"), std::string::npos) << quiet.output;  // no progress
+}
+
 }  // namespace
