@@ -39,6 +39,8 @@ int check(const CheckArgs& a) {
       "({} points), {} materials\n",
       s.surfaces, s.meshes, s.triangles, s.open_edges, s.lights, s.detectors, s.grids,
       s.grid_points, scene.materials.size());
+  for (const std::string& m : file.mtl_materials)
+    fmt::print("material {} (from the MTL file)\n", m);
   fmt::print("{}", light_table(scene));
   // The scene's own warnings were printed as it was read; the detectors' follow.
   std::vector<std::string> warnings = file.warnings;

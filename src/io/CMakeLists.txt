@@ -3,7 +3,7 @@ find_package(nlohmann_json REQUIRED)
 add_library(stokeslux_io STATIC ior_text.cpp yaml_reader.cpp scene_file.cpp results_json.cpp
                                 sweep_output.cpp output_file.cpp
                                 photometric_file.cpp obj_file.cpp input_file.cpp grid_csv.cpp
-                                scene_geometry.cpp)
+                                scene_geometry.cpp mtl_material.cpp)
 find_package(tinyobjloader REQUIRED)
 target_link_libraries(stokeslux_io PUBLIC stokeslux_results fmt::fmt yaml-cpp nlohmann_json::nlohmann_json
                       PRIVATE tinyobjloader::tinyobjloader)

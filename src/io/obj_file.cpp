@@ -53,9 +53,9 @@ void check_face_indices(const std::string& path) {
 
 }  // namespace
 
-TriangleMesh read_obj(
-    const std::string& path, const MeshTransform& transform,
-    const std::function<int(const std::string&, const std::string&)>& material_of) {
+TriangleMesh read_obj(const std::string& path, const MeshTransform& transform,
+                      const std::function<int(const std::string&, const std::string&,
+                                              const MtlMaterial*)>& material_of) {
   check_readable(path, "mesh file");
   check_face_indices(path);
   tinyobj::ObjReaderConfig config;
@@ -76,6 +76,19 @@ TriangleMesh read_obj(
     mesh.vertices.push_back(q);
   }
   const auto& materials = reader.GetMaterials();
+  std::vector<MtlMaterial> mtl_of(materials.size());
+  for (std::size_t k = 0; k < materials.size(); ++k) {
+    const tinyobj::material_t& t = materials[k];
+    MtlMaterial& m = mtl_of[k];
+    m.name = t.name;
+    for (int c = 0; c < 3; ++c) {
+      m.kd[c] = t.diffuse[c];
+      m.ks[c] = t.specular[c];
+    }
+    m.ns = t.shininess;
+    m.ni = t.ior;
+    m.d = t.dissolve;  // tinyobjloader reads Tr as 1 - d
+  }
   for (const tinyobj::shape_t& shape : reader.GetShapes()) {
     std::size_t at = 0;
     for (std::size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
@@ -86,7 +99,9 @@ TriangleMesh read_obj(
       const int mtl = shape.mesh.material_ids.empty() ? -1 : shape.mesh.material_ids[f];
       const std::string usemtl =
           mtl >= 0 && mtl < static_cast<int>(materials.size()) ? materials[mtl].name : "";
-      const int material = material_of(usemtl, shape.name);
+      const int material =
+          material_of(usemtl, shape.name,
+                      mtl >= 0 && mtl < static_cast<int>(mtl_of.size()) ? &mtl_of[mtl] : nullptr);
       if (material == -2)
         throw InputError(
             fmt::format("{}: no material for faces of group '{}'{}: map it in "

@@ -21,10 +21,21 @@ struct MeshTransform {
   Vec3 translate;
 };
 
-// `material_of(usemtl_name, group_name)` returns the material index for a face, or -2 if
-// neither name is mapped and there is no default (then loading fails with a message).
-TriangleMesh read_obj(
-    const std::string& path, const MeshTransform& transform,
-    const std::function<int(const std::string&, const std::string&)>& material_of);
+// A material of the OBJ's MTL file, as it states it (materials: from_mtl builds a
+// material from it: io/mtl_material.h).
+struct MtlMaterial {
+  std::string name;
+  double kd[3] = {0, 0, 0}, ks[3] = {0, 0, 0};  // diffuse and specular colour
+  double ns = 0;                                // specular exponent (Phong)
+  double ni = 1;                                // index of refraction
+  double d = 1;                                 // dissolve: 1 opaque (Tr = 1 - d)
+};
+
+// `material_of(usemtl_name, group_name, mtl)` returns the material index for a face, or -2
+// if neither name is mapped and there is no default (then loading fails with a message);
+// mtl is the face's MTL material, null without one.
+TriangleMesh read_obj(const std::string& path, const MeshTransform& transform,
+                      const std::function<int(const std::string&, const std::string&,
+                                              const MtlMaterial*)>& material_of);
 
 }  // namespace stokeslux

@@ -12,6 +12,7 @@
 
 #include "core/rotation.h"
 #include "io/input_file.h"
+#include "io/mtl_material.h"
 #include "io/obj_file.h"
 #include "io/photometric_file.h"
 #include "scene/light_report.h"
@@ -81,6 +82,7 @@ class SceneBuilder {
     }
     limit_chain_depth(out);
     out.warnings = warnings_;
+    out.mtl_materials = mtl_descriptions_;
     return out;
   }
 
@@ -358,7 +360,10 @@ class SceneBuilder {
                                                                  join(path, "default_material"))
                                                : -2;
     std::map<std::string, int> map;
-    if (s["materials"]) {
+    // materials: from_mtl: each usemtl name its own material, built from the MTL file.
+    const bool from_mtl =
+        s["materials"] && s["materials"].IsScalar() && s["materials"].Scalar() == "from_mtl";
+    if (s["materials"] && !from_mtl) {
       const YAML::Node m = s["materials"];
       if (!m.IsMap())
         r_.fail(m, join(path, "materials"),
@@ -367,7 +372,7 @@ class SceneBuilder {
         map[kv.first.as<std::string>()] =
             material_ref_at(kv.second, join(join(path, "materials"), kv.first.as<std::string>()));
     }
-    if (single == -2 && map.empty() && fallback == -2)
+    if (single == -2 && map.empty() && fallback == -2 && !from_mtl)
       r_.fail(s, path, "missing key 'material' (or 'materials' with 'default_material')");
     MeshTransform t;
     if (s["transform"]) {
@@ -390,12 +395,15 @@ class SceneBuilder {
     }
     TriangleMesh mesh;
     try {
-      mesh = read_obj(full, t, [&](const std::string& usemtl, const std::string& group) {
-        if (single != -2) return single;
-        if (auto it = map.find(usemtl); !usemtl.empty() && it != map.end()) return it->second;
-        if (auto it = map.find(group); it != map.end()) return it->second;
-        return fallback;
-      });
+      mesh = read_obj(
+          full, t,
+          [&](const std::string& usemtl, const std::string& group, const MtlMaterial* mtl) {
+            if (single != -2) return single;
+            if (from_mtl && mtl) return mtl_material(*mtl, scene);
+            if (auto it = map.find(usemtl); !usemtl.empty() && it != map.end()) return it->second;
+            if (auto it = map.find(group); it != map.end()) return it->second;
+            return fallback;
+          });
     } catch (const InputError& e) {
       r_.fail(file, join(path, "file"), e.what());
     }
@@ -415,6 +423,19 @@ class SceneBuilder {
                       "leave the scene (the run counts the rays that do)",
                       full, open));
     scene.meshes.push_back(std::move(mesh));
+  }
+
+  // The scene's material for an MTL material, made the first time a face uses it.
+  int mtl_material(const MtlMaterial& m, Scene& scene) {
+    const std::string name = "mtl:" + m.name;
+    if (auto it = names_.find(name); it != names_.end()) return it->second;
+    std::string what;
+    const int index = static_cast<int>(scene.materials.size());
+    scene.materials.push_back(material_from_mtl(m, what));
+    scene.material_names.push_back(name);
+    names_[name] = index;
+    mtl_descriptions_.push_back(name + ": " + what);
+    return index;
   }
 
   void lights(const YAML::Node& node, Scene& scene) {
@@ -654,7 +675,8 @@ class SceneBuilder {
   const YamlReader& r_;
   std::filesystem::path base_dir_;  // relative file names start here
   std::vector<std::string> warnings_;
-  std::vector<std::string> unreachable_;  // see note_reach()
+  std::vector<std::string> mtl_descriptions_;  // materials built from MTL files
+  std::vector<std::string> unreachable_;       // see note_reach()
   std::size_t reach_meshes_ = 0;
   std::map<std::string, int> names_;
 };

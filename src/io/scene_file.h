@@ -16,6 +16,8 @@ struct SceneFile {
   Scene scene;
   SimulationSettings settings;        // the simulation block, defaults where it is silent
   std::vector<std::string> warnings;  // e.g. meshes with open edges
+  // Materials built from meshes' MTL files (materials: from_mtl): "mtl:NAME: what".
+  std::vector<std::string> mtl_materials;
 };
 
 // Reads and checks the scene file after applying the overrides in order. Throws InputError

@@ -99,6 +99,34 @@ detectors: [{name: centre, position: [0.5, 0.5, 0], normal: [0, 0, 1]}]
   EXPECT_EQ(blocked(plate), 0);  // at most half: no warning
 }
 
+// materials: from_mtl builds a material per usemtl name from the MTL file: Kd's luminance
+// for a Lambertian, Ks/Ns as glossy paint, d < 1 as a thin pane.
+TEST(SceneFile, MaterialsFromTheMtlFile) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "stokeslux_mtl";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "room.mtl") << "newmtl paint\nKd 0.8 0.6 0.4\n"
+                                     "newmtl glass\nKd 0 0 0\nNi 1.52\nd 0.1\n"
+                                     "newmtl gloss\nKd 0.5 0.5 0.5\nKs 0.3 0.3 0.3\nNs 200\n";
+  std::ofstream(dir / "room.obj") << "mtllib room.mtl\nv 0 0 0\nv 4 0 0\nv 4 4 0\nv 0 4 0\n"
+                                     "v 0 0 3\nv 4 0 3\nv 4 4 3\nv 0 4 3\n"
+                                     "usemtl paint\nf 1 2 3 4\nusemtl gloss\nf 5 8 7 6\n"
+                                     "f 1 5 6 2\nf 2 6 7 3\nf 4 3 7 8\nusemtl glass\nf 1 4 8 5\n";
+  std::ofstream(dir / "room.yaml")
+      << "surfaces: [{type: mesh, file: room.obj, materials: from_mtl}]\n"
+         "lights: [{type: point, position: [2, 2, 2.5], flux: 1000}]\n"
+         "detectors: [{name: c, position: [2, 2, 0.8], normal: [0, 0, 1]}]\n";
+  const SceneFile f = load_scene_file((dir / "room.yaml").string());
+  ASSERT_EQ(f.scene.materials.size(), 3u);
+  ASSERT_EQ(f.mtl_materials.size(), 3u);
+  EXPECT_EQ(f.mtl_materials[0], "mtl:paint: lambert reflectance 0.628");
+  EXPECT_EQ(f.mtl_materials[1],
+            "mtl:gloss: coated_diffuse ior 1.5 roughness 0.0995 diffuse_reflectance 0.5");
+  EXPECT_EQ(f.mtl_materials[2], "mtl:glass: thin_dielectric ior 1.52 (d 0.1)");
+  EXPECT_TRUE(f.scene.materials[2].transmits());
+  EXPECT_FALSE(f.scene.materials[0].transmits());
+  std::filesystem::remove_all(dir);
+}
+
 TEST(SceneFile, InwardBoxFacesPointIntoTheBox) {
   const SceneFile f = load_scene_text(kGood, "good.yaml");
   const Vec3 centre{0.5, 0.5, 0.5};
