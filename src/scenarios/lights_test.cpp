@@ -440,5 +440,31 @@ TEST(Luminaire, TheMaintenanceFactorScalesEveryValue) {
   }
 }
 
+// Every history starts a path at every light, each with its own flux: two small discs at
+// very different distances add no light-selection noise (picking one of them per history
+// in proportion to flux would give R of about 1.5 % at 1000 histories here).
+TEST(RectLight, LightSelectionIsStratified) {
+  const char* text = R"(materials: {black: {type: lambert, reflectance: 0}}
+surfaces: [{type: box, min: [-3, -3, 0], max: [3, 3, 3], material: black, facing: inward}]
+lights:
+  - {type: disc, center: [0, 0, 2.9], normal: [0, 0, -1], radius: 0.001, flux: 1000}
+  - {type: disc, center: [2.5, 2.5, 2.9], normal: [0, 0, -1], radius: 0.001, flux: 1000}
+detectors: [{name: under, position: [0, 0, 0.8], normal: [0, 0, 1]}]
+)";
+  const SceneFile f = load_scene_text(text, "two.yaml");
+  for (EstimatorKind k : {EstimatorKind::local, EstimatorKind::complete}) {
+    const RunResult r = run(f, k, 1000);
+    const DetectorResult& d = r.detectors[0];
+    double expected = 0;
+    for (const Light& l : f.scene.lights) {
+      const Vec3 w = d.pol.mean > 0 ? f.scene.detectors[0].position - l.center : Vec3{};
+      const double dist = length(w), c = -w.z / dist;
+      expected += l.radiance() * l.area() * c * c / (dist * dist);  // L A cos cos / d^2
+    }
+    EXPECT_NEAR(d.pol.mean, expected, 1e-4 * expected) << estimator_name(k);
+    EXPECT_LT(d.pol.err, 1e-5 * d.pol.mean) << estimator_name(k);
+  }
+}
+
 }  // namespace
 }  // namespace stokeslux

@@ -28,12 +28,13 @@ namespace stokeslux {
 // The body primitive of each light, -1 if it has none.
 std::vector<int> light_primitives(const Scene& scene);
 
+// A path from light `light_index` carrying `flux` (its own flux when every light starts a
+// path of the history, the total when one light is picked in proportion to flux).
 template <class OnEmission, class OnSegment, class OnCollision>
-void forward_walk(const Scene& scene, const TransportOptions& options,
-                  const std::vector<int>& light_primitive, Rng& rng, PathCounters& counters,
-                  OnEmission&& on_emission, OnSegment&& on_segment, OnCollision&& on_collision) {
-  const double flux = scene.total_flux();
-  const int light_index = scene.pick_light(scene.lights.size() > 1 ? rng.uniform() : 0.0);
+void forward_walk_from(const Scene& scene, const TransportOptions& options,
+                       const std::vector<int>& light_primitive, int light_index, double flux,
+                       Rng& rng, PathCounters& counters, OnEmission&& on_emission,
+                       OnSegment&& on_segment, OnCollision&& on_collision) {
   const Light& light = scene.lights[light_index];
   const Vec3 p0 = light.sample_point(rng.uniform(), rng.uniform());
   double emission_weight;
@@ -96,6 +97,33 @@ void forward_walk(const Scene& scene, const TransportOptions& options,
     prim = hit.primitive;
   }
   ++counters.truncated;
+}
+
+// One path from a light picked in proportion to flux (analog: the direct estimator).
+template <class OnEmission, class OnSegment, class OnCollision>
+void forward_walk(const Scene& scene, const TransportOptions& options,
+                  const std::vector<int>& light_primitive, Rng& rng, PathCounters& counters,
+                  OnEmission&& on_emission, OnSegment&& on_segment, OnCollision&& on_collision) {
+  const int light = scene.pick_light(scene.lights.size() > 1 ? rng.uniform() : 0.0);
+  forward_walk_from(scene, options, light_primitive, light, scene.total_flux(), rng, counters,
+                    on_emission, on_segment, on_collision);
+}
+
+// A path from every light, each carrying its own flux (stratified light selection: lights
+// of equal flux add no selection noise). With one light, the same path as forward_walk.
+template <class OnEmission, class OnSegment, class OnCollision>
+void forward_walk_every_light(const Scene& scene, const TransportOptions& options,
+                              const std::vector<int>& light_primitive, Rng& rng,
+                              PathCounters& counters, OnEmission&& on_emission,
+                              OnSegment&& on_segment, OnCollision&& on_collision) {
+  if (scene.lights.size() == 1) {
+    forward_walk_from(scene, options, light_primitive, 0, scene.total_flux(), rng, counters,
+                      on_emission, on_segment, on_collision);
+    return;
+  }
+  for (std::size_t k = 0; k < scene.lights.size(); ++k)
+    forward_walk_from(scene, options, light_primitive, static_cast<int>(k), scene.lights[k].flux,
+                      rng, counters, on_emission, on_segment, on_collision);
 }
 
 }  // namespace stokeslux

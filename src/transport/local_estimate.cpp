@@ -29,13 +29,18 @@ LocalEstimator::LocalEstimator(const Scene& scene, const TransportOptions& optio
 
 void LocalEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& counters) const {
   const bool pol_on = options_.polarized, scalar_on = options_.scalar;
-  const double flux = scene_.total_flux();
-  forward_walk(
+  // A path from every light, each with its own flux (stratified: no light-selection noise).
+  const bool one_light = scene_.lights.size() == 1;
+  thread_local std::vector<double> before;
+  forward_walk_every_light(
       scene_, options_, light_primitive_, rng, counters,
       // n = 0: the source's own emission distribution is the kernel (cos / pi per flux).
       // A point-like light's is computed exactly once (exact_part), not per history.
       [&](const Vec3& p0, int prim, const Light& light) {
         if (!light.has_area()) return;
+        const double flux = one_light ? scene_.total_flux() : light.flux;
+        std::vector<double>& e = pol_on ? scores.pol : scores.scalar;
+        before.assign(e.begin(), e.end());
         score_detectors(
             scene_, p0, prim,
             [&](const Vec3& w, double& pol, double& scalar) {
@@ -45,8 +50,9 @@ void LocalEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& counte
             },
             [&](const Vec3& w) { return light.emitted(w, flux * light.emission_kernel(w)); },
             pol_on, options_.reweighted ? 1.0 : 0.0, scores, counters);
-        // Everything scored so far is direct light (the scores arrive cleared).
-        scores.direct = pol_on ? scores.pol : scores.scalar;
+        // What the emission point scored is direct light.
+        for (std::size_t k = 0; k < e.size(); ++k)
+          scores.direct[k] += e[k] - before[k];
       },
       [](const Ray&, double, const Stokes&, double, double, bool) {},
       [&](const Hit& hit, const Material& m, const Vec3& d_in, const Stokes& Q, double q,
