@@ -32,6 +32,19 @@ TEST(CheckCommand, TheOfficeExample) {
   fs::remove_all(dir);
 }
 
+TEST(CheckCommand, TheClassroomExample) {
+  const fs::path dir = fs::temp_directory_path() / "stokeslux_check_classroom";
+  const auto r = run_stokeslux("check " + std::string(STOKESLUX_SOURCE_DIR) +
+                               "/examples/classroom/classroom.yaml --out " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("10 surfaces, 0 meshes (0 triangles, 0 open edges), 4 lights, 2 "
+                          "detectors, 1 grids (560 points)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("stokeslux: warning"), std::string::npos) << r.output;
+  fs::remove_all(dir);
+}
+
 TEST(CheckCommand, WarnsOfLightsAndDetectorsInsideThings) {
   const fs::path dir = fs::temp_directory_path() / "stokeslux_check_box";
   fs::remove_all(dir);
