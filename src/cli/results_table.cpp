@@ -116,6 +116,12 @@ std::string results_table(const Scene& scene, const RunResult& r,
     }
     s += "\n";
   }
+  std::string lum;
+  for (std::size_t i = 0; i < scene.detectors.size(); ++i)
+    if (!in_grid[i] && scene.detectors[i].luminance())
+      lum += (lum.empty() ? "" : ", ") + scene.detectors[i].name;
+  if (!lum.empty())
+    s += fmt::format("(luminance detectors, their values in cd/m^2, not lx: {})\n", lum);
   if (!left_out.empty()) {
     std::string list;
     for (const std::string& k : left_out)

@@ -84,7 +84,14 @@ nlohmann::ordered_json detector_json(const Scene& scene, const RunResult& r, std
   nlohmann::ordered_json o;
   o["name"] = p.name;
   o["position"] = vec(p.position);
-  o["normal"] = vec(p.normal);
+  if (p.luminance()) {
+    // Its quantities are luminances (cd/m^2) of what it sees along `direction`.
+    o["type"] = "luminance";
+    o["direction"] = vec(p.normal);
+    o["unit"] = "cd/m^2";
+  } else {
+    o["normal"] = vec(p.normal);
+  }
   for (const Quantity& q : reported_quantities())
     if (in_json(q, r)) put(o, q.key, q.get(d));
   // MCNP's convention: R of the primary quantity and FOM = 1 / (R^2 T).

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -45,6 +46,11 @@ class SceneBuilder {
     const bool point_like = std::any_of(out.scene.lights.begin(), out.scene.lights.end(),
                                         [](const Light& l) { return !l.has_area(); });
     const EstimatorKind est = out.settings.estimator;
+    if (luminance_node_ && (est == EstimatorKind::local || est == EstimatorKind::direct))
+      r_.fail(*luminance_node_, "detectors",
+              fmt::format("a luminance detector needs estimator complete or backward (the {} "
+                          "estimator cannot score a pinhole)",
+                          estimator_name(est)));
     if (point_like && !unreachable_.empty() &&
         (est == EstimatorKind::complete || est == EstimatorKind::backward)) {
       std::string list;
@@ -538,11 +544,18 @@ class SceneBuilder {
       const YAML::Node d = node[i];
       const std::string path = join("detectors", i);
       if (!d.IsMap()) r_.fail(d, path, "expected a map with a position and a normal");
-      if (d["type"] && r_.choice(d["type"], join(path, "type"), {"point", "grid"}) == 1) {
+      const int type =
+          d["type"] ? r_.choice(d["type"], join(path, "type"), {"point", "grid", "luminance"}) : 0;
+      if (type == 1) {
         grid(d, path, scene, seen);
         continue;
       }
-      r_.check_map(d, path, {"type", "name", "position", "normal", "radius", "exclusion_radius"});
+      // {type: luminance, name, position, direction}: what an eye at position sees along
+      // direction, in cd/m^2.
+      if (type == 2)
+        r_.check_map(d, path, {"type", "name", "position", "direction"});
+      else
+        r_.check_map(d, path, {"type", "name", "position", "normal", "radius", "exclusion_radius"});
       PointDetector det;
       det.name = d["name"] ? r_.string(d["name"], join(path, "name")) : fmt::format("P{}", i);
       if (det.name.empty()) r_.fail(d["name"], join(path, "name"), "must not be empty");
@@ -550,6 +563,13 @@ class SceneBuilder {
         r_.fail(d["name"], join(path, "name"),
                 fmt::format("duplicate detector name '{}'", det.name));
       det.position = point(d, path, "position");
+      if (type == 2) {
+        if (!luminance_node_) luminance_node_ = d;
+        det.kind = PointDetector::Kind::luminance;
+        det.normal = r_.direction(r_.require(d, path, "direction"), join(path, "direction"));
+        scene.detectors.push_back(det);
+        continue;
+      }
       det.normal = r_.direction(r_.require(d, path, "normal"), join(path, "normal"));
       if (d["radius"]) det.radius = r_.positive(d["radius"], join(path, "radius"));
       det.exclusion_radius = exclusion_radius(d, path);
@@ -676,6 +696,7 @@ class SceneBuilder {
   std::filesystem::path base_dir_;  // relative file names start here
   std::vector<std::string> warnings_;
   std::vector<std::string> mtl_descriptions_;  // materials built from MTL files
+  std::optional<YAML::Node> luminance_node_;   // the first luminance detector, for messages
   std::vector<std::string> unreachable_;       // see note_reach()
   std::size_t reach_meshes_ = 0;
   std::map<std::string, int> names_;

@@ -466,5 +466,48 @@ detectors: [{name: under, position: [0, 0, 0.8], normal: [0, 0, 1]}]
   }
 }
 
+// Luminance detectors: a disc light seen directly has its radiance flux / (pi^2 r^2); a
+// grey floor lit by a point light and the disc has rho E / pi, E the direct illuminance
+// at the point seen (I cos / d^2 and the disc's integral).
+TEST(Luminance, OfALightAndOfALitLambertianFloor) {
+  const char* text = R"(materials: {grey: {type: lambert, reflectance: 0.5}}
+surfaces: [{type: rect, center: [0, 0, 0], u: [5, 0, 0], v: [0, 5, 0], material: grey}]
+lights:
+  - {type: point, position: [0, 0, 2], flux: 1000}
+  - {type: disc, center: [3, 0, 2], normal: [0, 0, -1], radius: 0.1, flux: 500}
+detectors:
+  - {type: luminance, name: floor, position: [1, 0, 1], direction: [-0.6, 0, -0.8]}
+  - {type: luminance, name: lamp, position: [3, 0, 1], direction: [0, 0, 1]}
+simulation: {estimator: backward}
+)";
+  const SceneFile f = load_scene_text(text, "lum.yaml");
+  const double L_disc = f.scene.lights[1].radiance();
+  const Vec3 seen{0.25, 0, 0};  // (1, 0, 1) + 1.25 (-0.6, 0, -0.8)
+  const double E_point =
+      1000 / (4 * kPi) * (2 / length(seen - Vec3{0, 0, 2})) / length_squared(seen - Vec3{0, 0, 2});
+  const double E_disc = testing::integrate_disc({3, 0, 2}, {0, 0, -1}, 0.1, [&](const Vec3& y) {
+    const Vec3 w = y - seen;
+    const double d2 = length_squared(w), c = w.z / std::sqrt(d2);
+    return L_disc * c * c / d2;
+  });
+  const double expected = 0.5 * (E_point + E_disc) / kPi;
+  for (EstimatorKind k : {EstimatorKind::backward, EstimatorKind::complete}) {
+    const RunResult r = run(f, k, 100000);
+    EXPECT_NEAR(r.detectors[1].pol.mean, L_disc, 1e-9 * L_disc) << estimator_name(k);
+    EXPECT_NEAR(r.detectors[1].direct.mean, L_disc, 1e-9 * L_disc) << estimator_name(k);
+    const DetectorResult& d = r.detectors[0];
+    EXPECT_NEAR(d.pol.mean, expected, 4 * d.pol.err + 1e-4 * expected) << estimator_name(k);
+    EXPECT_NEAR(d.pol.mean, expected, 0.01 * expected) << estimator_name(k);
+    EXPECT_EQ(d.direct.mean, 0) << estimator_name(k);  // the floor is not a light
+  }
+  // The local estimate cannot score a pinhole: refused, naming the detector's line.
+  try {
+    load_scene_text(text, "lum.yaml", {{"simulation.estimator", "local"}});
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("lum.yaml:7:"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace stokeslux

@@ -12,7 +12,11 @@ namespace stokeslux {
 struct PointDetector {
   std::string name;
   Vec3 position;
-  Vec3 normal;  // unit
+  Vec3 normal;  // unit; a luminance detector's view direction
+  // illuminance (lx) on the side `normal` faces, or luminance (cd/m^2) of what is seen
+  // along `normal`: the radiance arriving from that direction (backward walks only).
+  enum class Kind { illuminance, luminance } kind = Kind::illuminance;
+  bool luminance() const { return kind == Kind::luminance; }
   // The receiving disc of analog simulation (estimator direct): photons crossing it count.
   double radius = 0.02;
   // Local estimates from points closer than this use the kernel's 1 / r^2 averaged over a

@@ -12,6 +12,14 @@ void BackwardEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& cou
   for (std::size_t k = 0; k < scene_.detectors.size(); ++k) {
     const PointDetector& det = scene_.detectors[k];
     WalkScore score;
+    if (det.luminance()) {
+      walker_.look(det, rng, score, counters);
+      scores.pol[k] += score.pol;
+      scores.scalar[k] += score.scalar;
+      scores.reweighted[k] += score.reweighted;
+      scores.direct[k] += score.direct;
+      continue;
+    }
     const double ratio = options_.reweighted ? 1.0 : 0.0;
     // E = integral of L cos over the hemisphere. Next-event estimation: a point on a light;
     // a point-like light's direct light is the exact part (exact_part), not scored here.

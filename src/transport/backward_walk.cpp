@@ -104,4 +104,20 @@ void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters&
   ++counters.truncated;
 }
 
+void BackwardWalker::look(const PointDetector& det, Rng& rng, WalkScore& score,
+                          PathCounters& counters) const {
+  WalkState s;
+  s.origin = det.position;
+  s.dir = det.normal;
+  // The Stokes frame's reference: the world's z axis projected (x where they are parallel).
+  const Vec3 ref = std::fabs(det.normal.z) < 0.999 ? Vec3{0, 0, 1} : Vec3{1, 0, 0};
+  s.pol = {{1, 0, 0, 0}, make_frame(-s.dir, ref)};
+  s.scalar = 1;
+  s.delta = true;
+  s.from_detector = true;
+  s.chain = -1;  // no mirror images from a pinhole: specular chains are found by hitting
+  s.reweight = options_.reweighted ? 1.0 : 0.0;
+  walk(s, rng, score, counters);
+}
+
 }  // namespace stokeslux

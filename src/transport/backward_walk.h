@@ -57,6 +57,10 @@ class BackwardWalker {
 
   // Follows the path from `s` to its end, adding what it finds.
   void walk(WalkState s, Rng& rng, WalkScore& score, PathCounters& counters) const;
+  // A luminance detector: the radiance arriving at its position from its view direction
+  // (the walk starts along it with importance 1, a delta direction: a light seen directly
+  // counts whole and is its direct part).
+  void look(const PointDetector& det, Rng& rng, WalkScore& score, PathCounters& counters) const;
 
   // Next-event estimation from point x (on `primitive`, normal n) whose importance for
   // light arriving along d_in is given by `response` (d_in -> the arriving importance

@@ -90,6 +90,7 @@ CompleteEstimator::CompleteEstimator(const Scene& scene, const TransportOptions&
   PathCounters counters;
   for (std::size_t k = 0; k < scene.detectors.size(); ++k) {
     const PointDetector& det = scene.detectors[k];
+    if (det.luminance()) continue;
     walker_.connect_via_mirrors(det.position, -1, det.normal, detector_response(det.normal), unused,
                                 point_images_[k], options.reweighted ? 1.0 : 0.0, counters,
                                 BackwardWalker::Images::point_lights);
@@ -106,6 +107,16 @@ void CompleteEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& cou
   std::fill(scores.split_scalar.begin(), scores.split_scalar.end(), 0.0);
   for (std::size_t k = 0; k < scene_.detectors.size(); ++k) {
     const PointDetector& det = scene_.detectors[k];
+    if (det.luminance()) {
+      // The local estimate cannot see a pinhole: its whole luminance is a backward walk.
+      WalkScore look;
+      walker_.look(det, rng, look, counters);
+      scores.pol[k] += look.pol;
+      scores.scalar[k] += look.scalar;
+      scores.reweighted[k] += look.reweighted;
+      scores.direct[k] += look.direct;
+      continue;
+    }
     if (walker_.uses_images()) {
       // Mirror images: lights seen through chains of planar specular facets; those of the
       // point-like lights are the constant computed once.

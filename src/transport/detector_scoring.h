@@ -22,6 +22,7 @@ inline void score_detectors(const Scene& scene, const Vec3& p, int prim, Kernel&
                             HistoryScores& scores, PathCounters& counters) {
   for (std::size_t k = 0; k < scene.detectors.size(); ++k) {
     const PointDetector& det = scene.detectors[k];
+    if (det.luminance()) continue;  // a pinhole: found by backward walks only
     Vec3 w = det.position - p;
     const double d2 = length_squared(w);
     if (d2 == 0) continue;
