@@ -14,10 +14,7 @@ void BackwardEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& cou
     WalkScore score;
     if (det.luminance()) {
       walker_.look(det, rng, score, counters);
-      scores.pol[k] += score.pol;
-      scores.scalar[k] += score.scalar;
-      scores.reweighted[k] += score.reweighted;
-      scores.direct[k] += score.direct;
+      add_walk_score(score, k, scores);
       continue;
     }
     const double ratio = options_.reweighted ? 1.0 : 0.0;
@@ -43,10 +40,7 @@ void BackwardEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& cou
     s.chain = 0;  // the detector connected by images
     s.reweight = ratio;
     walker_.walk(s, rng, score, counters);
-    scores.pol[k] += score.pol;
-    scores.scalar[k] += score.scalar;
-    scores.reweighted[k] += score.reweighted;
-    scores.direct[k] += score.direct;
+    add_walk_score(score, k, scores);
   }
 }
 

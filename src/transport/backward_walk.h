@@ -9,6 +9,7 @@
 
 #include "core/rng.h"
 #include "optics/interaction.h"
+#include "results/history.h"
 #include "results/results.h"
 #include "scene/scene.h"
 
@@ -38,6 +39,14 @@ struct WalkScore {
   double pol = 0, scalar = 0, reweighted = 0;
   double direct = 0;  // the part from light reaching the detector without reflection
 };
+
+// Adds what walks found for detector k to a history's scores.
+inline void add_walk_score(const WalkScore& w, std::size_t k, HistoryScores& s) {
+  s.pol[k] += w.pol;
+  s.scalar[k] += w.scalar;
+  s.reweighted[k] += w.reweighted;
+  s.direct[k] += w.direct;
+}
 
 class BackwardWalker {
  public:

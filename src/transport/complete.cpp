@@ -111,10 +111,7 @@ void CompleteEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& cou
       // The local estimate cannot see a pinhole: its whole luminance is a backward walk.
       WalkScore look;
       walker_.look(det, rng, look, counters);
-      scores.pol[k] += look.pol;
-      scores.scalar[k] += look.scalar;
-      scores.reweighted[k] += look.reweighted;
-      scores.direct[k] += look.direct;
+      add_walk_score(look, k, scores);
       continue;
     }
     if (walker_.uses_images()) {
