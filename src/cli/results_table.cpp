@@ -43,10 +43,8 @@ std::vector<std::string> table_column_keys() {
 std::string results_table(const Scene& scene, const RunResult& r,
                           const std::vector<std::string>& columns) {
   const TransportOptions& t = r.settings.transport;
-  std::vector<bool> in_grid(r.detectors.size(), false);
-  for (const DetectorGrid& g : scene.grids)
-    for (std::size_t k = g.first; k < g.first + static_cast<std::size_t>(g.nx) * g.ny; ++k)
-      in_grid[k] = true;
+  const std::vector<int> grid_of = grid_of_detectors(scene);
+  const auto in_grid = [&](std::size_t k) { return grid_of[k] >= 0; };
   // Every column the run can show, each with its key, heading and cells: the tabled
   // quantities (results/quantities.h), then R and the FOM.
   struct Column {
@@ -58,7 +56,7 @@ std::string results_table(const Scene& scene, const RunResult& r,
   for (const Quantity* q : table_quantities(r)) {
     Column c{q->key, {table_heading(*q)}};
     for (std::size_t i = 0; i < r.detectors.size(); ++i)
-      if (!in_grid[i]) {
+      if (!in_grid(i)) {
         const Estimate e = table_value(*q, r.detectors[i], r);
         c.cells.push_back(format_with_error(e.mean, e.err));
       }
@@ -66,7 +64,7 @@ std::string results_table(const Scene& scene, const RunResult& r,
   }
   Column rc{"R", {"R (%)"}}, fom{"FOM", {"FOM (1/s)"}};
   for (std::size_t i = 0; i < r.detectors.size(); ++i)
-    if (!in_grid[i]) {
+    if (!in_grid(i)) {
       const double R = relative_error(r.detectors[i], t.polarized);
       rc.cells.push_back(fmt::format("{:.3g}", 100 * R));
       fom.cells.push_back(fmt::format("{:.3g}", figure_of_merit(R, r.seconds)));
@@ -75,7 +73,7 @@ std::string results_table(const Scene& scene, const RunResult& r,
   all.push_back(fom);
   Column names{"detector", {"detector"}};
   for (std::size_t i = 0; i < r.detectors.size(); ++i)
-    if (!in_grid[i]) names.cells.push_back(scene.detectors[i].name);
+    if (!in_grid(i)) names.cells.push_back(scene.detectors[i].name);
   for (Column* c : {&names})
     for (const std::string& x : c->cells)
       c->width = std::max(c->width, display_width(x));
@@ -118,7 +116,7 @@ std::string results_table(const Scene& scene, const RunResult& r,
   }
   std::string lum;
   for (std::size_t i = 0; i < scene.detectors.size(); ++i)
-    if (!in_grid[i] && scene.detectors[i].luminance())
+    if (!in_grid(i) && scene.detectors[i].luminance())
       lum += (lum.empty() ? "" : ", ") + scene.detectors[i].name;
   if (!lum.empty())
     s += fmt::format("(luminance detectors, their values in cd/m^2, not lx: {})\n", lum);
@@ -236,12 +234,7 @@ std::vector<std::string> failed_checks(const Scene& scene, const RunResult& r) {
     return describe(scene.detectors[i].name, r.detectors[i].checks);
   };
   std::vector<std::string> out;
-  std::vector<int> grid_of(r.detectors.size(), -1);
-  for (std::size_t g = 0; g < scene.grids.size(); ++g)
-    for (std::size_t k = scene.grids[g].first;
-         k < scene.grids[g].first + static_cast<std::size_t>(scene.grids[g].nx) * scene.grids[g].ny;
-         ++k)
-      grid_of[k] = static_cast<int>(g);
+  const std::vector<int> grid_of = grid_of_detectors(scene);
   for (std::size_t i = 0; i < r.detectors.size(); ++i)
     if (grid_of[i] < 0 && !r.detectors[i].checks.passed) out.push_back(line(i));
   // dE's, in one line: where its largest differences are few, its error is less certain

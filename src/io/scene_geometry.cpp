@@ -60,11 +60,9 @@ nlohmann::ordered_json scene_geometry_json(const Scene& scene) {
   nlohmann::ordered_json lights = nlohmann::ordered_json::array();
   for (const Light& l : scene.lights)
     lights.push_back({{"type", describe_light(l).kind}, {"position", point(l.center)}});
-  std::vector<bool> in_grid(scene.detectors.size(), false);
+  const std::vector<int> grid_of = grid_of_detectors(scene);
   nlohmann::ordered_json grids = nlohmann::ordered_json::array();
   for (const DetectorGrid& g : scene.grids) {
-    for (std::size_t k = g.first; k < g.first + static_cast<std::size_t>(g.nx) * g.ny; ++k)
-      in_grid[k] = true;
     grids.push_back({{"name", g.name},
                      {"outline", nlohmann::ordered_json::array(
                                      {point(g.corner), point(g.corner + g.u),
@@ -72,7 +70,7 @@ nlohmann::ordered_json scene_geometry_json(const Scene& scene) {
   }
   nlohmann::ordered_json detectors = nlohmann::ordered_json::array();
   for (std::size_t k = 0; k < scene.detectors.size(); ++k)
-    if (!in_grid[k])
+    if (grid_of[k] < 0)
       detectors.push_back({{"name", scene.detectors[k].name},
                            {"position", point(scene.detectors[k].position)},
                            {"normal", point(scene.detectors[k].normal)}});

@@ -12,15 +12,6 @@ namespace stokeslux {
 
 namespace {
 
-// Whether detector k is a point of a grid (grids are summarized by their metrics).
-std::vector<bool> grid_points(const Scene& scene) {
-  std::vector<bool> in(scene.detectors.size(), false);
-  for (const DetectorGrid& g : scene.grids)
-    for (std::size_t k = g.first; k < g.first + static_cast<std::size_t>(g.nx) * g.ny; ++k)
-      in[k] = true;
-  return in;
-}
-
 std::string pm(const Estimate& e) {
   return format_with_error(e.mean, e.err);
 }
@@ -59,10 +50,10 @@ std::string sweep_markdown(const Scene& scene, const Sweep& sweep) {
   for (std::size_t i = 0; i < quantities.size() + 2; ++i)
     s += " --- |";
   s += "\n";
-  const std::vector<bool> in_grid = grid_points(scene);
+  const std::vector<int> grid_of = grid_of_detectors(scene);
   for (const SweepPoint& p : sweep.points)
     for (std::size_t i = 0; i < p.result.detectors.size(); ++i) {
-      if (in_grid[i]) continue;  // in the grids' table below, and in sweep.json
+      if (grid_of[i] >= 0) continue;  // in the grids' table below, and in sweep.json
       s += fmt::format("| {} | {} |", p.value, scene.detectors[i].name);
       for (const Quantity* q : quantities) {
         const Estimate e = table_value(*q, p.result.detectors[i], p.result);
@@ -115,7 +106,7 @@ std::string sweep_csv(const Scene& scene, const Sweep& sweep) {
     for (const char* metric : kMetrics)
       s += fmt::format("{0}_{1},{0}_{1}_err,", metric, m);
   s += "estimator,histories,seconds\n";
-  const std::vector<bool> in_grid = grid_points(scene);
+  const std::vector<int> grid_of = grid_of_detectors(scene);
   const std::size_t n_metric_cells = 2 * 2 * std::size(kMetrics);
   for (const SweepPoint& p : sweep.points) {
     const auto tail = [&] {
@@ -123,7 +114,7 @@ std::string sweep_csv(const Scene& scene, const Sweep& sweep) {
                          p.result.histories, p.result.seconds);
     };
     for (std::size_t i = 0; i < p.result.detectors.size(); ++i) {
-      if (in_grid[i]) continue;
+      if (grid_of[i] >= 0) continue;
       const DetectorResult& d = p.result.detectors[i];
       const PointDetector& det = scene.detectors[i];
       s += fmt::format("{},{},point,{},{},{},{},", csv_cell(sweep.key), csv_cell(p.value),

@@ -58,6 +58,17 @@ LightPoint Scene::sample_area_light_point(double u_light, double u1, double u2) 
   return p;
 }
 
+std::vector<int> grid_of_detectors(const Scene& scene) {
+  std::vector<int> of(scene.detectors.size(), -1);
+  for (std::size_t g = 0; g < scene.grids.size(); ++g) {
+    const DetectorGrid& grid = scene.grids[g];
+    for (std::size_t k = grid.first; k < grid.first + static_cast<std::size_t>(grid.nx) * grid.ny;
+         ++k)
+      of[k] = static_cast<int>(g);
+  }
+  return of;
+}
+
 bool surface_bounds(const Scene& scene, Vec3& lo, Vec3& hi) {
   lo = {kInfinity, kInfinity, kInfinity};
   hi = -lo;

@@ -124,6 +124,10 @@ struct Scene {
   }
 };
 
+// For each detector, the index of the grid it is a point of, -1 for a detector of its own
+// (outputs summarize grids by their metrics).
+std::vector<int> grid_of_detectors(const Scene& scene);
+
 // The smallest axis-aligned box holding every surface (lights' bodies left out); false if
 // the scene has none.
 bool surface_bounds(const Scene& scene, Vec3& lo, Vec3& hi);

@@ -43,10 +43,7 @@ std::vector<std::string> detector_warnings(const Scene& scene) {
   std::vector<std::string> out;
   std::size_t grid_inside = 0, grid_close = 0;
   std::string first_grid;
-  std::vector<bool> in_grid(scene.detectors.size(), false);
-  for (const DetectorGrid& g : scene.grids)
-    for (std::size_t k = g.first; k < g.first + static_cast<std::size_t>(g.nx) * g.ny; ++k)
-      in_grid[k] = true;
+  const std::vector<int> grid_of = grid_of_detectors(scene);
   for (std::size_t k = 0; k < scene.detectors.size(); ++k) {
     const PointDetector& d = scene.detectors[k];
     int back = 0, hits = 0;
@@ -63,7 +60,7 @@ std::vector<std::string> detector_warnings(const Scene& scene) {
     const bool inside = 2 * back > kDirections;
     const bool close = nearest < 1e-3;
     if (!inside && !close) continue;
-    if (in_grid[k]) {
+    if (grid_of[k] >= 0) {
       grid_inside += inside;
       grid_close += close;
       if (first_grid.empty()) first_grid = d.name;
