@@ -84,7 +84,7 @@ class SceneBuilder {
             "lights.{} ({}): {:.0f} % of its flux is stopped at once, by a surface closer than "
             "1 cm or by the back of a one-sided surface: is it above the ceiling or inside a "
             "wall?",
-            i, describe_light(out.scene.lights[i]).kind, 100 * blocked));
+            i, light_kind_name(out.scene.lights[i].kind), 100 * blocked));
     }
     limit_chain_depth(out);
     out.warnings = warnings_;

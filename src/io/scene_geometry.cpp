@@ -59,7 +59,7 @@ nlohmann::ordered_json scene_geometry_json(const Scene& scene) {
             {point(m.vertices[t[0]]), point(m.vertices[t[1]]), point(m.vertices[t[2]])}));
   nlohmann::ordered_json lights = nlohmann::ordered_json::array();
   for (const Light& l : scene.lights)
-    lights.push_back({{"type", describe_light(l).kind}, {"position", point(l.center)}});
+    lights.push_back({{"type", light_kind_name(l.kind)}, {"position", point(l.center)}});
   const std::vector<int> grid_of = grid_of_detectors(scene);
   nlohmann::ordered_json grids = nlohmann::ordered_json::array();
   for (const DetectorGrid& g : scene.grids) {

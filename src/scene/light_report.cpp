@@ -41,8 +41,22 @@ double spread(const std::vector<double>& I, double fraction) {
 
 }  // namespace
 
+const char* light_kind_name(LightKind kind) {
+  switch (kind) {
+    case LightKind::disc:
+      return "disc";
+    case LightKind::rect:
+      return "rect";
+    case LightKind::point:
+      return "point";
+    default:
+      return "luminaire";
+  }
+}
+
 LightReport describe_light(const Light& light) {
   LightReport r;
+  r.kind = light_kind_name(light.kind);
   r.flux = light.flux;
   r.position = light.center;
   const auto intensity = [&](const Vec3& w) { return light.flux * light.emission_kernel(w); };
@@ -50,7 +64,6 @@ LightReport describe_light(const Light& light) {
   switch (light.kind) {
     case LightKind::disc:
     case LightKind::rect: {
-      r.kind = light.kind == LightKind::disc ? "disc" : "rect";
       r.area = light.area();
       r.luminance = light.radiance();
       r.size_u = light.kind == LightKind::disc ? 2 * light.radius : 2 * light.half_u;
@@ -67,7 +80,6 @@ LightReport describe_light(const Light& light) {
       break;
     }
     case LightKind::point:
-      r.kind = "point";
       axis = {0, 0, -1};
       plane[0] = {1, 0, 0};
       plane[1] = {0, 1, 0};
@@ -75,7 +87,6 @@ LightReport describe_light(const Light& light) {
       r.i_max_direction = axis;
       break;
     case LightKind::luminaire: {
-      r.kind = "luminaire";
       const Photometry& p = *light.photometry;
       r.file = &p.info;
       r.table_flux = p.flux();

@@ -33,6 +33,8 @@ struct LightReport {
 };
 
 LightReport describe_light(const Light& light);
+// "disc", "rect", "point" or "luminaire" (the scene file's type), without the report's work.
+const char* light_kind_name(LightKind kind);
 
 // The share of light `index`'s flux whose first flight ends within 1 cm or on the back of
 // a one-sided, non-transmitting surface, from `samples` emitted rays (deterministic).
