@@ -3,7 +3,8 @@
 # Lambertian 0.3, GGX roughness 0.05), white walls and ceiling, and a window of glass
 # (a thin pane, n = 1.52) 4 m x 1.5 m in the south wall, outside which there is nothing
 # (light that crosses it leaves the scene). Evaluated on the EN 12464-1 work plane at
-# 0.75 m (a 0.5 m border left out), a desk point and a point on the board wall.
+# 0.75 m (a 0.5 m border left out), a desk point, a point on the board wall, and the
+# glare (UGR) a pupil at the back sees looking at the board.
 materials:
   floor:   {type: coated_diffuse, ior: 1.5, roughness: 0.05, diffuse_reflectance: 0.3}
   white:   {type: lambert, reflectance: 0.8}
@@ -35,6 +36,8 @@ detectors:
   - {type: grid, name: workplane, corner: [0.5, 0.5, 0.75], u: [7, 0, 0], v: [0, 5, 0], nx: 28, ny: 20}
   - {name: desk, position: [4, 3, 0.75], normal: [0, 0, 1]}
   - {name: board, position: [4, 5.99, 1.5], normal: [0, -1, 0]}
+  # A seated pupil at the back (eye at 1.2 m) looking at the board: discomfort glare (UGR).
+  - {type: glare, name: pupil, position: [4, 0.8, 1.2], direction: [0, 1, 0]}
 
 simulation:
   histories: 100000

@@ -10,6 +10,7 @@
 #include "cli/usage_error.h"
 #include "io/output_file.h"
 #include "io/scene_geometry.h"
+#include "scene/glare.h"
 #include "scene/scene_check.h"
 
 namespace stokeslux {
@@ -42,6 +43,22 @@ int check(const CheckArgs& a) {
   for (const std::string& m : file.mtl_materials)
     fmt::print("material {} (from the MTL file)\n", m);
   fmt::print("{}", light_table(scene));
+  for (const GlareObserver& o : scene.observers) {
+    // What the UGR's sum needs is known before the run; the background comes from it.
+    const GlareView v = glare_view(scene, o);
+    const PointDetector& eye = scene.detectors[o.detector];
+    int seen = 0;
+    for (const GlareSource& g : v.sources)
+      seen += g.seen == GlareSource::Seen::counted;
+    fmt::print(
+        "glare observer {} at ({:g}, {:g}, {:g}) looking ({:.3g}, {:.3g}, {:.3g}): {} of {} "
+        "lights seen, sum of L^2 omega / p^2 {:.4g}{}\n",
+        o.name, eye.position.x, eye.position.y, eye.position.z, eye.normal.x, eye.normal.y,
+        eye.normal.z, seen, v.sources.size(), v.sum,
+        v.outside_validity > 0
+            ? fmt::format(" ({} outside the formula's 3e-4 to 0.1 sr)", v.outside_validity)
+            : std::string());
+  }
   // The scene's own warnings were printed as it was read; the detectors' follow.
   std::vector<std::string> warnings = file.warnings;
   for (const std::string& w : detector_warnings(scene)) {

@@ -37,8 +37,12 @@ TEST(CheckCommand, TheClassroomExample) {
   const auto r = run_stokeslux("check " + std::string(STOKESLUX_SOURCE_DIR) +
                                "/examples/classroom/classroom.yaml --out " + dir.string());
   ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_NE(r.output.find("10 surfaces, 0 meshes (0 triangles, 0 open edges), 4 lights, 2 "
+  EXPECT_NE(r.output.find("10 surfaces, 0 meshes (0 triangles, 0 open edges), 4 lights, 3 "
                           "detectors, 1 grids (560 points)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("glare observer pupil at (4, 0.8, 1.2) looking (0, 1, 0): 4 of 4 lights "
+                          "seen"),
             std::string::npos)
       << r.output;
   EXPECT_EQ(r.output.find("stokeslux: warning"), std::string::npos) << r.output;

@@ -1,6 +1,7 @@
 #include "cli/results_table.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <fmt/format.h>
 
@@ -16,6 +17,54 @@ namespace {
 std::size_t display_width(const std::string& s) {
   return static_cast<std::size_t>(
       std::count_if(s.begin(), s.end(), [](char c) { return (c & 0xC0) != 0x80; }));
+}
+
+// E by light, a column per light, at the detectors that are not grid points: each cell
+// the light's whole part with its error and, for a point-like light, its direct part
+// (exact) in brackets. As many lights as fit `width`; the rest are in the results JSON.
+std::string light_breakdown_table(const Scene& scene, const RunResult& r, std::size_t width) {
+  std::vector<std::size_t> rows;
+  for (std::size_t i = 0; i < r.detectors.size(); ++i)
+    if (!r.detectors[i].by_light.empty()) rows.push_back(i);
+  if (rows.empty()) return "";
+  std::vector<std::vector<std::string>> cols;  // [0]: names; then a column per light
+  cols.push_back({"detector"});
+  for (std::size_t i : rows)
+    cols[0].push_back(scene.detectors[i].name);
+  for (std::size_t j = 0; j < scene.lights.size(); ++j) {
+    std::vector<std::string> c{fmt::format("light {}", j)};
+    for (std::size_t i : rows) {
+      const Estimate& e = r.detectors[i].by_light[j];
+      std::string cell = format_with_error(e.mean, e.err);
+      if (j < r.direct_by_light.size() && !r.direct_by_light[j].empty())
+        cell += fmt::format(" ({:.5g})", r.direct_by_light[j][i]);
+      c.push_back(cell);
+    }
+    cols.push_back(c);
+  }
+  std::vector<std::size_t> w(cols.size(), 0);
+  for (std::size_t c = 0; c < cols.size(); ++c)
+    for (const std::string& x : cols[c])
+      w[c] = std::max(w[c], display_width(x));
+  std::size_t n = 1, used = w[0];
+  while (n < cols.size() && used + 2 + w[n] <= width)
+    used += 2 + w[n++];
+  const bool polarized = r.settings.transport.polarized;
+  std::string s =
+      fmt::format("{} by light (lx; a point-like light's direct part, exact, in brackets):\n",
+                  polarized ? "E_pol" : "E_scalar");
+  for (std::size_t row = 0; row < cols[0].size(); ++row) {
+    for (std::size_t c = 0; c < n; ++c) {
+      const std::string& x = cols[c][row];
+      const std::string pad(w[c] - display_width(x), ' ');
+      s += c == 0 ? x + pad : "  " + pad + x;
+    }
+    s += "\n";
+  }
+  if (n < cols.size())
+    s += fmt::format("(lights {} to {} not shown, to fit {} characters: they are in --out)\n",
+                     n - 1, cols.size() - 2, width);
+  return s;
 }
 
 }  // namespace
@@ -129,6 +178,7 @@ std::string results_table(const Scene& scene, const RunResult& r,
         "KEY,..., and every value is in --out)\n",
         kWidth, list);
   }
+  s += light_breakdown_table(scene, r, kWidth);
   for (std::size_t g = 0; g < r.grids.size(); ++g) {
     const GridResult& m = r.grids[g];
     auto line = [&](const char* what, const GridMetrics& x) {
@@ -141,6 +191,22 @@ std::string results_table(const Scene& scene, const RunResult& r,
                      scene.grids[g].ny);
     if (t.polarized) s += line("with polarization   ", m.pol);
     if (t.scalar) s += line("without polarization", m.scalar);
+  }
+  for (const GlareResult& g : r.glare) {
+    int counted = 0;
+    for (const GlareSource& x : g.view.sources)
+      counted += x.seen == GlareSource::Seen::counted;
+    s += fmt::format("glare at {} (UGR, CIE 117): ", g.name);
+    s += std::isnan(g.ugr.mean)
+             ? (g.view.sum > 0 ? "not defined (no indirect light reached the eye)"
+                               : "not defined (no luminaire in view)")
+             : fmt::format("UGR {}", format_with_error(g.ugr.mean, g.ugr.err));
+    s += fmt::format("; background {} cd/m^2; {} of {} lights seen",
+                     format_with_error(g.background.mean, g.background.err), counted,
+                     g.view.sources.size());
+    if (g.view.outside_validity > 0)
+      s += fmt::format(" ({} outside the formula's 3e-4 to 0.1 sr)", g.view.outside_validity);
+    s += "\n";
   }
   s += fmt::format(
       "{} histories in {} ({:.3g} histories/s) on {} thread{}; estimator {}, polarization {}, "

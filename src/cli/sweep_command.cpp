@@ -33,7 +33,8 @@ std::vector<std::string> split_values(const std::string& text, const std::string
     return a == std::string::npos ? std::string() : v.substr(a, b - a + 1);
   };
   const std::string v = trim(all);
-  if (!v.empty() && v.front() == '[') {
+  // V1;V2 first: its values may themselves be lists ("[0,0,2];[0,0,3]").
+  if (!v.empty() && v.front() == '[' && v.find(';') == std::string::npos) {
     if (v.back() != ']')
       throw UsageError(fmt::format("--param {}: a list of values must end with ']'", text));
     // Items at the top level of the outer brackets; brackets, braces and quotes nest.

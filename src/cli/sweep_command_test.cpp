@@ -45,6 +45,7 @@ TEST(SweepCommand, SweepsFilesAndListsWithGridMetrics) {
   const fs::path dir = fs::temp_directory_path() / "stokeslux_sweep_values";
   for (const std::string& param :
        {std::string("lights.0.file=downlight_wide.ies,downlight_narrow.ies"),
+        std::string("'lights.0.position=[1.7,2.0,2.95];[1.7,2.0,2.5]'"),
         std::string("'lights.0.position=[[1.7, 2.0, 2.95], [1.7, 2.0, 2.5]]'")}) {
     fs::remove_all(dir);
     const auto r = run_stokeslux("sweep " + office + " --param " + param +

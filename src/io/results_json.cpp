@@ -107,6 +107,17 @@ nlohmann::ordered_json detector_json(const Scene& scene, const RunResult& r, std
                                  : nlohmann::ordered_json(light[i]));
     o["E_direct_by_light"] = by;
   }
+  if (!d.by_light.empty()) {
+    // E (E_pol, or E_scalar without polarized transport) from each light; they add up to E.
+    nlohmann::ordered_json mean = nlohmann::ordered_json::array(),
+                           err = nlohmann::ordered_json::array();
+    for (const Estimate& e : d.by_light) {
+      mean.push_back(e.mean);
+      err.push_back(e.err);
+    }
+    o["E_by_light"] = mean;
+    o["E_by_light_err"] = err;
+  }
   o["checks"] = checks_to_json(d.checks);
   if (d.diff_checks) o["checks"]["dE"] = checks_to_json(*d.diff_checks);
   return o;
@@ -137,6 +148,51 @@ nlohmann::ordered_json grids_json(const Scene& scene, const RunResult& r) {
     grids.push_back(o);
   }
   return grids;
+}
+
+const char* seen_name(GlareSource::Seen s) {
+  switch (s) {
+    case GlareSource::Seen::counted:
+      return "counted";
+    case GlareSource::Seen::behind_eye:
+      return "behind the eye";
+    case GlareSource::Seen::hidden:
+      return "hidden";
+    case GlareSource::Seen::dark:
+      return "dark";
+  }
+  return "";
+}
+
+nlohmann::ordered_json glare_json(const Scene& scene, const RunResult& r) {
+  nlohmann::ordered_json all = nlohmann::ordered_json::array();
+  for (std::size_t k = 0; k < r.glare.size(); ++k) {
+    const GlareResult& g = r.glare[k];
+    const PointDetector& eye = scene.detectors[g.detector];
+    nlohmann::ordered_json o;
+    o["name"] = g.name;
+    o["position"] = vec(eye.position);
+    o["direction"] = vec(eye.normal);
+    o["up"] = vec(scene.observers[k].up);
+    put(o, "UGR", g.ugr);  // null where not defined
+    put(o, "background_luminance", g.background);
+    o["sum"] = g.view.sum;  // of L^2 omega / p^2 over the counted luminaires, exact
+    o["outside_validity"] = g.view.outside_validity;
+    nlohmann::ordered_json sources = nlohmann::ordered_json::array();
+    for (const GlareSource& s : g.view.sources)
+      sources.push_back({{"light", s.light},
+                         {"seen", seen_name(s.seen)},
+                         {"distance", s.distance},
+                         {"sigma", s.sigma},
+                         {"tau", s.tau},
+                         {"luminance", s.luminance},
+                         {"solid_angle", s.solid_angle},
+                         {"position_index", s.position_index},
+                         {"term", s.term}});
+    o["sources"] = sources;
+    all.push_back(o);
+  }
+  return all;
 }
 
 }  // namespace
@@ -191,6 +247,7 @@ nlohmann::ordered_json results_to_json(const Scene& scene, const RunResult& r,
     dets.push_back(detector_json(scene, r, i));
   j["detectors"] = dets;
   j["grids"] = grids_json(scene, r);
+  j["glare"] = glare_json(scene, r);
   return j;
 }
 
@@ -213,7 +270,8 @@ void write_results_json(std::ostream& out, const Scene& scene, const RunResult& 
     out << (i ? ",\n" : "\n") << indented(detector_json(scene, r, i).dump(2), "    ");
   out << (r.detectors.empty() ? "],\n" : "\n  ],\n");
   const std::string grids = indented(grids_json(scene, r).dump(2), "  ");
-  out << "  \"grids\": " << grids.substr(2) << "\n}\n";
+  const std::string glare = indented(glare_json(scene, r).dump(2), "  ");
+  out << "  \"grids\": " << grids.substr(2) << ",\n  \"glare\": " << glare.substr(2) << "\n}\n";
 }
 
 }  // namespace stokeslux

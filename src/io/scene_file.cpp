@@ -43,6 +43,12 @@ class SceneBuilder {
     lights(r_.require(root, "", "lights"), out.scene);
     detectors(r_.require(root, "", "detectors"), out.scene);
     if (root["simulation"]) simulation(root["simulation"], out.settings, out.scene);
+    if (glare_node_ && dark_light_)
+      r_.fail(dark_light_->first, dark_light_->second,
+              fmt::format("a glare observer ('{}') needs the luminous opening of every point-like "
+                          "light, and this one has none: give it opening: {{width, length, "
+                          "height}} or {{diameter, height}} in m",
+                          out.scene.observers.front().name));
     const bool point_like = std::any_of(out.scene.lights.begin(), out.scene.lights.end(),
                                         [](const Light& l) { return !l.has_area(); });
     const EstimatorKind est = out.settings.estimator;
@@ -481,11 +487,12 @@ class SceneBuilder {
           break;
         }
         case 2:
-          r_.check_map(l, path, {"type", "position", "flux", "polarization"});
+          r_.check_map(l, path, {"type", "position", "flux", "polarization", "opening"});
           light = Light::point(point(l, path, "position"), flux());
           break;
         default: {
-          r_.check_map(l, path, {"type", "file", "position", "rotate", "flux", "polarization"});
+          r_.check_map(l, path,
+                       {"type", "file", "position", "rotate", "flux", "polarization", "opening"});
           const YAML::Node file = r_.require(l, path, "file");
           const std::string rel = r_.string(file, join(path, "file"));
           const std::string full = (base_dir_ / rel).string();
@@ -506,8 +513,32 @@ class SceneBuilder {
         }
       }
       if (l["polarization"]) polarization(l["polarization"], join(path, "polarization"), light);
+      if (l["opening"]) light.opening = opening(l["opening"], join(path, "opening"));
+      if (!light.has_area() && light.opening.empty() && !dark_light_) dark_light_ = {l, path};
       scene.lights.push_back(light);
     }
+  }
+
+  // {width, length, height} or {diameter, height} in m: a point-like light's luminous
+  // opening (overrides the photometric file's), for the luminance an observer sees.
+  LuminousOpening opening(const YAML::Node& node, const std::string& path) const {
+    r_.check_map(node, path, {"width", "length", "diameter", "height"});
+    const auto size = [&](const char* key) {
+      return node[key] ? r_.in_range(node[key], join(path, key), 0, 1e3) : 0.0;
+    };
+    LuminousOpening o;
+    o.height = size("height");
+    if (node["diameter"]) {
+      if (node["width"] || node["length"])
+        r_.fail(node, path, "give either a diameter or a width and a length");
+      o.round = true;
+      o.width = size("diameter");
+    } else {
+      o.width = size("width");
+      o.length = size("length");
+    }
+    if (o.empty()) r_.fail(node, path, "the opening has no luminous area");
+    return o;
   }
 
   // {stokes: [1, s1, s2, s3], axis: [x, y, z]}: a normalized Stokes vector in the frame whose
@@ -544,8 +575,9 @@ class SceneBuilder {
       const YAML::Node d = node[i];
       const std::string path = join("detectors", i);
       if (!d.IsMap()) r_.fail(d, path, "expected a map with a position and a normal");
-      const int type =
-          d["type"] ? r_.choice(d["type"], join(path, "type"), {"point", "grid", "luminance"}) : 0;
+      const int type = d["type"] ? r_.choice(d["type"], join(path, "type"),
+                                             {"point", "grid", "luminance", "glare"})
+                                 : 0;
       if (type == 1) {
         grid(d, path, scene, seen);
         continue;
@@ -554,6 +586,8 @@ class SceneBuilder {
       // direction, in cd/m^2.
       if (type == 2)
         r_.check_map(d, path, {"type", "name", "position", "direction"});
+      else if (type == 3)
+        r_.check_map(d, path, {"type", "name", "position", "direction", "up"});
       else
         r_.check_map(d, path, {"type", "name", "position", "normal", "radius", "exclusion_radius"});
       PointDetector det;
@@ -567,6 +601,22 @@ class SceneBuilder {
         if (!luminance_node_) luminance_node_ = d;
         det.kind = PointDetector::Kind::luminance;
         det.normal = r_.direction(r_.require(d, path, "direction"), join(path, "direction"));
+        scene.detectors.push_back(det);
+        continue;
+      }
+      if (type == 3) {
+        // {type: glare, name, position, direction, up}: an observer's eye (UGR); its
+        // detector measures the illuminance at the eye facing the view.
+        det.normal = r_.direction(r_.require(d, path, "direction"), join(path, "direction"));
+        GlareObserver o;
+        o.name = det.name;
+        o.detector = scene.detectors.size();
+        if (d["up"]) o.up = r_.direction(d["up"], join(path, "up"));
+        if (length(cross(o.up, det.normal)) < 1e-6)
+          r_.fail(d["up"] ? d["up"] : d["direction"], join(path, d["up"] ? "up" : "direction"),
+                  "the view must not be vertical: give an `up` across it");
+        if (!glare_node_) glare_node_ = d;
+        scene.observers.push_back(o);
         scene.detectors.push_back(det);
         continue;
       }
@@ -697,7 +747,10 @@ class SceneBuilder {
   std::vector<std::string> warnings_;
   std::vector<std::string> mtl_descriptions_;  // materials built from MTL files
   std::optional<YAML::Node> luminance_node_;   // the first luminance detector, for messages
-  std::vector<std::string> unreachable_;       // see note_reach()
+  std::optional<YAML::Node> glare_node_;       // the first glare observer
+  // The first point-like light without a luminous opening, and its path.
+  std::optional<std::pair<YAML::Node, std::string>> dark_light_;
+  std::vector<std::string> unreachable_;  // see note_reach()
   std::size_t reach_meshes_ = 0;
   std::map<std::string, int> names_;
 };

@@ -83,6 +83,16 @@ std::string sweep_markdown(const Scene& scene, const Sweep& sweep) {
         s += "\n";
       }
   }
+  if (!scene.observers.empty()) {
+    // Glare (CIE 117 UGR) at each observer.
+    s += fmt::format("\n| {} | observer | UGR | background (cd/m^2) |\n| --- | --- | --- | --- |\n",
+                     sweep.key);
+    for (const SweepPoint& p : sweep.points)
+      for (const GlareResult& g : p.result.glare)
+        s += fmt::format("| {} | {} | {} | {} |\n", p.value, g.name,
+                         std::isnan(g.ugr.mean) ? std::string("not defined") : pm(g.ugr),
+                         pm(g.background));
+  }
   s += "\n| " + sweep.key + " | estimator | histories | seconds | histories/s |\n";
   s += "| --- | --- | --- | --- | --- |\n";
   for (const SweepPoint& p : sweep.points)
@@ -105,13 +115,18 @@ std::string sweep_csv(const Scene& scene, const Sweep& sweep) {
   for (const char* m : {"pol", "scalar"})
     for (const char* metric : kMetrics)
       s += fmt::format("{0}_{1},{0}_{1}_err,", metric, m);
-  s += "estimator,histories,seconds\n";
+  // UGR: on a glare observer's row (its detector is the eye).
+  s += "estimator,histories,seconds,UGR,UGR_err\n";
   const std::vector<int> grid_of = grid_of_detectors(scene);
   const std::size_t n_metric_cells = 2 * 2 * std::size(kMetrics);
   for (const SweepPoint& p : sweep.points) {
-    const auto tail = [&] {
-      return fmt::format("{},{},{:.3f}\n", estimator_name(p.result.settings.estimator),
-                         p.result.histories, p.result.seconds);
+    const auto tail = [&](std::size_t detector = SIZE_MAX) {
+      std::string ugr = ",";
+      for (const GlareResult& g : p.result.glare)
+        if (g.detector == detector && !std::isnan(g.ugr.mean))
+          ugr = fmt::format("{:.4g},{:.2g}", g.ugr.mean, g.ugr.err);
+      return fmt::format("{},{},{:.3f},{}\n", estimator_name(p.result.settings.estimator),
+                         p.result.histories, p.result.seconds, ugr);
     };
     for (std::size_t i = 0; i < p.result.detectors.size(); ++i) {
       if (grid_of[i] >= 0) continue;
@@ -127,7 +142,7 @@ std::string sweep_csv(const Scene& scene, const Sweep& sweep) {
         const Estimate e = q.get(d);
         s += fmt::format("{:.{}g},{:.3g},", e.mean, q.digits, e.err);
       }
-      s += std::string(n_metric_cells, ',') + tail();
+      s += std::string(n_metric_cells, ',') + tail(i);
     }
     const TransportOptions& t = p.result.settings.transport;
     for (std::size_t g = 0; g < scene.grids.size() && g < p.result.grids.size(); ++g) {

@@ -5,9 +5,11 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "results/simulation.h"
+#include "scene/glare.h"
 
 namespace stokeslux {
 
@@ -45,6 +47,10 @@ struct DetectorResult {
   TallyChecks checks;
   // dE's (runs with both transports; results/checks.h says how they differ from E's).
   std::optional<TallyChecks> diff_checks;
+  // E (E_pol, or E_scalar without polarized transport) from each light, in the scene's
+  // order, adding up to E (rounding aside); empty where the run has no breakdown
+  // (Scene's light_breakdown_rows: one light, grid points).
+  std::vector<Estimate> by_light;
 };
 
 // dE / E_scalar, the relative effect of polarization, with its standard error (first-order
@@ -94,6 +100,18 @@ struct GridResult {
   TallyChecks checks;  // of the per-history grid average of E
 };
 
+// A glare observer's rating (scene/glare.h). The background luminance is the eye's
+// indirect illuminance (E - E_direct at its detector) over pi, with that estimate's error;
+// the rating's error is propagated from it (the sum over the luminaires is exact):
+// err(UGR) = 8 / ln 10 * err(E_ind) / E_ind.
+struct GlareResult {
+  std::string name;
+  std::size_t detector = 0;
+  Estimate ugr;         // NaN where not defined (no luminaire seen, no indirect light)
+  Estimate background;  // L_b, cd/m^2
+  GlareView view;
+};
+
 struct RunResult {
   std::uint64_t histories = 0;
   double seconds = 0;
@@ -102,6 +120,7 @@ struct RunResult {
   StopReason stop_reason = StopReason::histories;
   std::vector<DetectorResult> detectors;  // in the order of Scene::detectors
   std::vector<GridResult> grids;          // in the order of Scene::grids
+  std::vector<GlareResult> glare;         // in the order of Scene::observers
   bool has_local_part = false;            // local_pol / local_scalar are filled
 
   // The estimate contains the pure local estimate as a part worth showing beside it.

@@ -144,6 +144,15 @@ bool add_history(const HistoryScores& h, LocalPart local, const std::vector<Dete
     column[layout.column(Channel::scalar)] = scalar / n;
     tallies.add(n_det + g, column.data());
   }
+  // The breakdown by light, after the grids: each entry a bin of its own whose primary
+  // channel holds it (the others zero, not read).
+  const std::size_t first = n_det + grids.size();
+  const int primary = layout.column(layout.primary());
+  for (std::size_t e = 0; e < h.by_light.size(); ++e) {
+    column.fill(0);
+    column[primary] = h.by_light[e];
+    tallies.add(first + e, column.data());
+  }
   return finite;
 }
 

@@ -141,7 +141,8 @@ struct ScoreRows {
 };
 
 // Adds one history to `tallies`: a bin per detector, then one per grid whose pol and
-// scalar channels take the history's average over the grid's points. Returns false if a
+// scalar channels take the history's average over the grid's points, then one per entry of
+// its breakdown by light (HistoryScores::by_light) in its primary channel. Returns false if a
 // score is not finite (a bug: the tallies are then not to be used).
 bool add_history(const HistoryScores& h, LocalPart local, const std::vector<DetectorGrid>& grids,
                  TallyArray& tallies);

@@ -10,6 +10,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <numbers>
 #include <thread>
 
 #include <fmt/format.h>
@@ -270,10 +271,24 @@ HistoryScores replay_history(const Scene& scene, const SimulationSettings& sim,
                              const EstimatorMaker& maker) {
   const std::unique_ptr<Estimator> estimator =
       maker ? maker(scene, sim) : make_estimator(sim.estimator, scene, sim.transport);
-  HistoryScores scores(scene.detectors.size());
+  HistoryScores scores = history_scores_for(scene);
   Rng rng(sim.seed, history);
   estimator->trace(rng, scores, counters);
   return scores;
+}
+
+GlareResult rate_glare(const Scene& scene, const GlareObserver& o, const DetectorResult& eye) {
+  constexpr double kPi = std::numbers::pi;
+  GlareResult g;
+  g.name = o.name;
+  g.detector = o.detector;
+  g.view = glare_view(scene, o);
+  g.background = {eye.indirect.mean / kPi, eye.indirect.err / kPi};
+  g.ugr.mean = unified_glare_rating(g.view.sum, g.background.mean);
+  // UGR = 8 log10(...) - 8 log10(L_b): d UGR / d L_b = -8 / (ln 10 L_b).
+  g.ugr.err = std::isnan(g.ugr.mean) ? std::numeric_limits<double>::quiet_NaN()
+                                     : 8 / std::log(10.0) * eye.indirect.err / eye.indirect.mean;
+  return g;
 }
 
 GridMetrics grid_metrics(const DetectorGrid& g, const std::vector<DetectorResult>& points,
@@ -303,7 +318,10 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
                          : make_estimator(sim.estimator, scene, sim.transport);
   const int threads = settings.threads > 0 ? settings.threads : omp_get_num_procs();
   const std::size_t n_det = scene.detectors.size();
-  const std::size_t n_tally = n_det + scene.grids.size();  // grid averages after the points
+  // Grid averages after the points, then the breakdown by light.
+  const HistoryScores blank = history_scores_for(scene);
+  const std::size_t n_light_bins = blank.by_light.size();
+  const std::size_t n_tally = n_det + scene.grids.size() + n_light_bins;
   const LocalPart local = local_part(sim.estimator);
   const TallyLayout layout = run_layout(sim);
   const Channel target = target_channel(sim, layout);
@@ -320,7 +338,7 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   const auto trace_start = std::chrono::steady_clock::now();
   ChunkMerger merger(layout, n_tally, pool_limit(threads, layout, n_tally), total, counters,
                      history, trace_start);
-  std::vector<HistoryScores> scratch(threads, HistoryScores(n_det));
+  std::vector<HistoryScores> scratch(threads, blank);
 
   const std::uint64_t max_n = sim.max_histories();
   const std::uint64_t n_chunks = (max_n + kChunk - 1) / kChunk;
@@ -500,6 +518,21 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
         {grid_metrics(scene.grids[g], r.detectors, avg(Channel::pol), true),
          grid_metrics(scene.grids[g], r.detectors, avg(Channel::scalar), false),
          check_tally(total, n_det + g, done, r.seconds, seconds_since(trace_start), history)});
+  }
+  for (const GlareObserver& o : scene.observers)
+    r.glare.push_back(rate_glare(scene, o, r.detectors[o.detector]));
+  // E by light: each entry's bin after the grids'.
+  const std::size_t first_light_bin = n_det + scene.grids.size();
+  for (std::size_t k = 0; k < n_det && n_light_bins > 0; ++k) {
+    if (blank.light_row_of[k] < 0) continue;
+    std::vector<Estimate>& by = r.detectors[k].by_light;
+    for (int j = 0; j < blank.lights; ++j) {
+      const std::size_t bin =
+          first_light_bin + static_cast<std::size_t>(blank.light_row_of[k]) * blank.lights + j;
+      Estimate x = estimate(total.sum(bin, layout.primary()), done);
+      x.mean += total.offset(bin, layout.primary());
+      by.push_back(x);
+    }
   }
   return r;
 }

@@ -71,6 +71,9 @@ HistoryScores replay_history(const Scene& scene, const SimulationSettings& sim,
 GridMetrics grid_metrics(const DetectorGrid& g, const std::vector<DetectorResult>& points,
                          const Estimate& average, bool polarized);
 
+// Observer o's UGR from what it sees and its detector's result (its indirect part).
+GlareResult rate_glare(const Scene& scene, const GlareObserver& o, const DetectorResult& eye);
+
 LocalPart local_part(EstimatorKind k);
 
 // Where trace_histories stopped: `end` is the first history not traced; `bad`: it scored

@@ -407,8 +407,21 @@ detectors:
       EXPECT_EQ(d.pol.err, 0) << det.name;
       EXPECT_EQ(d.direct.err, 0) << det.name;
       EXPECT_NEAR(parts, expected, 1e-12 * expected) << det.name;
+      // The breakdown by light: all of it direct here, exact.
+      ASSERT_EQ(d.by_light.size(), 4u) << det.name;
+      for (std::size_t j = 0; j < 4; ++j) {
+        EXPECT_NEAR(d.by_light[j].mean, rb.direct_by_light[j][i], 1e-12 * expected) << det.name;
+        EXPECT_EQ(d.by_light[j].err, 0) << det.name;
+      }
       // The grey ceiling adds light, with an error; the direct part is the same.
       const DetectorResult& g = rg.detectors[i];
+      double sum = 0;
+      for (std::size_t j = 0; j < 4; ++j) {
+        sum += g.by_light[j].mean;
+        EXPECT_GT(g.by_light[j].mean, rg.direct_by_light[j][i]) << det.name;
+        EXPECT_GT(g.by_light[j].err, 0) << det.name;
+      }
+      EXPECT_NEAR(sum, g.pol.mean, 1e-9 * g.pol.mean) << det.name << " " << estimator_name(k);
       EXPECT_EQ(g.direct.mean, d.direct.mean) << det.name;
       EXPECT_GT(g.pol.mean, 1.05 * d.pol.mean) << det.name;
       EXPECT_GT(g.pol.err, 0) << det.name;
@@ -417,6 +430,59 @@ detectors:
   // The estimators agree on the grey ceiling's indirect light.
   testing::expect_agreement(run(grey, EstimatorKind::local, 40000),
                             run(grey, EstimatorKind::backward, 20000), "grey ceiling");
+}
+
+// E by light in a scene with every kind of path: two area lights and a point light, a
+// specular floor (mirror images, complete's specular passes), a glossy wall and a luminance
+// detector. In every estimator each detector's parts add up to its E, and the estimators
+// agree on each part.
+TEST(Lights, TheBreakdownByLightAddsUpToEInEveryEstimator) {
+  const char* text = R"(materials:
+  glass: {type: fresnel, ior: 1.5}
+  grey: {type: lambert, reflectance: 0.6}
+  gloss: {type: mix, specular_fraction: 0.5, ior: 1.5, diffuse_reflectance: 0.5}
+surfaces:
+  - {type: box, min: [-2, -2, 0], max: [2, 2, 3], material: grey, facing: inward}
+  - {type: rect, center: [0, 0, 0.001], u: [1.9, 0, 0], v: [0, 1.9, 0], material: glass}
+  - {type: rect, center: [1.99, 0, 1.5], u: [0, 0, 1], v: [0, 1.5, 0], material: gloss}
+lights:
+  - {type: rect, center: [-1, 0, 2.99], u: [0.2, 0, 0], v: [0, -0.2, 0], flux: 1000}
+  - {type: disc, center: [1, 1, 2.99], normal: [0, 0, -1], radius: 0.1, flux: 500}
+  - {type: point, position: [0.5, -1, 2.5], flux: 800}
+detectors:
+  - {name: floor, position: [0, 0, 0.8], normal: [0, 0, 1]}
+  - {name: wall, position: [-1.99, 0.3, 1.2], normal: [1, 0, 0]}
+  - {name: eye, type: luminance, position: [0, -1.5, 1.2], direction: [0, 1, -0.4]}
+simulation: {seed: 5, polarization: both, estimator: complete}
+)";
+  const SceneFile f = load_scene_text(text, "three.yaml");
+  std::vector<RunResult> runs;
+  for (EstimatorKind k : {EstimatorKind::local, EstimatorKind::complete, EstimatorKind::backward,
+                          EstimatorKind::direct}) {
+    const SceneFile g = k == EstimatorKind::local || k == EstimatorKind::direct
+                            ? load_scene_text(text, "three.yaml",
+                                              {{"detectors",
+                                                "[{name: floor, position: [0, 0, "
+                                                "0.8], normal: [0, 0, 1]}]"}})
+                            : f;
+    const RunResult r = run(g, k, k == EstimatorKind::direct ? 200000 : 8000);
+    for (std::size_t i = 0; i < r.detectors.size(); ++i) {
+      const DetectorResult& d = r.detectors[i];
+      ASSERT_EQ(d.by_light.size(), 3u) << estimator_name(k);
+      double sum = 0;
+      for (const Estimate& e : d.by_light)
+        sum += e.mean;
+      EXPECT_NEAR(sum, d.pol.mean, 1e-9 * d.pol.mean + 1e-12)
+          << g.scene.detectors[i].name << " " << estimator_name(k);
+      EXPECT_GT(d.pol.mean, 0) << g.scene.detectors[i].name << " " << estimator_name(k);
+    }
+    if (k == EstimatorKind::complete || k == EstimatorKind::backward) runs.push_back(r);
+  }
+  for (std::size_t i = 0; i < runs[0].detectors.size(); ++i)
+    for (std::size_t j = 0; j < 3; ++j) {
+      const Estimate a = runs[0].detectors[i].by_light[j], b = runs[1].detectors[i].by_light[j];
+      EXPECT_NEAR(a.mean, b.mean, 4 * std::hypot(a.err, b.err) + 1e-9) << i << " light " << j;
+    }
 }
 
 // EN 12464-1's maintenance factor: every light's flux, so every value, times it.

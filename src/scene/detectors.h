@@ -35,4 +35,13 @@ struct DetectorGrid {
   std::size_t first = 0;  // index of point (0, 0) in Scene::detectors; (i, j) is first + i * ny + j
 };
 
+// A glare observer (UGR, scene/glare.h): an eye at a detector's position looking along
+// its normal, `up` giving the vertical of the view. The detector measures the illuminance
+// at the eye on the plane facing the view, whose indirect part is the background.
+struct GlareObserver {
+  std::string name;
+  std::size_t detector = 0;  // index in Scene::detectors (same name)
+  Vec3 up{0, 0, 1};          // unit, not parallel to the view
+};
+
 }  // namespace stokeslux

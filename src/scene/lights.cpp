@@ -47,8 +47,17 @@ Light Light::luminaire(const Vec3& position, const Vec3& local_x, const Vec3& lo
   l.v_axis = local_y;
   l.normal = cross(local_x, local_y);  // local +z (the nadir is -z)
   l.flux = flux;
+  l.opening = {p->info.width, p->info.length, p->info.height, p->info.round};
   l.photometry = std::move(p);
   return l;
+}
+
+double LuminousOpening::projected_area(const Vec3& d) const {
+  const double side = std::sqrt(d.x * d.x + d.y * d.y);
+  if (round) return std::numbers::pi / 4 * width * width * std::fabs(d.z) + width * height * side;
+  // The faces across local x span width x height, those across y length x height.
+  return width * length * std::fabs(d.z) +
+         height * (width * std::fabs(d.x) + length * std::fabs(d.y));
 }
 
 double Light::area() const {

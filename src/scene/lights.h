@@ -20,6 +20,21 @@ namespace stokeslux {
 
 enum class LightKind { disc, rect, point, luminaire };
 
+// A point-like light's luminous opening (m), what an observer sees glowing: a rectangle
+// `length` along the luminaire's local x (C0-C180) by `width` along local y (C90-C270), or
+// a disc of diameter `width` (round), at the bottom (facing the nadir, local -z), with
+// luminous sides `height` tall. Its projected area turns intensity into luminance (glare).
+struct LuminousOpening {
+  double width = 0, length = 0, height = 0;
+  bool round = false;
+  bool empty() const {
+    return round ? !(width > 0) : !(width * length > 0) && !(height * (width + length) > 0);
+  }
+  // The area seen from local direction d (unit, from the light towards the observer):
+  // the bottom's |d_z| share plus the sides'.
+  double projected_area(const Vec3& d) const;
+};
+
 struct Light {
   LightKind kind = LightKind::disc;
   Vec3 center;                            // position of point-like lights
@@ -29,7 +44,8 @@ struct Light {
   double half_u = 0, half_v = 0;          // rect
   double flux = 0;
   std::shared_ptr<const Photometry> photometry;  // luminaire, scaled to `flux`
-  StokesVector polarization{1, 0, 0, 0};         // L0 = 1
+  LuminousOpening opening;  // point-like lights: the photometric file's, or the scene's
+  StokesVector polarization{1, 0, 0, 0};  // L0 = 1
   Vec3 polarization_axis{1, 0, 0};
 
   static Light disc(const Vec3& center, const Vec3& normal, double radius, double flux);
@@ -57,6 +73,12 @@ struct Light {
     for (double& x : s.L)
       x *= amount;
     return s;
+  }
+  // Point-like lights: world direction w in the light's local frame (luminaire: x = u_axis,
+  // y = v_axis, z = normal; a point light: world axes).
+  Vec3 to_local(const Vec3& w) const {
+    if (kind != LightKind::luminaire) return w;
+    return {dot(w, u_axis), dot(w, v_axis), dot(w, normal)};
   }
   bool polarized() const {
     return polarization[1] != 0 || polarization[2] != 0 || polarization[3] != 0;

@@ -69,6 +69,17 @@ std::vector<int> grid_of_detectors(const Scene& scene) {
   return of;
 }
 
+std::vector<int> light_breakdown_rows(const Scene& scene) {
+  if (scene.lights.size() < 2) return {};
+  const std::vector<int> grid_of = grid_of_detectors(scene);
+  std::vector<int> rows(scene.detectors.size(), -1);
+  int n = 0;
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    if (grid_of[k] < 0) rows[k] = n++;
+  if (n == 0 || static_cast<std::size_t>(n) * scene.lights.size() > kMaxLightBreakdown) return {};
+  return rows;
+}
+
 bool surface_bounds(const Scene& scene, Vec3& lo, Vec3& hi) {
   lo = {kInfinity, kInfinity, kInfinity};
   hi = -lo;

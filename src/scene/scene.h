@@ -75,6 +75,7 @@ struct Scene {
   std::vector<Light> lights;
   std::vector<PointDetector> detectors;  // grid points included
   std::vector<DetectorGrid> grids;
+  std::vector<GlareObserver> observers;
 
   double total_flux() const;
   // Picks a light with probability proportional to its flux; u uniform in [0, 1).
@@ -127,6 +128,12 @@ struct Scene {
 // For each detector, the index of the grid it is a point of, -1 for a detector of its own
 // (outputs summarize grids by their metrics).
 std::vector<int> grid_of_detectors(const Scene& scene);
+
+// The breakdown of E by light (HistoryScores::by_light): a row for every detector that is
+// not a grid point, per detector its row or -1; empty (no breakdown) with one light, or
+// where rows x lights would exceed kMaxLightBreakdown entries.
+constexpr std::size_t kMaxLightBreakdown = 1 << 16;
+std::vector<int> light_breakdown_rows(const Scene& scene);
 
 // The smallest axis-aligned box holding every surface (lights' bodies left out); false if
 // the scene has none.

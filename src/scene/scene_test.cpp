@@ -1,5 +1,9 @@
 #include "scene/scene.h"
 
+#include <numbers>
+
+#include "scene/glare.h"
+
 #include <gtest/gtest.h>
 
 namespace stokeslux {
@@ -47,6 +51,56 @@ TEST(DiscLight, RadianceAndEmission) {
   const Vec3 p = l.sample_point(0.7, 0.2);
   EXPECT_NEAR(p.z, 0.9999, 1e-15);
   EXPECT_LE(std::hypot(p.x - 0.5, p.y - 0.5), 0.05);
+}
+
+}  // namespace
+}  // namespace stokeslux
+
+namespace stokeslux {
+namespace {
+
+TEST(Glare, GuthsIndexIsOneOnTheLineOfSightAndGrowsAwayFromIt) {
+  EXPECT_DOUBLE_EQ(guth_position_index(0, 0), 1);
+  EXPECT_DOUBLE_EQ(guth_position_index(0, 60), 1);
+  // Further from the line of sight, and more to the side than above, glares less.
+  EXPECT_LT(guth_position_index(20, 0), guth_position_index(40, 0));
+  EXPECT_GT(guth_position_index(40, 0), guth_position_index(40, 80));
+  // The fit at sigma = 30, tau = 45, by hand: ln p = 0.02223 * 30 + 0.0003290 * 900.
+  const double a = (35.2 - 0.31889 * 45 - 1.22 * std::exp(-10.0)) * 1e-3;
+  const double b = (21 + 0.26667 * 45 - 0.002963 * 45 * 45) * 1e-5;
+  EXPECT_NEAR(guth_position_index(30, 45), std::exp(30 * a + 900 * b), 1e-12);
+}
+
+TEST(Glare, ViewAnglesMeasureFromTheLineOfSightAndTheVertical) {
+  double sigma, tau;
+  const Vec3 view{0, 1, 0}, up{0, 0, 1};
+  view_angles(normalize(Vec3{0, 1, 1}), view, up, sigma, tau);  // straight above the line
+  EXPECT_NEAR(sigma, 45, 1e-12);
+  EXPECT_NEAR(tau, 0, 1e-6);
+  view_angles(normalize(Vec3{1, 1, 0}), view, up, sigma, tau);  // beside it, level
+  EXPECT_NEAR(sigma, 45, 1e-12);
+  EXPECT_NEAR(tau, 90, 1e-12);
+  double s2, t2;  // below the line of sight: the mirror image's angles
+  view_angles(normalize(Vec3{1, 2, -1}), view, up, sigma, tau);
+  view_angles(normalize(Vec3{1, 2, 1}), view, up, s2, t2);
+  EXPECT_NEAR(sigma, s2, 1e-12);
+  EXPECT_NEAR(tau, t2, 1e-12);
+  EXPECT_NEAR(tau, 45, 1e-12);
+  // An up that is not square to the view is made so.
+  view_angles(normalize(Vec3{0, 1, 1}), view, normalize(Vec3{0, 1, 1}), sigma, tau);
+  EXPECT_NEAR(tau, 0, 1e-6);
+}
+
+TEST(Glare, AnOpeningsProjectedAreaIsItsBottomAndSidesSeenFromTheDirection) {
+  const LuminousOpening rect{0.2, 0.6, 0.05, false};  // 0.6 along x, 0.2 along y
+  EXPECT_NEAR(rect.projected_area({0, 0, -1}), 0.12, 1e-15);
+  EXPECT_NEAR(rect.projected_area({1, 0, 0}), 0.2 * 0.05, 1e-15);
+  EXPECT_NEAR(rect.projected_area({0, 1, 0}), 0.6 * 0.05, 1e-15);
+  const LuminousOpening disc{0.2, 0, 0, true};
+  const double c = std::cos(0.5);
+  EXPECT_NEAR(disc.projected_area({std::sin(0.5), 0, -c}), std::numbers::pi * 0.01 * c, 1e-15);
+  EXPECT_TRUE((LuminousOpening{}).empty());
+  EXPECT_FALSE(disc.empty());
 }
 
 }  // namespace

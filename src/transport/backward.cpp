@@ -12,6 +12,7 @@ void BackwardEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& cou
   for (std::size_t k = 0; k < scene_.detectors.size(); ++k) {
     const PointDetector& det = scene_.detectors[k];
     WalkScore score;
+    score.by_light = scores.light_row(k);
     if (det.luminance()) {
       walker_.look(det, rng, score, counters);
       add_walk_score(score, k, scores);

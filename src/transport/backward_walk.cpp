@@ -38,6 +38,7 @@ void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters&
       score.pol += pol;
       score.scalar += scalar;
       score.reweighted += scalar * s.reweight;
+      score.credit(hit.light, pol_on ? pol : scalar);
       ++counters.contributions;
       if (s.from_detector) score.direct += pol_on ? pol : scalar;
     }

@@ -38,6 +38,14 @@ struct WalkState {
 struct WalkScore {
   double pol = 0, scalar = 0, reweighted = 0;
   double direct = 0;  // the part from light reaching the detector without reflection
+  // The breakdown by light (HistoryScores::by_light): where set, every contribution to pol
+  // (scalar without polarized transport) also adds, times by_light_weight, to its light's
+  // entry of this row.
+  double* by_light = nullptr;
+  double by_light_weight = 1;
+  void credit(int light, double e) {
+    if (by_light) by_light[light] += by_light_weight * e;
+  }
 };
 
 // Adds what walks found for detector k to a history's scores.
@@ -176,9 +184,12 @@ void BackwardWalker::connect_to_sampled_light(const Vec3& x, int primitive, cons
   const double cos_x = std::fabs(dot(w, n));
   const double mis = lp.delta ? 1.0 : mis_weight(lp.pdf_area * d2 / cos_light, pdf_of(w));
   const double g = cos_x * cos_light / d2 / lp.pdf_area * mis;
-  score.pol += measure(imp, t.apply(light.emitted(w, emitted))) * g;
-  score.scalar += imp_scalar * emitted * g * t.scalar;
-  score.reweighted += imp_scalar * emitted * g * t.scalar * reweight;
+  const double pol = options_.polarized ? measure(imp, t.apply(light.emitted(w, emitted))) * g : 0;
+  const double scalar = imp_scalar * emitted * g * t.scalar;
+  score.pol += pol;
+  score.scalar += scalar;
+  score.reweighted += scalar * reweight;
+  score.credit(lp.light, options_.polarized ? pol : scalar);
 }
 
 template <class Response>
@@ -330,12 +341,12 @@ void BackwardWalker::connect_chain(const Vec3& x, int primitive, const Vec3& n, 
     d_in = d_out;
   }
   ++counters.contributions;
-  if (options_.polarized) score.pol += measure(imp, light_stokes) * g;
-  if (options_.scalar) {
-    const double sc = imp_scalar * scalar * amount * g;
-    score.scalar += sc;
-    score.reweighted += sc * reweight * factor;
-  }
+  const double pol = options_.polarized ? measure(imp, light_stokes) * g : 0;
+  const double sc = options_.scalar ? imp_scalar * scalar * amount * g : 0;
+  score.pol += pol;
+  score.scalar += sc;
+  score.reweighted += sc * reweight * factor;
+  score.credit(target.light, options_.polarized ? pol : sc);
 }
 
 }  // namespace stokeslux

@@ -88,12 +88,18 @@ CompleteEstimator::CompleteEstimator(const Scene& scene, const TransportOptions&
   if (!walker_.uses_images()) return;
   Rng unused(0, 0);
   PathCounters counters;
+  if (scene.lights.size() > 1)
+    point_images_by_light_.assign(scene.detectors.size(),
+                                  std::vector<double>(scene.lights.size(), 0.0));
   for (std::size_t k = 0; k < scene.detectors.size(); ++k) {
     const PointDetector& det = scene.detectors[k];
     if (det.luminance()) continue;
+    WalkScore& image = point_images_[k];
+    if (!point_images_by_light_.empty()) image.by_light = point_images_by_light_[k].data();
     walker_.connect_via_mirrors(det.position, -1, det.normal, detector_response(det.normal), unused,
-                                point_images_[k], options.reweighted ? 1.0 : 0.0, counters,
+                                image, options.reweighted ? 1.0 : 0.0, counters,
                                 BackwardWalker::Images::point_lights);
+    image.by_light = nullptr;
   }
 }
 
@@ -110,6 +116,7 @@ void CompleteEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& cou
     if (det.luminance()) {
       // The local estimate cannot see a pinhole: its whole luminance is a backward walk.
       WalkScore look;
+      look.by_light = scores.light_row(k);
       walker_.look(det, rng, look, counters);
       add_walk_score(look, k, scores);
       continue;
@@ -118,6 +125,11 @@ void CompleteEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& cou
       // Mirror images: lights seen through chains of planar specular facets; those of the
       // point-like lights are the constant computed once.
       WalkScore image = point_images_[k];
+      if (double* row = scores.light_row(k)) {
+        for (std::size_t j = 0; j < point_images_by_light_[k].size(); ++j)
+          row[j] += point_images_by_light_[k][j];
+        image.by_light = row;
+      }
       walker_.connect_via_mirrors(det.position, -1, det.normal, detector_response(det.normal), rng,
                                   image, options_.reweighted ? 1.0 : 0.0, counters,
                                   BackwardWalker::Images::area_lights);
@@ -179,6 +191,8 @@ void CompleteEstimator::specular_pass(std::size_t k, double weight, Rng& rng, Hi
       if (options_.reweighted)
         s.reweight = scene_.reweighted.factor(hit.material, j, dot(dir, sf.n));
       WalkScore score;
+      score.by_light = scores.light_row(k);
+      score.by_light_weight = weight;
       walker_.walk(s, rng, score, counters);
       scores.pol[k] += weight * score.pol;
       scores.scalar[k] += weight * score.scalar;

@@ -58,6 +58,8 @@ class CompleteEstimator : public Estimator {
   // The point-like lights seen at each detector through mirror images: no random number
   // is drawn for them, so they are a constant of the run.
   std::vector<WalkScore> point_images_;
+  // Their breakdown by light: [detector][light] (empty with one light).
+  std::vector<std::vector<double>> point_images_by_light_;
 };
 
 }  // namespace stokeslux

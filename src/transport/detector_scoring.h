@@ -15,7 +15,8 @@ namespace stokeslux {
 // Scores every detector from point p (on primitive `prim`). `kernel(w, pol, scalar)` gives
 // the polarized and scalar intensities leaving p towards unit direction w; when the shadow
 // ray crosses thin sheets (Scene::transmission), `stokes(w)` gives the polarized light
-// leaving along w as a Stokes vector, which the sheets' matrix then acts on.
+// leaving along w as a Stokes vector, which the sheets' matrix then acts on. The light the
+// score comes from is scores.current_light (-1: no breakdown by light).
 template <class Kernel, class StokesTowards>
 inline void score_detectors(const Scene& scene, const Vec3& p, int prim, Kernel&& kernel,
                             StokesTowards&& stokes, bool pol_on, double reweight,
@@ -49,6 +50,8 @@ inline void score_detectors(const Scene& scene, const Vec3& p, int prim, Kernel&
     scores.pol[k] += pol * g;
     scores.scalar[k] += scalar * g;
     scores.reweighted[k] += scalar * g * reweight;
+    if (scores.current_light >= 0)
+      scores.add_by_light(k, scores.current_light, (pol_on ? pol : scalar) * g);
   }
 }
 

@@ -12,7 +12,10 @@ DirectEstimator::DirectEstimator(const Scene& scene, const TransportOptions& opt
 void DirectEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& counters) const {
   const bool pol_on = options_.polarized, scalar_on = options_.scalar;
   forward_walk(
-      scene_, options_, light_primitive_, rng, counters, [](const Vec3&, int, const Light&) {},
+      scene_, options_, light_primitive_, rng, counters,
+      [&](const Vec3&, int, const Light& light) {
+        scores.current_light = static_cast<int>(&light - scene_.lights.data());
+      },
       [&](const Ray& ray, double t_end, const Stokes& Q, double q, double qm, bool first) {
         for (std::size_t k = 0; k < scene_.detectors.size(); ++k) {
           const PointDetector& det = scene_.detectors[k];
@@ -31,6 +34,7 @@ void DirectEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& count
           scores.scalar[k] += scalar;
           scores.reweighted[k] += qm * inv_area;
           if (first) scores.direct[k] += pol_on ? pol : scalar;
+          scores.add_by_light(k, scores.current_light, pol_on ? pol : scalar);
         }
       },
       [](const Hit&, const Material&, const Vec3&, const Stokes&, double, double) {});

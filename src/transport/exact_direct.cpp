@@ -9,7 +9,7 @@ ExactDirect exact_direct_light(const Scene& scene, const TransportOptions& optio
   const std::size_t n = scene.detectors.size();
   const bool pol_on = options.polarized, scalar_on = options.scalar;
   ExactDirect e;
-  e.scores = HistoryScores(n);
+  e.scores = history_scores_for(scene);
   e.per_light.resize(scene.lights.size());
   const std::vector<int> body = light_primitives(scene);
   PathCounters unused;
@@ -31,6 +31,7 @@ ExactDirect exact_direct_light(const Scene& scene, const TransportOptions& optio
         pol_on, options.reweighted ? 1.0 : 0.0, one, unused);
     e.per_light[j] = pol_on ? one.pol : one.scalar;
     for (std::size_t k = 0; k < n; ++k) {
+      e.scores.add_by_light(k, static_cast<int>(j), e.per_light[j][k]);
       e.scores.pol[k] += one.pol[k];
       e.scores.scalar[k] += one.scalar[k];
       e.scores.reweighted[k] += one.reweighted[k];

@@ -37,6 +37,8 @@ void LocalEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& counte
       // n = 0: the source's own emission distribution is the kernel (cos / pi per flux).
       // A point-like light's is computed exactly once (exact_part), not per history.
       [&](const Vec3& p0, int prim, const Light& light) {
+        if (!scores.light_row_of.empty())
+          scores.current_light = static_cast<int>(&light - scene_.lights.data());
         if (!light.has_area()) return;
         const double flux = one_light ? scene_.total_flux() : light.flux;
         std::vector<double>& e = pol_on ? scores.pol : scores.scalar;
@@ -99,6 +101,7 @@ void LocalEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& counte
             },
             [&](const Vec3&) { return out; }, pol_on, ratio, scores, counters);
       });
+  scores.current_light = -1;
 }
 
 }  // namespace stokeslux
