@@ -8,7 +8,7 @@ STOKESLUX_PACKAGES=(
   libfmt-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-matplotlib clang-format
-  libembree-dev libtinyobjloader-dev
+  libembree-dev libtinyobjloader-dev libopenexr-dev
 )
 
 install_missing_packages() {

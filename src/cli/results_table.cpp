@@ -69,6 +69,31 @@ std::string light_breakdown_table(const Scene& scene, const RunResult& r, std::s
 
 }  // namespace
 
+std::string camera_line(const Camera& cam, const CameraResult& c) {
+  const std::size_t centre = static_cast<std::size_t>(c.height / 2) * c.width + c.width / 2;
+  const bool pol = !c.stokes[0].empty();
+  const std::vector<Estimate>& lum = pol ? c.stokes[0] : c.scalar;
+  double sum = 0;
+  for (const Estimate& e : lum)
+    sum += e.mean;
+  std::string s = fmt::format(
+      "camera {} ({} x {} {}, {} samples per pixel) in {}: mean {} {:.4g} cd/m^2; centre pixel "
+      "({}, {}):",
+      c.name, c.width, c.height,
+      cam.projection == Camera::Projection::fisheye ? std::string("fisheye")
+                                                    : fmt::format("perspective {:g} deg", cam.fov),
+      c.samples, format_duration(c.seconds), pol ? "S0" : "L_scalar",
+      sum / static_cast<double>(lum.size()), c.width / 2, c.height / 2);
+  if (pol)
+    for (int i = 0; i < 4; ++i)
+      s += fmt::format(" S{} {}", i,
+                       format_with_error(c.stokes[i][centre].mean, c.stokes[i][centre].err));
+  if (!c.scalar.empty())
+    s +=
+        fmt::format(" L_scalar {}", format_with_error(c.scalar[centre].mean, c.scalar[centre].err));
+  return s + " cd/m^2\n";
+}
+
 std::string units_line(const SimulationSettings& s) {
   return s.maintenance_factor < 1
              ? fmt::format(
@@ -192,6 +217,8 @@ std::string results_table(const Scene& scene, const RunResult& r,
     if (t.polarized) s += line("with polarization   ", m.pol);
     if (t.scalar) s += line("without polarization", m.scalar);
   }
+  for (std::size_t c = 0; c < r.cameras.size(); ++c)
+    s += camera_line(scene.cameras[c], r.cameras[c]);
   for (const GlareResult& g : r.glare) {
     int counted = 0;
     for (const GlareSource& x : g.view.sources)

@@ -21,6 +21,10 @@ std::string results_table(const Scene& scene, const RunResult& r,
 // and FOM.
 std::vector<std::string> table_column_keys();
 
+// A camera's line: its size, time, mean luminance and centre pixel (x = width / 2,
+// y = height / 2 from the top) with errors, in cd/m^2.
+std::string camera_line(const Camera& cam, const CameraResult& c);
+
 // The statistical checks of every detector (`run --checks`), a line each.
 std::string checks_table(const Scene& scene, const RunResult& r);
 // "NAME: why" for each detector whose checks failed (the run's warnings).

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
+#include <limits>
 #include <sstream>
 
 #include "cli/light_table.h"
@@ -12,7 +14,9 @@
 #include "cli/results_table.h"
 #include "cli/run_options.h"
 #include "cli/usage_error.h"
+#include "io/exr_file.h"
 #include "io/grid_csv.h"
+#include "io/npy_file.h"
 #include "io/output_file.h"
 #include "io/results_json.h"
 #include "run/progress_reporter.h"
@@ -65,6 +69,45 @@ int replay(const RunArgs& a, const SceneFile& file, const RunSettings& settings)
              std::isfinite(h.direct[k]);
   }
   return finite ? 0 : 1;
+}
+
+// Each camera beside the JSON OUT.json: OUT_NAME.exr, and its pictures OUT_NAME_*.png drawn
+// by tools/plot_camera.py from a temporary OUT_NAME.planes.npy. False if a plot failed.
+bool write_camera_images(const RunResult& r, const std::string& out,
+                         const std::function<void(const std::string&)>& say) {
+  const std::string prefix =
+      (std::filesystem::path(out).parent_path() / std::filesystem::path(out).stem()).string();
+  bool ok = true;
+  for (std::size_t c = 0; c < r.cameras.size(); ++c) {
+    const CameraResult& cam = r.cameras[c];
+    const std::string base = fmt::format("{}_{}", prefix, cam.name);
+    const std::size_t n = static_cast<std::size_t>(cam.width) * cam.height;
+    // S0..S3, L_scalar, S0_err; NaN where not computed.
+    std::vector<float> planes(6 * n, std::numeric_limits<float>::quiet_NaN());
+    const auto put = [&](int plane, const std::vector<Estimate>& image, bool err) {
+      for (std::size_t p = 0; p < image.size(); ++p)
+        planes[plane * n + p] = static_cast<float>(err ? image[p].err : image[p].mean);
+    };
+    for (int i = 0; i < 4; ++i)
+      put(i, cam.stokes[i], false);
+    put(4, cam.scalar, false);
+    put(5, cam.stokes[0], true);
+    const std::string npy = base + ".planes.npy";
+    try {
+      write_camera_exr(base + ".exr", cam);
+      write_npy(npy, {6, static_cast<std::size_t>(cam.height), static_cast<std::size_t>(cam.width)},
+                planes);
+    } catch (const OutputError& e) {
+      throw UsageError(e.what());
+    }
+    say(fmt::format("camera {} written to {}.exr\n", cam.name, base));
+    const bool plotted = run_python_tool("plot_camera.py", {npy, base, cam.name});
+    std::error_code ignored;
+    std::filesystem::remove(npy, ignored);
+    if (plotted) say(fmt::format("camera {}'s pictures written to {}_*.png\n", cam.name, base));
+    ok = ok && plotted;
+  }
+  return ok;
 }
 
 // --columns KEY,KEY,... (or all), checked before the run.
@@ -141,6 +184,7 @@ int run(const RunArgs& a) {
       if (!run_python_tool("plot_grid.py", args)) return 1;
       say(fmt::format("grid pictures written to {}_*.png\n", prefix));
     }
+    if (!write_camera_images(result, a.out, say)) return 1;
   }
   return 0;
 }

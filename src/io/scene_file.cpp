@@ -576,10 +576,14 @@ class SceneBuilder {
       const std::string path = join("detectors", i);
       if (!d.IsMap()) r_.fail(d, path, "expected a map with a position and a normal");
       const int type = d["type"] ? r_.choice(d["type"], join(path, "type"),
-                                             {"point", "grid", "luminance", "glare"})
+                                             {"point", "grid", "luminance", "glare", "camera"})
                                  : 0;
       if (type == 1) {
         grid(d, path, scene, seen);
+        continue;
+      }
+      if (type == 4) {
+        camera(d, path, scene, seen);
         continue;
       }
       // {type: luminance, name, position, direction}: what an eye at position sees along
@@ -625,6 +629,45 @@ class SceneBuilder {
       det.exclusion_radius = exclusion_radius(d, path);
       scene.detectors.push_back(det);
     }
+  }
+
+  // {type: camera, name, position, look_at, up, fov, width, height, projection, samples}
+  void camera(const YAML::Node& d, const std::string& path, Scene& scene,
+              std::map<std::string, int>& seen) {
+    r_.check_map(d, path,
+                 {"type", "name", "position", "look_at", "up", "fov", "width", "height",
+                  "projection", "samples"});
+    Camera c;
+    c.name = r_.string(r_.require(d, path, "name"), join(path, "name"));
+    if (c.name.empty() || c.name.find_first_of("/\\") != std::string::npos)
+      r_.fail(d["name"], join(path, "name"), "must be a non-empty name without '/'");
+    if (!seen.emplace(c.name, 1).second)
+      r_.fail(d["name"], join(path, "name"), fmt::format("duplicate detector name '{}'", c.name));
+    c.position = point(d, path, "position");
+    const Vec3 look_at = point(d, path, "look_at");
+    const Vec3 up = d["up"] ? r_.vec3(d["up"], join(path, "up")) : Vec3{0, 0, 1};
+    if (!c.aim(look_at, up))
+      r_.fail(d["look_at"], join(path, "look_at"),
+              "the camera must look somewhere other than its position, and not along `up`");
+    if (d["projection"])
+      c.projection =
+          r_.choice(d["projection"], join(path, "projection"), {"perspective", "fisheye"}) == 0
+              ? Camera::Projection::perspective
+              : Camera::Projection::fisheye;
+    if (d["fov"]) {
+      if (c.projection == Camera::Projection::fisheye)
+        r_.fail(d["fov"], join(path, "fov"), "a fisheye always sees 180 degrees");
+      c.fov = r_.in_range(d["fov"], join(path, "fov"), 1e-3, 179);
+    }
+    // At most 4096 x 4096 pixels and 2^20 samples each: beyond that a mistake.
+    if (d["width"])
+      c.width = static_cast<int>(r_.integer(d["width"], join(path, "width"), 1, 4096));
+    if (d["height"])
+      c.height = static_cast<int>(r_.integer(d["height"], join(path, "height"), 1, 4096));
+    if (d["samples"])
+      c.samples = static_cast<int>(r_.integer(d["samples"], join(path, "samples"), 1, 1 << 20));
+    if (!camera_node_) camera_node_ = d;
+    scene.cameras.push_back(c);
   }
 
   double exclusion_radius(const YAML::Node& d, const std::string& path) const {
@@ -748,6 +791,7 @@ class SceneBuilder {
   std::vector<std::string> mtl_descriptions_;  // materials built from MTL files
   std::optional<YAML::Node> luminance_node_;   // the first luminance detector, for messages
   std::optional<YAML::Node> glare_node_;       // the first glare observer
+  std::optional<YAML::Node> camera_node_;      // the first camera
   // The first point-like light without a luminous opening, and its path.
   std::optional<std::pair<YAML::Node, std::string>> dark_light_;
   std::vector<std::string> unreachable_;  // see note_reach()

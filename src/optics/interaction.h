@@ -15,6 +15,8 @@
 // This is the one place where Stokes vectors and importance rows change frames; lobes
 // only build matrices in the frames SurfaceFrame::axis() names.
 
+#include <array>
+
 #include "core/stokes.h"
 #include "optics/surface_frame.h"
 
@@ -35,6 +37,10 @@ inline Stokes interact(const Stokes& in, const Vec3& normal, const Vec3& d_out, 
 struct Importance {
   StokesVector row{};
   Frame frame;  // frame.dir: the direction the light travels, towards the detector
+  // A camera pixel reads the whole Stokes vector: the other three rows of the transfer
+  // matrix (S1, S2, S3 of the pixel), carried when `full`.
+  std::array<StokesVector, 3> more{};
+  bool full = false;
 };
 
 // One interaction step backwards: `out` is the importance of light leaving the surface
@@ -52,6 +58,8 @@ inline Importance interact_adjoint(const Importance& out, const Vec3& normal, co
 // The reading row . L with the light's Stokes vector rotated into the importance's frame
 // (same direction).
 double measure(const Importance& w, const Stokes& light);
+// All four readings of a full importance (rows 0..3: S0..S3 at the pixel).
+std::array<double, 4> measure_all(const Importance& w, const Stokes& light);
 
 // A matrix m that maps components in frame (d_in, a_in) to (d_out, a_out), re-expressed
 // in the frames (d_in, b_in) and (d_out, b_out) (all axes perpendicular to their

@@ -29,6 +29,9 @@ constexpr std::array<ChannelDef, kChannelCount> kDefs{{
     {Channel::rest_diff, "rest_dE", channel(Channel::diff), channel(Channel::split_diff)},
     {Channel::reweighted, "E_mirror", base(Base::reweighted), {}},
     {Channel::reweighted_diff, "dE_angular", base(Base::scalar), base(Base::reweighted)},
+    {Channel::s1, "S1", base(Base::s1), {}},
+    {Channel::s2, "S2", base(Base::s2), {}},
+    {Channel::s3, "S3", base(Base::s3), {}},
 }};
 
 }  // namespace
@@ -41,7 +44,8 @@ const ChannelDef& channel_def(Channel c) {
   return kDefs[static_cast<int>(c)];
 }
 
-TallyLayout make_layout(bool polarized, bool scalar, bool local, bool split, bool reweighted) {
+TallyLayout make_layout(bool polarized, bool scalar, bool local, bool split, bool reweighted,
+                        bool stokes) {
   TallyLayout l;
   l.polarized = polarized;
   l.paired = polarized && scalar;
@@ -54,6 +58,7 @@ TallyLayout make_layout(bool polarized, bool scalar, bool local, bool split, boo
                               c == Channel::rest_diff
                           ? split
                       : c == Channel::reweighted || c == Channel::reweighted_diff ? reweighted
+                      : c == Channel::s1 || c == Channel::s2 || c == Channel::s3  ? stokes
                                                                                   : true;
     if (!kept) continue;
     l.col[static_cast<int>(c)] = static_cast<int>(l.channels.size());

@@ -25,8 +25,13 @@ enum class Base : int {
   local_scalar,  //
   split_pol,     // complete's split specular passes' share (CompleteEstimator::balance)
   split_scalar,  //
+  // Cameras: a pixel's S1, S2, S3 beside pol = S0 (a history's HistoryScores has none).
+  s1,
+  s2,
+  s3,
 };
-constexpr int kBaseCount = 8;
+constexpr int kBaseCount = 11;
+constexpr int kHistoryBaseCount = 8;  // the bases HistoryScores holds
 
 enum class Channel : int {
   pol,              // E_pol
@@ -43,8 +48,11 @@ enum class Channel : int {
   rest_diff,        //
   reweighted,       // E_mirror: the reweighted scalar model (the constant mirror)
   reweighted_diff,  // dE_angular = E_scalar - E_mirror, the two scalar models' difference
+  s1,               // cameras: the pixel's Stokes components S1, S2, S3 (S0 is E_pol)
+  s2,               //
+  s3,               //
 };
-constexpr int kChannelCount = 14;
+constexpr int kChannelCount = 17;
 
 // A source: a base score, E's own base score (pol, or scalar without polarized transport)
 // among pol / local / split, or an earlier channel.
@@ -79,6 +87,8 @@ struct TallyLayout {
 // polarized / scalar: which transports the run computes (E is E_pol when polarized);
 // local: the estimate contains the local estimate (local, complete); split: complete's
 // split passes; reweighted: a reweighted scalar model rides along.
-TallyLayout make_layout(bool polarized, bool scalar, bool local, bool split, bool reweighted);
+// stokes: a camera's pixels, with S1..S3.
+TallyLayout make_layout(bool polarized, bool scalar, bool local, bool split, bool reweighted,
+                        bool stokes = false);
 
 }  // namespace stokeslux

@@ -3,6 +3,7 @@
 // and standard error of the polarized and scalar illuminance, their paired difference,
 // the direct and the indirect part, and counters of what the paths did.
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -112,6 +113,19 @@ struct GlareResult {
   GlareView view;
 };
 
+// A camera's image (scene/camera.h): per pixel, row by row from the top left, the Stokes
+// vector of the luminance in the camera's frame (cd/m^2; S0..S3, empty without polarized
+// transport) and the scalar luminance on the same paths (empty without scalar transport),
+// each the mean of the pixel's samples with its standard error.
+struct CameraResult {
+  std::string name;
+  int width = 0, height = 0, samples = 0;
+  double seconds = 0;
+  std::array<std::vector<Estimate>, 4> stokes;
+  std::vector<Estimate> scalar;
+  PathCounters counters;
+};
+
 struct RunResult {
   std::uint64_t histories = 0;
   double seconds = 0;
@@ -121,6 +135,7 @@ struct RunResult {
   std::vector<DetectorResult> detectors;  // in the order of Scene::detectors
   std::vector<GridResult> grids;          // in the order of Scene::grids
   std::vector<GlareResult> glare;         // in the order of Scene::observers
+  std::vector<CameraResult> cameras;      // in the order of Scene::cameras
   bool has_local_part = false;            // local_pol / local_scalar are filled
 
   // The estimate contains the pure local estimate as a part worth showing beside it.

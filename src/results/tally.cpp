@@ -7,12 +7,12 @@
 
 namespace stokeslux {
 
-TallyArray::TallyArray(const TallyLayout& layout, std::size_t bins)
+TallyArray::TallyArray(const TallyLayout& layout, std::size_t bins, bool tails)
     : layout_(layout),
       bins_(bins),
       sums_(bins * layout.size()),
       powers_(bins),
-      tail_bins_(std::min(bins, kTailBins)) {
+      tail_bins_(tails ? std::min(bins, kTailBins) : 0) {
   for (int c = 0; c < kCheckedCount; ++c) {
     const std::size_t n = c == 0 || layout.paired ? tail_bins_ : 0;
     tail_[c].resize(n * kTailSize);
@@ -121,7 +121,7 @@ bool add_history(const HistoryScores& h, LocalPart local, const std::vector<Dete
   // A NaN or an infinity anywhere makes the sum of every value non-finite.
   double all = 0;
   for (std::size_t i = 0; i < n_det; ++i) {
-    for (int k = 0; k < kBaseCount; ++k)
+    for (int k = 0; k < kHistoryBaseCount; ++k)
       value[k] = rows.row[k][i];
     for (std::size_t c = 0; c < n_col; ++c) {
       const double v = value[src[c].a] - value[src[c].b];
@@ -154,6 +154,19 @@ bool add_history(const HistoryScores& h, LocalPart local, const std::vector<Dete
     tallies.add(first + e, column.data());
   }
   return finite;
+}
+
+void add_sample(TallyArray& tallies, std::size_t bin, const std::array<double, kBaseCount>& base) {
+  const auto& src = tallies.column_sources();
+  std::array<double, TallyArray::kFirstChannelSlot + kChannelCount> value{};
+  std::array<double, kChannelCount> column{};
+  std::copy(base.begin(), base.end(), value.begin());
+  for (std::size_t c = 0; c < tallies.layout().size(); ++c) {
+    const double v = value[src[c].a] - value[src[c].b];
+    value[src[c].out] = v;
+    column[c] = v;
+  }
+  tallies.add(bin, column.data());
 }
 
 }  // namespace stokeslux

@@ -41,7 +41,9 @@ class TallyArray {
   static constexpr std::size_t kTailBins = 1 << 14;
 
   TallyArray() = default;
-  TallyArray(const TallyLayout& layout, std::size_t bins);
+  // tails: keep the largest scores of the first kTailBins bins (the checks' tail slope);
+  // cameras' pixels do without.
+  TallyArray(const TallyLayout& layout, std::size_t bins, bool tails = true);
 
   const TallyLayout& layout() const { return layout_; }
   std::size_t bins() const { return bins_; }
@@ -139,6 +141,10 @@ struct ScoreRows {
   std::array<const double*, kBaseCount> row{};
   ScoreRows(const HistoryScores& h, LocalPart local);
 };
+
+// Adds one sample's base scores (a camera pixel's: pol = S0, scalar, direct, s1..s3) to one
+// bin, its channels computed as add_history does.
+void add_sample(TallyArray& tallies, std::size_t bin, const std::array<double, kBaseCount>& base);
 
 // Adds one history to `tallies`: a bin per detector, then one per grid whose pol and
 // scalar channels take the history's average over the grid's points, then one per entry of

@@ -23,7 +23,10 @@ void ProgressReporter::operator()(const Progress& p) {
   const double left = frac > 0 ? p.elapsed * (1 - frac) / frac : 0;
   std::string line = fmt::format("{}{:3.0f}% {}", label_, 100 * frac, p.done);
   if (bounded) line += fmt::format("/{}", p.total);
-  if (std::isnan(p.rel_error))
+  if (!p.label.empty())
+    line = fmt::format("{}camera {}: {:3.0f}% {}/{} {}", label_, p.label, 100 * frac, p.done,
+                       p.total, p.unit);
+  else if (std::isnan(p.rel_error))
     line += " histories";  // the first round not yet merged
   else if (std::isfinite(p.rel_error))
     line += fmt::format(" histories, max rel. error {:.3g} %", 100 * p.rel_error);

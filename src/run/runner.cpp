@@ -15,6 +15,7 @@
 
 #include <fmt/format.h>
 
+#include "run/camera_render.h"
 #include "transport/estimator_factory.h"
 
 namespace stokeslux {
@@ -340,7 +341,8 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
                      history, trace_start);
   std::vector<HistoryScores> scratch(threads, blank);
 
-  const std::uint64_t max_n = sim.max_histories();
+  // A scene of cameras alone traces no histories.
+  const std::uint64_t max_n = scene.detectors.empty() ? 0 : sim.max_histories();
   const std::uint64_t n_chunks = (max_n + kChunk - 1) / kChunk;
   std::uint64_t done = 0;  // histories merged so far: always a prefix of 0, 1, 2, ...
   StopReason reason = StopReason::histories;
@@ -369,8 +371,14 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
         if (std::chrono::steady_clock::now() < next) continue;
         next += std::chrono::seconds(1);
-        report({std::min(traced.load(), max_n), max_n, seconds_since(start), last_error.load(),
-                sim.target_rel_error, sim.time_limit});
+        Progress p;
+        p.done = std::min(traced.load(), max_n);
+        p.total = max_n;
+        p.elapsed = seconds_since(start);
+        p.rel_error = last_error.load();
+        p.target_rel_error = sim.target_rel_error;
+        p.time_limit = sim.time_limit;
+        report(p);
       }
     });
   // Stops the ticker however the loop ends (an exception included).
@@ -434,8 +442,13 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
     error = target_error(total, targets, target, done);
     last_error = error.worst;
     if (settings.progress) {
-      Progress p{done,          max_n, seconds_since(start), error.worst, sim.target_rel_error,
-                 sim.time_limit};
+      Progress p;
+      p.done = done;
+      p.total = max_n;
+      p.elapsed = seconds_since(start);
+      p.rel_error = error.worst;
+      p.target_rel_error = sim.target_rel_error;
+      p.time_limit = sim.time_limit;
       if (sim.target_rel_error > 0 && std::isfinite(error.worst))
         p.predicted = std::max<std::uint64_t>(
             done, static_cast<std::uint64_t>(predicted_for_target(
@@ -521,6 +534,8 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   }
   for (const GlareObserver& o : scene.observers)
     r.glare.push_back(rate_glare(scene, o, r.detectors[o.detector]));
+  for (std::size_t c = 0; c < scene.cameras.size(); ++c)
+    r.cameras.push_back(render_camera(scene, c, sim, threads, settings.progress));
   // E by light: each entry's bin after the grids'.
   const std::size_t first_light_bin = n_det + scene.grids.size();
   for (std::size_t k = 0; k < n_det && n_light_bins > 0; ++k) {

@@ -39,6 +39,8 @@ struct Progress {
   // With a target: the histories the errors so far predict it needs (error ~ 1 / sqrt(N));
   // 0 while a target detector is unscored.
   std::uint64_t predicted = 0;
+  const char* unit = "histories";  // what `done` counts ("pixels" for a camera)
+  std::string label;               // a camera's name; empty for the histories
 };
 
 // Builds the estimator of a run; empty: the one `simulation.estimator` names (tests put

@@ -2,7 +2,8 @@ add_library(stokeslux_scene STATIC shapes.cpp scene.cpp lights.cpp photometry.cp
                                   mesh.cpp mesh_accelerator.cpp mirror_plane.cpp
                                   mirror_tree.cpp candidate_grid.cpp
                                   reweighted_model.cpp mirror_model.cpp
-                                  light_report.cpp scene_check.cpp glare.cpp)
+                                  light_report.cpp scene_check.cpp glare.cpp
+                                  camera.cpp)
 find_package(embree 3 REQUIRED)
 target_link_libraries(stokeslux_scene PUBLIC stokeslux_optics PRIVATE embree fmt::fmt)
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "optics/material.h"
+#include "scene/camera.h"
 #include "scene/detectors.h"
 #include "scene/lights.h"
 #include "scene/mesh.h"
@@ -76,6 +77,7 @@ struct Scene {
   std::vector<PointDetector> detectors;  // grid points included
   std::vector<DetectorGrid> grids;
   std::vector<GlareObserver> observers;
+  std::vector<Camera> cameras;
 
   double total_flux() const;
   // Picks a light with probability proportional to its flux; u uniform in [0, 1).

@@ -33,9 +33,9 @@ void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters&
       const double r = s.travelled + hit.t;
       const double pdf_light = scene_.light_pdf_area(hit.light) * r * r / cos_light;
       const double w = s.delta ? 1.0 : mis_weight(s.pdf, pdf_light);
-      const double pol = pol_on ? measure(s.pol, light.emitted(-s.dir, light.radiance())) * w : 0;
+      const double pol =
+          pol_on ? score.add_reading(s.pol, light.emitted(-s.dir, light.radiance()), w) : 0;
       const double scalar = scalar_on ? s.scalar * light.radiance() * w : 0;
-      score.pol += pol;
       score.scalar += scalar;
       score.reweighted += scalar * s.reweight;
       score.credit(hit.light, pol_on ? pol : scalar);
@@ -99,6 +99,10 @@ void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters&
       if (rng.uniform() >= survive) return;
       for (double& x : s.pol.row)
         x /= survive;
+      if (s.pol.full)
+        for (StokesVector& row : s.pol.more)
+          for (double& x : row)
+            x /= survive;
       s.scalar /= survive;
     }
   }
@@ -107,12 +111,22 @@ void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters&
 
 void BackwardWalker::look(const PointDetector& det, Rng& rng, WalkScore& score,
                           PathCounters& counters) const {
-  WalkState s;
-  s.origin = det.position;
-  s.dir = det.normal;
   // The Stokes frame's reference: the world's z axis projected (x where they are parallel).
   const Vec3 ref = std::fabs(det.normal.z) < 0.999 ? Vec3{0, 0, 1} : Vec3{1, 0, 0};
-  s.pol = {{1, 0, 0, 0}, make_frame(-s.dir, ref)};
+  look_along(det.position, det.normal, make_frame(-det.normal, ref), false, rng, score, counters);
+}
+
+void BackwardWalker::look_along(const Vec3& origin, const Vec3& dir, const Frame& frame, bool full,
+                                Rng& rng, WalkScore& score, PathCounters& counters) const {
+  WalkState s;
+  s.origin = origin;
+  s.dir = dir;
+  s.pol = {{1, 0, 0, 0}, frame};
+  if (full) {
+    // The identity's other rows: the walk carries the whole Mueller product.
+    s.pol.full = true;
+    s.pol.more = {{{0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}}};
+  }
   s.scalar = 1;
   s.delta = true;
   s.from_detector = true;

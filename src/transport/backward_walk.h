@@ -38,6 +38,22 @@ struct WalkState {
 struct WalkScore {
   double pol = 0, scalar = 0, reweighted = 0;
   double direct = 0;  // the part from light reaching the detector without reflection
+  // A camera pixel's S1, S2, S3 (importance `full`), beside pol = S0.
+  std::array<double, 3> more{};
+  // Adds a polarized reading of light `l` with weight g: S0 to pol, and with a full
+  // importance S1..S3 to `more`. Returns S0.
+  double add_reading(const Importance& imp, const Stokes& l, double g) {
+    if (!imp.full) {
+      const double v = measure(imp, l) * g;
+      pol += v;
+      return v;
+    }
+    const std::array<double, 4> v = measure_all(imp, l);
+    pol += v[0] * g;
+    for (int i = 0; i < 3; ++i)
+      more[i] += v[i + 1] * g;
+    return v[0] * g;
+  }
   // The breakdown by light (HistoryScores::by_light): where set, every contribution to pol
   // (scalar without polarized transport) also adds, times by_light_weight, to its light's
   // entry of this row.
@@ -78,6 +94,10 @@ class BackwardWalker {
   // (the walk starts along it with importance 1, a delta direction: a light seen directly
   // counts whole and is its direct part).
   void look(const PointDetector& det, Rng& rng, WalkScore& score, PathCounters& counters) const;
+  // The same from `origin` along unit `dir`, the arriving light's Stokes vector read in
+  // `frame` (frame.dir = -dir); full: all four components (a camera pixel: WalkScore::more).
+  void look_along(const Vec3& origin, const Vec3& dir, const Frame& frame, bool full, Rng& rng,
+                  WalkScore& score, PathCounters& counters) const;
 
   // Next-event estimation from point x (on `primitive`, normal n) whose importance for
   // light arriving along d_in is given by `response` (d_in -> the arriving importance
@@ -184,9 +204,9 @@ void BackwardWalker::connect_to_sampled_light(const Vec3& x, int primitive, cons
   const double cos_x = std::fabs(dot(w, n));
   const double mis = lp.delta ? 1.0 : mis_weight(lp.pdf_area * d2 / cos_light, pdf_of(w));
   const double g = cos_x * cos_light / d2 / lp.pdf_area * mis;
-  const double pol = options_.polarized ? measure(imp, t.apply(light.emitted(w, emitted))) * g : 0;
+  const double pol =
+      options_.polarized ? score.add_reading(imp, t.apply(light.emitted(w, emitted)), g) : 0;
   const double scalar = imp_scalar * emitted * g * t.scalar;
-  score.pol += pol;
   score.scalar += scalar;
   score.reweighted += scalar * reweight;
   score.credit(lp.light, options_.polarized ? pol : scalar);
@@ -341,9 +361,8 @@ void BackwardWalker::connect_chain(const Vec3& x, int primitive, const Vec3& n, 
     d_in = d_out;
   }
   ++counters.contributions;
-  const double pol = options_.polarized ? measure(imp, light_stokes) * g : 0;
+  const double pol = options_.polarized ? score.add_reading(imp, light_stokes, g) : 0;
   const double sc = options_.scalar ? imp_scalar * scalar * amount * g : 0;
-  score.pol += pol;
   score.scalar += sc;
   score.reweighted += sc * reweight * factor;
   score.credit(target.light, options_.polarized ? pol : sc);

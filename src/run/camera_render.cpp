@@ -1,0 +1,110 @@
+#include "run/camera_render.h"
+
+#include <omp.h>
+
+#include <atomic>
+#include <chrono>
+#include <mutex>
+
+#include "results/tally.h"
+#include "transport/backward_walk.h"
+
+namespace stokeslux {
+
+namespace {
+
+// A seed of the camera's own: its streams differ from the histories' and other cameras'.
+std::uint64_t camera_seed(std::uint64_t seed, std::size_t camera) {
+  std::uint64_t z = seed + 0x632BE59BD9B4E019ULL * (camera + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+}  // namespace
+
+CameraResult render_camera(const Scene& scene, std::size_t index, const SimulationSettings& sim,
+                           int threads, const std::function<void(const Progress&)>& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  const Camera& cam = scene.cameras[index];
+  const TransportOptions& t = sim.transport;
+  const BackwardWalker walker(scene, t);
+  const TallyLayout layout = make_layout(t.polarized, t.scalar, false, false, false, t.polarized);
+  TallyArray tallies(layout, cam.pixels(), /*tails=*/false);
+  const std::uint64_t seed = camera_seed(sim.seed, index);
+  const std::uint64_t samples = static_cast<std::uint64_t>(cam.samples);
+  std::vector<PathCounters> counters(threads);
+  std::atomic<std::uint64_t> rows_done{0};
+  std::mutex report;
+  double last_report = 0;
+
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (int y = 0; y < cam.height; ++y) {
+    PathCounters& mine = counters[omp_get_thread_num()];
+    for (int x = 0; x < cam.width; ++x) {
+      const std::size_t pixel = static_cast<std::size_t>(y) * cam.width + x;
+      for (std::uint64_t s = 0; s < samples; ++s) {
+        Rng rng(seed, pixel * samples + s);
+        std::array<double, kBaseCount> base{};
+        Vec3 dir;
+        const double px = x + rng.uniform(), py = y + rng.uniform();
+        if (cam.ray(px, py, dir)) {
+          WalkScore score;
+          walker.look_along(cam.position, dir, cam.pixel_frame(dir), t.polarized, rng, score, mine);
+          base[static_cast<int>(Base::pol)] = score.pol;
+          base[static_cast<int>(Base::scalar)] = score.scalar;
+          base[static_cast<int>(Base::direct)] = score.direct;
+          base[static_cast<int>(Base::s1)] = score.more[0];
+          base[static_cast<int>(Base::s2)] = score.more[1];
+          base[static_cast<int>(Base::s3)] = score.more[2];
+        }
+        add_sample(tallies, pixel, base);
+      }
+    }
+    const std::uint64_t done = ++rows_done;
+    if (progress) {
+      std::lock_guard lock(report);
+      const double now = elapsed();
+      if (now - last_report >= 1 || done == static_cast<std::uint64_t>(cam.height)) {
+        last_report = now;
+        Progress p;
+        p.done = done * cam.width;
+        p.total = cam.pixels();
+        p.elapsed = now;
+        p.unit = "pixels";
+        p.label = cam.name;
+        progress(p);
+      }
+    }
+  }
+
+  CameraResult r;
+  r.name = cam.name;
+  r.width = cam.width;
+  r.height = cam.height;
+  r.samples = cam.samples;
+  for (const PathCounters& c : counters)
+    r.counters.merge(c);
+  const auto image = [&](Channel c) {
+    std::vector<Estimate> out(cam.pixels());
+    for (std::size_t p = 0; p < out.size(); ++p) {
+      const SampleSum& sum = tallies.sum(p, c);
+      out[p] = {sum.mean(samples), sum.standard_error(samples)};
+    }
+    return out;
+  };
+  if (t.polarized) {
+    r.stokes[0] = image(Channel::pol);
+    r.stokes[1] = image(Channel::s1);
+    r.stokes[2] = image(Channel::s2);
+    r.stokes[3] = image(Channel::s3);
+  }
+  if (t.scalar) r.scalar = image(Channel::scalar);
+  r.seconds = elapsed();
+  return r;
+}
+
+}  // namespace stokeslux
