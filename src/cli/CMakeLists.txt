@@ -8,6 +8,7 @@ target_link_libraries(stokeslux PRIVATE stokeslux_cli)
 
 stokeslux_layer_tests(cli_tests SOURCES fresnel_command_test.cpp run_command_test.cpp
                       sweep_command_test.cpp regression_test.cpp check_command_test.cpp
+                      camera_output_test.cpp
                       LIBS stokeslux_cli)
 if(STOKESLUX_TESTS)
   add_dependencies(cli_tests stokeslux)

@@ -117,6 +117,13 @@ std::vector<std::string> table_column_keys() {
 std::string results_table(const Scene& scene, const RunResult& r,
                           const std::vector<std::string>& columns) {
   const TransportOptions& t = r.settings.transport;
+  if (scene.detectors.empty()) {
+    // Cameras alone: no histories, no table.
+    std::string s;
+    for (std::size_t c = 0; c < r.cameras.size(); ++c)
+      s += camera_line(scene.cameras[c], r.cameras[c]);
+    return s + "Luminance in cd/m^2, ± one standard error.\n";
+  }
   const std::vector<int> grid_of = grid_of_detectors(scene);
   const auto in_grid = [&](std::size_t k) { return grid_of[k] >= 0; };
   // Every column the run can show, each with its key, heading and cells: the tabled

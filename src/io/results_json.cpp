@@ -1,5 +1,7 @@
 #include "io/results_json.h"
 
+#include <fmt/format.h>
+
 #include "results/quantities.h"
 
 namespace stokeslux {
@@ -195,6 +197,47 @@ nlohmann::ordered_json glare_json(const Scene& scene, const RunResult& r) {
   return all;
 }
 
+// Each camera's settings and a summary (the pixels are in OUT_NAME.exr): the image's mean
+// luminance and its centre pixel (width / 2, height / 2 from the top) with errors.
+nlohmann::ordered_json cameras_json(const Scene& scene, const RunResult& r) {
+  nlohmann::ordered_json all = nlohmann::ordered_json::array();
+  for (std::size_t k = 0; k < r.cameras.size(); ++k) {
+    const Camera& cam = scene.cameras[k];
+    const CameraResult& c = r.cameras[k];
+    nlohmann::ordered_json o;
+    o["name"] = c.name;
+    o["projection"] = cam.projection == Camera::Projection::fisheye ? "fisheye" : "perspective";
+    if (cam.projection == Camera::Projection::perspective) o["fov"] = cam.fov;
+    o["width"] = c.width;
+    o["height"] = c.height;
+    o["samples"] = c.samples;
+    o["position"] = vec(cam.position);
+    o["forward"] = vec(cam.forward);
+    o["right"] = vec(cam.right);
+    o["up"] = vec(cam.up);
+    o["seconds"] = c.seconds;
+    o["counters"] = {{"collisions", c.counters.collisions},
+                     {"shadow_rays", c.counters.shadow_rays}};
+    const bool pol = !c.stokes[0].empty();
+    const std::vector<Estimate>& lum = pol ? c.stokes[0] : c.scalar;
+    double sum = 0;
+    for (const Estimate& e : lum)
+      sum += e.mean;
+    o["mean_luminance"] = lum.empty() ? 0.0 : sum / static_cast<double>(lum.size());
+    const std::size_t centre = static_cast<std::size_t>(c.height / 2) * c.width + c.width / 2;
+    nlohmann::ordered_json p;
+    p["x"] = c.width / 2;
+    p["y"] = c.height / 2;
+    if (pol)
+      for (int i = 0; i < 4; ++i)
+        put(p, fmt::format("S{}", i), c.stokes[i][centre]);
+    if (!c.scalar.empty()) put(p, "L_scalar", c.scalar[centre]);
+    o["centre"] = p;
+    all.push_back(o);
+  }
+  return all;
+}
+
 }  // namespace
 
 nlohmann::ordered_json light_json(const LightReport& l) {
@@ -248,6 +291,7 @@ nlohmann::ordered_json results_to_json(const Scene& scene, const RunResult& r,
   j["detectors"] = dets;
   j["grids"] = grids_json(scene, r);
   j["glare"] = glare_json(scene, r);
+  j["cameras"] = cameras_json(scene, r);
   return j;
 }
 
@@ -271,7 +315,9 @@ void write_results_json(std::ostream& out, const Scene& scene, const RunResult& 
   out << (r.detectors.empty() ? "],\n" : "\n  ],\n");
   const std::string grids = indented(grids_json(scene, r).dump(2), "  ");
   const std::string glare = indented(glare_json(scene, r).dump(2), "  ");
-  out << "  \"grids\": " << grids.substr(2) << ",\n  \"glare\": " << glare.substr(2) << "\n}\n";
+  const std::string cameras = indented(cameras_json(scene, r).dump(2), "  ");
+  out << "  \"grids\": " << grids.substr(2) << ",\n  \"glare\": " << glare.substr(2)
+      << ",\n  \"cameras\": " << cameras.substr(2) << "\n}\n";
 }
 
 }  // namespace stokeslux
