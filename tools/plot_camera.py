@@ -3,18 +3,19 @@
 (`run --out FILE.json` renders each camera NAME to FILE_NAME.exr and calls this tool with
 a temporary FILE_NAME.npy).
 
-The .npy holds 6 planes of height x width float32, rows from the top: S0, S1, S2, S3 (the
+The .npy holds 8 planes of height x width float32, rows from the top: S0, S1, S2, S3 (the
 Stokes vector of the luminance in the camera's frame, x = image right, y = image up,
-cd/m^2), L_scalar (the luminance without polarization) and S0's standard error; a plane
-the run did not compute is NaN. Writes, for PREFIX:
+cd/m^2), L_scalar (the luminance without polarization), S0's standard error, and
+dL = S0 - L_scalar on the same paths with its own standard error; a plane the run did
+not compute is NaN. Writes, for PREFIX:
 
   PREFIX_luminance.png   false colour, logarithmic, colour bar in cd/m^2
   PREFIX_tonemapped.png  a viewable picture (exposure in the PNG's text metadata)
   PREFIX_dolp.png        degree of linear polarization 0..1, colour bar
   PREFIX_aolp.png        angle of linear polarization as hue (from the image's right,
                          counter-clockwise), masked where DoLP < 0.02, with a colour wheel
-  PREFIX_rel_diff.png    (L_pol - L_scalar) / L_scalar in %, diverging, grey where below
-                         two standard errors
+  PREFIX_rel_diff.png    (L_pol - L_scalar) / L_scalar in %, diverging, grey where the
+                         paired difference is below two of its standard errors
 
 usage: plot_camera.py PLANES.npy PREFIX [TITLE]
 """
@@ -60,7 +61,8 @@ def luminance_picture(s0, title, path):
         hi = float(np.max(positive))
         lo = max(float(np.min(positive)), hi * 1e-4)
         norm = mcolors.LogNorm(vmin=lo, vmax=hi)
-        shown = np.where(s0 > 0, np.clip(s0, lo, hi), np.nan)
+        # Below the scale's bottom (no light at all included): its darkest colour.
+        shown = np.where(np.isfinite(s0), np.clip(s0, lo, hi), lo)
         im = show(ax, shown, title, cmap="inferno", norm=norm)
         fig.colorbar(im, ax=ax, label="luminance (cd/m$^2$)")
     else:
@@ -88,7 +90,9 @@ def tonemapped_picture(s0, path):
 
 def dolp_picture(dolp, title, path):
     fig, ax = figure(dolp.shape[1], dolp.shape[0])
-    im = show(ax, dolp, title, cmap="viridis", vmin=0, vmax=1)
+    cmap = plt.get_cmap("viridis").copy()
+    cmap.set_bad("0.6")  # no light: no polarization to speak of
+    im = show(ax, dolp, title, cmap=cmap, vmin=0, vmax=1)
     fig.colorbar(im, ax=ax, label="degree of linear polarization")
     save(fig, path)
 
@@ -117,16 +121,19 @@ def aolp_picture(aolp, dolp, title, path):
     save(fig, path)
 
 
-def rel_diff_picture(s0, scalar, s0_err, title, path):
+def rel_diff_picture(scalar, dl, dl_err, title, path):
     with np.errstate(divide="ignore", invalid="ignore"):
-        rel = 100 * (s0 - scalar) / scalar
-        small = np.abs(s0 - scalar) < 2 * s0_err
+        rel = 100 * dl / scalar
+        small = ~(np.abs(dl) >= 2 * dl_err)
     rel = np.where(np.isfinite(rel), rel, np.nan)
-    lim = float(np.nanmax(np.abs(rel[~small]))) if np.any(~small & np.isfinite(rel)) else 1.0
+    # The scale: the 99th percentile of the significant differences (a few noisy pixels
+    # would otherwise flatten the rest).
+    significant = np.abs(rel[~small & np.isfinite(rel)])
+    lim = float(np.percentile(significant, 99)) if significant.size else 1.0
     lim = lim if lim > 0 else 1.0
     cmap = plt.get_cmap("RdBu_r").copy()
     cmap.set_bad("0.6")
-    fig, ax = figure(s0.shape[1], s0.shape[0])
+    fig, ax = figure(scalar.shape[1], scalar.shape[0])
     im = show(ax, np.where(small, np.nan, rel), title, cmap=cmap, vmin=-lim, vmax=lim)
     fig.colorbar(im, ax=ax, label="(L$_{pol}$ - L$_{scalar}$) / L$_{scalar}$ (%)")
     save(fig, path)
@@ -138,7 +145,7 @@ def main(argv):
     planes = np.load(argv[0])
     prefix = argv[1]
     name = argv[2] if len(argv) == 3 else os.path.basename(prefix)
-    s0, s1, s2, s3, scalar, s0_err = planes
+    s0, s1, s2, s3, scalar, s0_err, dl, dl_err = planes
     polarized = np.any(np.isfinite(s0))
     lum = s0 if polarized else scalar
     luminance_picture(lum, f"{name}: luminance", prefix + "_luminance.png")
@@ -150,8 +157,8 @@ def main(argv):
         dolp_picture(np.clip(dolp, 0, 1), f"{name}: degree of linear polarization",
                      prefix + "_dolp.png")
         aolp_picture(aolp, dolp, f"{name}: angle of linear polarization", prefix + "_aolp.png")
-        if np.any(np.isfinite(scalar)):
-            rel_diff_picture(s0, scalar, s0_err, f"{name}: polarization's effect on luminance",
+        if np.any(np.isfinite(dl)):
+            rel_diff_picture(scalar, dl, dl_err, f"{name}: polarization's effect on luminance",
                              prefix + "_rel_diff.png")
 
 

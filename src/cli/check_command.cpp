@@ -43,6 +43,15 @@ int check(const CheckArgs& a) {
   for (const std::string& m : file.mtl_materials)
     fmt::print("material {} (from the MTL file)\n", m);
   fmt::print("{}", light_table(scene));
+  for (const Camera& c : scene.cameras)
+    fmt::print(
+        "camera {} at ({:g}, {:g}, {:g}) looking ({:.3g}, {:.3g}, {:.3g}): {} x {} {}, {} samples "
+        "per pixel ({:.3g} million pixel samples)\n",
+        c.name, c.position.x, c.position.y, c.position.z, c.forward.x, c.forward.y, c.forward.z,
+        c.width, c.height,
+        c.projection == Camera::Projection::fisheye ? std::string("fisheye")
+                                                    : fmt::format("perspective {:g} deg", c.fov),
+        c.samples, static_cast<double>(c.pixels()) * c.samples / 1e6);
   for (const GlareObserver& o : scene.observers) {
     // What the UGR's sum needs is known before the run; the background comes from it.
     const GlareView v = glare_view(scene, o);

@@ -82,8 +82,8 @@ bool write_camera_images(const RunResult& r, const std::string& out,
     const CameraResult& cam = r.cameras[c];
     const std::string base = fmt::format("{}_{}", prefix, cam.name);
     const std::size_t n = static_cast<std::size_t>(cam.width) * cam.height;
-    // S0..S3, L_scalar, S0_err; NaN where not computed.
-    std::vector<float> planes(6 * n, std::numeric_limits<float>::quiet_NaN());
+    // S0..S3, L_scalar, S0_err, dL, dL_err; NaN where not computed.
+    std::vector<float> planes(8 * n, std::numeric_limits<float>::quiet_NaN());
     const auto put = [&](int plane, const std::vector<Estimate>& image, bool err) {
       for (std::size_t p = 0; p < image.size(); ++p)
         planes[plane * n + p] = static_cast<float>(err ? image[p].err : image[p].mean);
@@ -92,10 +92,12 @@ bool write_camera_images(const RunResult& r, const std::string& out,
       put(i, cam.stokes[i], false);
     put(4, cam.scalar, false);
     put(5, cam.stokes[0], true);
+    put(6, cam.diff, false);
+    put(7, cam.diff, true);
     const std::string npy = base + ".planes.npy";
     try {
       write_camera_exr(base + ".exr", cam);
-      write_npy(npy, {6, static_cast<std::size_t>(cam.height), static_cast<std::size_t>(cam.width)},
+      write_npy(npy, {8, static_cast<std::size_t>(cam.height), static_cast<std::size_t>(cam.width)},
                 planes);
     } catch (const OutputError& e) {
       throw UsageError(e.what());

@@ -42,6 +42,7 @@ std::vector<std::pair<std::string, const std::vector<Estimate>*>> channels(const
     for (int i = 0; i < 4; ++i)
       out.emplace_back(fmt::format("S{}", i), &c.stokes[i]);
   if (!c.scalar.empty()) out.emplace_back("L_scalar", &c.scalar);
+  if (!c.diff.empty()) out.emplace_back("dL", &c.diff);
   return out;
 }
 

@@ -1,8 +1,9 @@
 #pragma once
 // A camera's image as OpenEXR (Debian's libopenexr): 32-bit float channels S0, S1, S2, S3
 // (the Stokes vector of the luminance in the camera's frame, cd/m^2), L_scalar (the
-// luminance without polarization, same paths) and each one's standard error (S0_err, ...,
-// L_scalar_err), for the transports the run computed. Rows from the top, as the image is
+// luminance without polarization, same paths), dL = S0 - L_scalar (paired on the same
+// paths) and each one's standard error (S0_err, ..., dL_err), for the transports the run
+// computed. Rows from the top, as the image is
 // seen. Written atomically (io/output_file.h).
 
 #include <map>

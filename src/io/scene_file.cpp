@@ -659,14 +659,18 @@ class SceneBuilder {
         r_.fail(d["fov"], join(path, "fov"), "a fisheye always sees 180 degrees");
       c.fov = r_.in_range(d["fov"], join(path, "fov"), 1e-3, 179);
     }
-    // At most 4096 x 4096 pixels and 2^20 samples each: beyond that a mistake.
+    // At most 4096 pixels a side and 2^20 samples each: beyond that a mistake.
     if (d["width"])
       c.width = static_cast<int>(r_.integer(d["width"], join(path, "width"), 1, 4096));
     if (d["height"])
       c.height = static_cast<int>(r_.integer(d["height"], join(path, "height"), 1, 4096));
     if (d["samples"])
       c.samples = static_cast<int>(r_.integer(d["samples"], join(path, "samples"), 1, 1 << 20));
-    if (!camera_node_) camera_node_ = d;
+    // A pixel's tallies and results take about 250 bytes: at most 4 megapixels (1 GB).
+    if (c.pixels() > kMaxCameraPixels)
+      r_.fail(d["width"] ? d["width"] : d, join(path, "width"),
+              fmt::format("{} x {} pixels is more than the {} a camera may have", c.width, c.height,
+                          kMaxCameraPixels));
     scene.cameras.push_back(c);
   }
 
@@ -791,7 +795,6 @@ class SceneBuilder {
   std::vector<std::string> mtl_descriptions_;  // materials built from MTL files
   std::optional<YAML::Node> luminance_node_;   // the first luminance detector, for messages
   std::optional<YAML::Node> glare_node_;       // the first glare observer
-  std::optional<YAML::Node> camera_node_;      // the first camera
   // The first point-like light without a luminous opening, and its path.
   std::optional<std::pair<YAML::Node, std::string>> dark_light_;
   std::vector<std::string> unreachable_;  // see note_reach()

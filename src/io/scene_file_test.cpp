@@ -426,3 +426,40 @@ TEST(SceneFile, BadOpticalValuesNameFileLineAndColumn) {
 
 }  // namespace
 }  // namespace stokeslux
+
+namespace stokeslux {
+namespace {
+
+TEST(SceneFile, CamerasAreCheckedWithTheirLines) {
+  const std::string head =
+      "lights: [{type: disc, center: [0, 0, 1], normal: [0, 0, -1], radius: 0.1, flux: 1}]\n"
+      "detectors:\n";
+  const SceneFile ok = load_scene_text(
+      head +
+          "  - {type: camera, name: v, position: [0, 0, 0], look_at: [0, 2, 0], fov: 90, "
+          "width: 40, height: 30, samples: 4, projection: perspective}\n",
+      "scene.yaml");
+  ASSERT_EQ(ok.scene.cameras.size(), 1u);
+  const Camera& c = ok.scene.cameras[0];
+  EXPECT_EQ(c.width, 40);
+  EXPECT_EQ(c.samples, 4);
+  EXPECT_NEAR(c.forward.y, 1, 1e-15);
+  EXPECT_NEAR(c.right.x, 1, 1e-15);  // right = forward x up
+  EXPECT_NEAR(c.up.z, 1, 1e-15);
+  EXPECT_TRUE(ok.scene.detectors.empty());
+  const auto bad = [&](const std::string& camera, const std::string& at, const std::string& why) {
+    expect_error_at(head + "  - {type: camera, name: v, " + camera + "}\n", at, why);
+  };
+  bad("position: [0, 0, 0], look_at: [0, 0, 0]", "scene.yaml:3:", "look somewhere");
+  bad("position: [0, 0, 0], look_at: [0, 0, 2]", "scene.yaml:3:", "not along `up`");
+  bad("position: [0, 0, 0], look_at: [0, 1, 0], projection: fisheye, fov: 90",
+      "scene.yaml:3:", "180 degrees");
+  bad("position: [0, 0, 0], look_at: [0, 1, 0], width: 0", "scene.yaml:3:", "width");
+  bad("position: [0, 0, 0], look_at: [0, 1, 0], width: 4000, height: 4000",
+      "scene.yaml:3:", "more than");
+  bad("position: [0, 0, 0], look_at: [0, 1, 0], samples: 0", "scene.yaml:3:", "samples");
+  bad("position: [0, 0, 0], look_at: [0, 1, 0], zoom: 2", "scene.yaml:3:", "zoom");
+}
+
+}  // namespace
+}  // namespace stokeslux

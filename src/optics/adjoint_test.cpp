@@ -1,7 +1,8 @@
 // The backward (adjoint) interaction step against the forward one: for any chain of
 // reflections and any source polarization, the detector reading computed by carrying the
 // importance row from the detector back to the source equals the intensity of the
-// forward Stokes vector at the detector.
+// forward Stokes vector at the detector, and a full importance (a camera's four rows)
+// reads all four components of it.
 
 #include <gtest/gtest.h>
 
@@ -42,13 +43,21 @@ TEST(Adjoint, ImportanceChainsReadWhatForwardChainsDeliver) {
       path.push_back({n, s.direction, m});
       light = interact(light, n, s.direction, m);
     }
-    // From the detector back: reading (1, 0, 0, 0) in an arbitrary frame.
-    Importance w{{1, 0, 0, 0}, make_frame(light.frame.dir, testing::random_unit(rng))};
+    // From the detector back: reading (1, 0, 0, 0) in an arbitrary frame; a camera's full
+    // importance carries the identity's four rows and reads the whole Stokes vector.
+    const Frame at_detector = make_frame(light.frame.dir, testing::random_unit(rng));
+    Importance w{{1, 0, 0, 0}, at_detector};
+    Importance full{{1, 0, 0, 0}, at_detector, {{{0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}}}, true};
     for (int b = bounces - 1; b >= 0; --b) {
       const Vec3 d_in = b == 0 ? d0 : path[b - 1].d_out;
       w = interact_adjoint(w, path[b].normal, d_in, path[b].m);
+      full = interact_adjoint(full, path[b].normal, d_in, path[b].m);
     }
     EXPECT_NEAR(measure(w, source), light.L[0], 1e-12 * (1 + source.L[0])) << bounces;
+    const Stokes seen = light.in_frame(at_detector.ref);
+    const std::array<double, 4> all = measure_all(full, source);
+    for (int i = 0; i < 4; ++i)
+      EXPECT_NEAR(all[i], seen.L[i], 1e-12 * (1 + source.L[0])) << bounces << " S" << i;
   }
 }
 

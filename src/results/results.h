@@ -123,6 +123,9 @@ struct CameraResult {
   double seconds = 0;
   std::array<std::vector<Estimate>, 4> stokes;
   std::vector<Estimate> scalar;
+  // S0 - L_scalar on the same paths, with the paired difference's own (smaller) error;
+  // empty unless both transports ran.
+  std::vector<Estimate> diff;
   PathCounters counters;
 };
 

@@ -103,6 +103,7 @@ CameraResult render_camera(const Scene& scene, std::size_t index, const Simulati
     r.stokes[3] = image(Channel::s3);
   }
   if (t.scalar) r.scalar = image(Channel::scalar);
+  if (t.polarized && t.scalar) r.diff = image(Channel::diff);
   r.seconds = elapsed();
   return r;
 }

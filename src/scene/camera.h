@@ -20,6 +20,8 @@
 
 namespace stokeslux {
 
+constexpr std::size_t kMaxCameraPixels = std::size_t(1) << 22;
+
 struct Camera {
   std::string name;
   Vec3 position;

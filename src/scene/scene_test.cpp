@@ -105,3 +105,41 @@ TEST(Glare, AnOpeningsProjectedAreaIsItsBottomAndSidesSeenFromTheDirection) {
 
 }  // namespace
 }  // namespace stokeslux
+
+namespace stokeslux {
+namespace {
+
+TEST(Camera, PerspectiveAndFisheyeRaysAndThePixelFrame) {
+  Camera c;
+  c.position = {0, 0, 0};
+  ASSERT_TRUE(c.aim({0, 5, 0}, {0, 0, 1}));
+  c.width = 200;
+  c.height = 100;
+  c.fov = 90;
+  Vec3 d;
+  ASSERT_TRUE(c.ray(100, 50, d));  // the centre: the view direction
+  EXPECT_NEAR(d.y, 1, 1e-15);
+  ASSERT_TRUE(c.ray(200, 50, d));  // the right edge: half the fov to the right
+  EXPECT_NEAR(std::atan2(d.x, d.y), std::numbers::pi / 4, 1e-12);
+  ASSERT_TRUE(c.ray(100, 0, d));  // the top edge: up, square pixels
+  EXPECT_NEAR(d.z / d.y, 0.5, 1e-12);
+  // The pixel frame: reference axis the image's right, y the image's up, the light
+  // travelling towards the camera.
+  const Frame f = c.pixel_frame({0, 1, 0});
+  EXPECT_NEAR(f.ref.x, 1, 1e-15);
+  EXPECT_NEAR(f.y().z, 1, 1e-15);
+  EXPECT_NEAR(f.dir.y, -1, 1e-15);
+  c.projection = Camera::Projection::fisheye;
+  ASSERT_TRUE(c.ray(150, 50, d));  // the circle's rim (radius 50): 90 degrees, to the right
+  EXPECT_NEAR(d.x, 1, 1e-12);
+  ASSERT_TRUE(c.ray(100, 25, d));  // halfway up: 45 degrees
+  EXPECT_NEAR(std::atan2(d.z, d.y), std::numbers::pi / 4, 1e-12);
+  EXPECT_FALSE(c.ray(160, 50, d));  // outside the circle
+  // At the rim, where the ray runs along the right, the frame is still square to it.
+  const Frame rim = c.pixel_frame({1, 0, 0});
+  EXPECT_NEAR(dot(rim.ref, rim.dir), 0, 1e-15);
+  EXPECT_NEAR(rim.y().z, 1, 1e-12);
+}
+
+}  // namespace
+}  // namespace stokeslux
