@@ -47,7 +47,7 @@ TEST(Adjoint, ImportanceChainsReadWhatForwardChainsDeliver) {
     // importance carries the identity's four rows and reads the whole Stokes vector.
     const Frame at_detector = make_frame(light.frame.dir, testing::random_unit(rng));
     Importance w{{1, 0, 0, 0}, at_detector};
-    Importance full{{1, 0, 0, 0}, at_detector, {{{0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}}}, true};
+    FullImportance full{{{{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}}}, at_detector};
     for (int b = bounces - 1; b >= 0; --b) {
       const Vec3 d_in = b == 0 ? d0 : path[b - 1].d_out;
       w = interact_adjoint(w, path[b].normal, d_in, path[b].m);
@@ -66,7 +66,8 @@ TEST(Adjoint, NormalIncidenceAndUnpolarizedShortcut) {
   const Stokes source{{1, 0.3, -0.4, 0.5}, {{0, 0, -1}, {1, 0, 0}}};
   const Mueller m = fresnel_mueller(Complex(0.96, 6.69), 1);
   const Stokes out = interact(source, n, {0, 0, 1}, m);
-  const Importance w = interact_adjoint({{1, 0, 0, 0}, {{0, 0, 1}, {0, 1, 0}}}, n, {0, 0, -1}, m);
+  const Importance w =
+      interact_adjoint(Importance{{1, 0, 0, 0}, {{0, 0, 1}, {0, 1, 0}}}, n, {0, 0, -1}, m);
   EXPECT_NEAR(measure(w, source), out.L[0], 1e-15);
   EXPECT_EQ(measure({{2, 0, 0, 0}, source.frame}, source), 2);
 }

@@ -12,13 +12,11 @@ Stokes interact(const Stokes& in, const SurfaceFrame& sf, const Vec3& d_out, con
 
 namespace {
 
-// row . R . m (R may be null: the identity).
-StokesVector row_times(const StokesVector& row, const Mueller* r, const Mueller& m) {
-  StokesVector rotated = row;
-  if (r)
-    for (int j = 0; j < 4; ++j)
-      rotated[j] =
-          row[0] * (*r)(0, j) + row[1] * (*r)(1, j) + row[2] * (*r)(2, j) + row[3] * (*r)(3, j);
+// row . R . m.
+StokesVector row_times(const StokesVector& row, const Mueller& r, const Mueller& m) {
+  StokesVector rotated;
+  for (int j = 0; j < 4; ++j)
+    rotated[j] = row[0] * r(0, j) + row[1] * r(1, j) + row[2] * r(2, j) + row[3] * r(3, j);
   StokesVector out;
   for (int j = 0; j < 4; ++j)
     out[j] =
@@ -26,22 +24,20 @@ StokesVector row_times(const StokesVector& row, const Mueller* r, const Mueller&
   return out;
 }
 
+bool depolarizing(const Mueller& m) {
+  return m(0, 1) == 0 && m(0, 2) == 0 && m(0, 3) == 0 && m(1, 0) == 0 && m(2, 0) == 0 &&
+         m(3, 0) == 0 && m(1, 1) == 0 && m(2, 2) == 0 && m(3, 3) == 0;
+}
+
 }  // namespace
 
 Importance interact_adjoint(const Importance& out, const SurfaceFrame& sf, const Vec3& d_in,
                             const Mueller& m) {
   Importance in;
-  in.full = out.full;
-  const bool depolarizing = m(0, 1) == 0 && m(0, 2) == 0 && m(0, 3) == 0 && m(1, 0) == 0 &&
-                            m(2, 0) == 0 && m(3, 0) == 0 && m(1, 1) == 0 && m(2, 2) == 0 &&
-                            m(3, 3) == 0;
-  if (depolarizing) {
+  if (depolarizing(m)) {
     // A depolarizing lobe reads only intensity, whatever the frames: row . R . m has the
     // single entry row_0 m_00 (R leaves L0 alone). Any axis perpendicular to d_in serves.
     in.row = {out.row[0] * m(0, 0), 0, 0, 0};
-    if (out.full)
-      for (int i = 0; i < 3; ++i)
-        in.more[i] = {out.more[i][0] * m(0, 0), 0, 0, 0};
     in.frame = {d_in, sf.axis(d_in)};
     return in;
   }
@@ -52,11 +48,23 @@ Importance interact_adjoint(const Importance& out, const SurfaceFrame& sf, const
   // Light leaving in the frame (out_axis) reaches the importance's frame by R(phi); the
   // row vector picks up R(phi) then m on its right.
   const Mueller r = frame_rotation({out.frame.dir, out_axis}, out.frame.ref);
-  in.row = row_times(out.row, &r, m);
-  if (out.full)
-    for (int i = 0; i < 3; ++i)
-      in.more[i] = row_times(out.more[i], &r, m);
+  in.row = row_times(out.row, r, m);
   in.frame = {d_in, s};
+  return in;
+}
+
+FullImportance interact_adjoint(const FullImportance& out, const SurfaceFrame& sf, const Vec3& d_in,
+                                const Mueller& m) {
+  FullImportance in;
+  in.frame = {d_in, sf.axis(d_in)};
+  if (depolarizing(m)) {
+    for (int i = 0; i < 4; ++i)
+      in.rows[i] = {out.rows[i][0] * m(0, 0), 0, 0, 0};
+    return in;
+  }
+  const Mueller r = frame_rotation({out.frame.dir, sf.axis(out.frame.dir)}, out.frame.ref);
+  for (int i = 0; i < 4; ++i)
+    in.rows[i] = row_times(out.rows[i], r, m);
   return in;
 }
 
@@ -71,12 +79,13 @@ Stokes pass_through(const Stokes& light, const Frame& frame, const Mueller& m) {
   return out;
 }
 
-std::array<double, 4> measure_all(const Importance& w, const Stokes& light) {
+std::array<double, 4> measure_all(const FullImportance& w, const Stokes& light) {
   const Stokes l = light.in_frame(w.frame.ref);
-  const auto dot4 = [&](const StokesVector& r) {
-    return r[0] * l.L[0] + r[1] * l.L[1] + r[2] * l.L[2] + r[3] * l.L[3];
-  };
-  return {dot4(w.row), dot4(w.more[0]), dot4(w.more[1]), dot4(w.more[2])};
+  std::array<double, 4> out;
+  for (int i = 0; i < 4; ++i)
+    out[i] = w.rows[i][0] * l.L[0] + w.rows[i][1] * l.L[1] + w.rows[i][2] * l.L[2] +
+             w.rows[i][3] * l.L[3];
+  return out;
 }
 
 double measure(const Importance& w, const Stokes& light) {

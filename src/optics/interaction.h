@@ -37,10 +37,26 @@ inline Stokes interact(const Stokes& in, const Vec3& normal, const Vec3& d_out, 
 struct Importance {
   StokesVector row{};
   Frame frame;  // frame.dir: the direction the light travels, towards the detector
-  // A camera pixel reads the whole Stokes vector: the other three rows of the transfer
-  // matrix (S1, S2, S3 of the pixel), carried when `full`.
-  std::array<StokesVector, 3> more{};
-  bool full = false;
+
+  double first() const { return row[0]; }  // the row's intensity entry
+  void scale(double f) {
+    for (double& x : row)
+      x *= f;
+  }
+};
+
+// A camera pixel's importance: all four rows of the path's transfer matrix, so the pixel
+// reads the whole Stokes vector (S0..S3 in frame.ref's frame). A fresh one is the identity.
+struct FullImportance {
+  std::array<StokesVector, 4> rows{};
+  Frame frame;
+
+  double first() const { return rows[0][0]; }
+  void scale(double f) {
+    for (StokesVector& r : rows)
+      for (double& x : r)
+        x *= f;
+  }
 };
 
 // One interaction step backwards: `out` is the importance of light leaving the surface
@@ -50,16 +66,23 @@ struct Importance {
 // (w.row . interact(L, ...).L) for every L.
 Importance interact_adjoint(const Importance& out, const SurfaceFrame& sf, const Vec3& d_in,
                             const Mueller& m);
+// The same step for each of the four rows.
+FullImportance interact_adjoint(const FullImportance& out, const SurfaceFrame& sf, const Vec3& d_in,
+                                const Mueller& m);
 inline Importance interact_adjoint(const Importance& out, const Vec3& normal, const Vec3& d_in,
                                    const Mueller& m) {
+  return interact_adjoint(out, SurfaceFrame::from_normal(normal), d_in, m);
+}
+inline FullImportance interact_adjoint(const FullImportance& out, const Vec3& normal,
+                                       const Vec3& d_in, const Mueller& m) {
   return interact_adjoint(out, SurfaceFrame::from_normal(normal), d_in, m);
 }
 
 // The reading row . L with the light's Stokes vector rotated into the importance's frame
 // (same direction).
 double measure(const Importance& w, const Stokes& light);
-// All four readings of a full importance (rows 0..3: S0..S3 at the pixel).
-std::array<double, 4> measure_all(const Importance& w, const Stokes& light);
+// All four readings of a full importance (S0..S3 at the pixel).
+std::array<double, 4> measure_all(const FullImportance& w, const Stokes& light);
 
 // A matrix m that maps components in frame (d_in, a_in) to (d_out, a_out), re-expressed
 // in the frames (d_in, b_in) and (d_out, b_out) (all axes perpendicular to their

@@ -53,7 +53,7 @@ CameraResult render_camera(const Scene& scene, std::size_t index, const Simulati
         const double px = x + rng.uniform(), py = y + rng.uniform();
         if (cam.ray(px, py, dir)) {
           WalkScore score;
-          walker.look_along(cam.position, dir, cam.pixel_frame(dir), t.polarized, rng, score, mine);
+          walker.look_pixel(cam.position, dir, cam.pixel_frame(dir), rng, score, mine);
           base[static_cast<int>(Base::pol)] = score.pol;
           base[static_cast<int>(Base::scalar)] = score.scalar;
           base[static_cast<int>(Base::direct)] = score.direct;

@@ -7,12 +7,14 @@
 
 namespace stokeslux {
 
-void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters& counters) const {
+template <class I>
+void BackwardWalker::walk(WalkStateT<I> s, Rng& rng, WalkScore& score,
+                          PathCounters& counters) const {
   const bool pol_on = options_.polarized, scalar_on = options_.scalar;
   const double start =
-      std::max({pol_on ? s.pol.row[0] : 0.0, scalar_on ? s.scalar : 0.0, s.scalar * s.reweight});
+      std::max({pol_on ? s.pol.first() : 0.0, scalar_on ? s.scalar : 0.0, s.scalar * s.reweight});
   if (start <= 0) return;
-  log_path_event("detector walk, from its first hit", s.origin, s.primitive, -1, -1, s.pol.row[0],
+  log_path_event("detector walk, from its first hit", s.origin, s.primitive, -1, -1, s.pol.first(),
                  s.scalar);
   for (int bounce = 0; bounce < options_.max_bounces; ++bounce) {
     const Hit hit = scene_.intersect({s.origin, s.dir}, s.primitive);
@@ -51,9 +53,9 @@ void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters&
     const SurfaceFrame sf = hit.surface();
     const Vec3 d_out = -s.dir;  // the light leaves this vertex towards the previous one
     if (m.has_nondelta()) {
-      connect_to_light(
+      connect_to_light<I>(
           hit.point, hit.primitive, sf.n,
-          [&](const Vec3& d_in, Importance& imp, double& sc) {
+          [&](const Vec3& d_in, I& imp, double& sc) {
             const LobeValue f = m.eval(sf, d_in, d_out);
             if (pol_on) imp = interact_adjoint(s.pol, sf, d_in, f.m);
             if (scalar_on) sc = s.scalar * f.scalar;
@@ -67,7 +69,7 @@ void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters&
     if (pol_on) s.pol = interact_adjoint(s.pol, sf, -smp.direction, smp.weight);
     s.scalar *= smp.scalar_weight;
     log_path_event("vertex (detector walk)", hit.point, hit.primitive, hit.material, smp.lobe,
-                   s.pol.row[0], s.scalar);
+                   s.pol.first(), s.scalar);
     if (smp.delta() && s.reweight > 0)
       s.reweight *= scene_.reweighted.factor(hit.material, smp.lobe, dot(s.dir, sf.n));
     if (smp.flags & kNull) {
@@ -90,19 +92,14 @@ void BackwardWalker::walk(WalkState s, Rng& rng, WalkScore& score, PathCounters&
     s.primitive = hit.primitive;
     s.dir = smp.direction;
 
-    const double throughput =
-        std::max({pol_on ? s.pol.row[0] : 0.0, scalar_on ? s.scalar : 0.0, s.scalar * s.reweight}) /
-        start;
+    const double throughput = std::max({pol_on ? s.pol.first() : 0.0, scalar_on ? s.scalar : 0.0,
+                                        s.scalar * s.reweight}) /
+                              start;
     if (throughput <= 0) return;
     if (bounce + 1 >= options_.roulette_depth && throughput < options_.roulette_threshold) {
       const double survive = throughput / options_.roulette_threshold;
       if (rng.uniform() >= survive) return;
-      for (double& x : s.pol.row)
-        x /= survive;
-      if (s.pol.full)
-        for (StokesVector& row : s.pol.more)
-          for (double& x : row)
-            x /= survive;
+      s.pol.scale(1 / survive);
       s.scalar /= survive;
     }
   }
@@ -113,20 +110,10 @@ void BackwardWalker::look(const PointDetector& det, Rng& rng, WalkScore& score,
                           PathCounters& counters) const {
   // The Stokes frame's reference: the world's z axis projected (x where they are parallel).
   const Vec3 ref = std::fabs(det.normal.z) < 0.999 ? Vec3{0, 0, 1} : Vec3{1, 0, 0};
-  look_along(det.position, det.normal, make_frame(-det.normal, ref), false, rng, score, counters);
-}
-
-void BackwardWalker::look_along(const Vec3& origin, const Vec3& dir, const Frame& frame, bool full,
-                                Rng& rng, WalkScore& score, PathCounters& counters) const {
   WalkState s;
-  s.origin = origin;
-  s.dir = dir;
-  s.pol = {{1, 0, 0, 0}, frame};
-  if (full) {
-    // The identity's other rows: the walk carries the whole Mueller product.
-    s.pol.full = true;
-    s.pol.more = {{{0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}}};
-  }
+  s.origin = det.position;
+  s.dir = det.normal;
+  s.pol = {{1, 0, 0, 0}, make_frame(-s.dir, ref)};
   s.scalar = 1;
   s.delta = true;
   s.from_detector = true;
@@ -134,5 +121,25 @@ void BackwardWalker::look_along(const Vec3& origin, const Vec3& dir, const Frame
   s.reweight = options_.reweighted ? 1.0 : 0.0;
   walk(s, rng, score, counters);
 }
+
+void BackwardWalker::look_pixel(const Vec3& origin, const Vec3& dir, const Frame& frame, Rng& rng,
+                                WalkScore& score, PathCounters& counters) const {
+  WalkStateT<FullImportance> s;
+  s.origin = origin;
+  s.dir = dir;
+  s.pol.frame = frame;
+  for (int i = 0; i < 4; ++i)
+    s.pol.rows[i][i] = 1;  // the identity: the pixel reads all four components
+  s.scalar = 1;
+  s.delta = true;
+  s.from_detector = true;
+  s.chain = -1;  // no mirror images from a pinhole: specular chains are found by hitting
+  s.reweight = options_.reweighted ? 1.0 : 0.0;
+  walk(s, rng, score, counters);
+}
+
+template void BackwardWalker::walk(WalkStateT<Importance>, Rng&, WalkScore&, PathCounters&) const;
+template void BackwardWalker::walk(WalkStateT<FullImportance>, Rng&, WalkScore&,
+                                   PathCounters&) const;
 
 }  // namespace stokeslux

@@ -15,12 +15,15 @@
 
 namespace stokeslux {
 
-// The open end of a backward path: the walk leaves `origin` along `dir`.
-struct WalkState {
+// The open end of a backward path: the walk leaves `origin` along `dir`. I: the polarized
+// importance, one row (a detector reads intensity) or all four (FullImportance: a camera's
+// pixel reads the Stokes vector).
+template <class I>
+struct WalkStateT {
   Vec3 origin;
   int primitive = -1;  // the primitive origin lies on (-1: a detector in the open)
   Vec3 dir;            // tracing direction; the light travels along -dir
-  Importance pol;      // pol.frame.dir == -dir
+  I pol;               // pol.frame.dir == -dir
   double scalar = 0;
   double pdf = 0;              // solid-angle density dir was sampled with; unused after a delta
   bool delta = false;          // dir came from a delta lobe (no MIS partner)
@@ -34,20 +37,21 @@ struct WalkState {
   int chain = -1;
   double reweight = 0;  // the reweighted model's importance / the scalar one (0: off)
 };
+using WalkState = WalkStateT<Importance>;
 
 struct WalkScore {
   double pol = 0, scalar = 0, reweighted = 0;
   double direct = 0;  // the part from light reaching the detector without reflection
-  // A camera pixel's S1, S2, S3 (importance `full`), beside pol = S0.
+  // A camera pixel's S1, S2, S3 (a FullImportance's readings), beside pol = S0.
   std::array<double, 3> more{};
-  // Adds a polarized reading of light `l` with weight g: S0 to pol, and with a full
-  // importance S1..S3 to `more`. Returns S0.
+  // Adds a polarized reading of light `l` with weight g: the intensity to pol, and with a
+  // full importance S1..S3 to `more`. Returns what pol got.
   double add_reading(const Importance& imp, const Stokes& l, double g) {
-    if (!imp.full) {
-      const double v = measure(imp, l) * g;
-      pol += v;
-      return v;
-    }
+    const double v = measure(imp, l) * g;
+    pol += v;
+    return v;
+  }
+  double add_reading(const FullImportance& imp, const Stokes& l, double g) {
     const std::array<double, 4> v = measure_all(imp, l);
     pol += v[0] * g;
     for (int i = 0; i < 3; ++i)
@@ -89,14 +93,15 @@ class BackwardWalker {
   }
 
   // Follows the path from `s` to its end, adding what it finds.
-  void walk(WalkState s, Rng& rng, WalkScore& score, PathCounters& counters) const;
+  template <class I>
+  void walk(WalkStateT<I> s, Rng& rng, WalkScore& score, PathCounters& counters) const;
   // A luminance detector: the radiance arriving at its position from its view direction
   // (the walk starts along it with importance 1, a delta direction: a light seen directly
   // counts whole and is its direct part).
   void look(const PointDetector& det, Rng& rng, WalkScore& score, PathCounters& counters) const;
-  // The same from `origin` along unit `dir`, the arriving light's Stokes vector read in
-  // `frame` (frame.dir = -dir); full: all four components (a camera pixel: WalkScore::more).
-  void look_along(const Vec3& origin, const Vec3& dir, const Frame& frame, bool full, Rng& rng,
+  // A camera pixel's sample: the same from `origin` along unit `dir`, the arriving light's
+  // whole Stokes vector read in `frame` (frame.dir = -dir): S0 in pol, S1..S3 in more.
+  void look_pixel(const Vec3& origin, const Vec3& dir, const Frame& frame, Rng& rng,
                   WalkScore& score, PathCounters& counters) const;
 
   // Next-event estimation from point x (on `primitive`, normal n) whose importance for
@@ -106,7 +111,7 @@ class BackwardWalker {
   // lights are also connected through every planar specular facet by their mirror images
   // (one reflection), the only way to find that light from this side. reweight is the
   // reweighted model's importance as a multiple of the scalar one (0: none, Scene::reweighted).
-  template <class Response, class Pdf>
+  template <class I = Importance, class Response, class Pdf>
   void connect_to_light(const Vec3& x, int primitive, const Vec3& n, Response&& response,
                         Pdf&& pdf_of, Rng& rng, WalkScore& score, double reweight,
                         PathCounters& counters) const;
@@ -114,8 +119,8 @@ class BackwardWalker {
   // The two parts of connect_to_light() on their own: a sampled point of a light (direct
   // light, when x is a detector), and the mirror-image connections (the complete estimator
   // needs those alone at the detector, where it does no next-event estimation of its own).
-  template <class Response, class Pdf>
   // area_only: a point-like light drawn scores nothing (its part is computed exactly).
+  template <class I = Importance, class Response, class Pdf>
   void connect_to_sampled_light(const Vec3& x, int primitive, const Vec3& n, Response&& response,
                                 Pdf&& pdf_of, Rng& rng, WalkScore& score, double reweight,
                                 PathCounters& counters, bool area_only = false) const;
@@ -125,7 +130,7 @@ class BackwardWalker {
   // the point-like lights draws no random number: at a fixed point (a detector) it is a
   // constant, computed once.
   enum class Images { all, point_lights, area_lights };
-  template <class Response>
+  template <class I = Importance, class Response>
   void connect_via_mirrors(const Vec3& x, int primitive, const Vec3& n, Response&& response,
                            Rng& rng, WalkScore& score, double reweight, PathCounters& counters,
                            Images which = Images::all) const;
@@ -140,7 +145,7 @@ class BackwardWalker {
   };
   template <class Visit>
   void for_each_chain(int k, int primitive, Visit&& visit) const;
-  template <class Response>
+  template <class I, class Response>
   void connect_chain(const Vec3& x, int primitive, const Vec3& n, Response&& response,
                      const ImageTarget& target, const int* chain, int k, WalkScore& score,
                      double reweight, PathCounters& counters) const;
@@ -165,15 +170,15 @@ inline double mis_weight(double a, double b) {
   return a * a / (a * a + b * b);
 }
 
-template <class Response, class Pdf>
+template <class I, class Response, class Pdf>
 void BackwardWalker::connect_to_light(const Vec3& x, int primitive, const Vec3& n,
                                       Response&& response, Pdf&& pdf_of, Rng& rng, WalkScore& score,
                                       double reweight, PathCounters& counters) const {
-  connect_to_sampled_light(x, primitive, n, response, pdf_of, rng, score, reweight, counters);
-  if (images_) connect_via_mirrors(x, primitive, n, response, rng, score, reweight, counters);
+  connect_to_sampled_light<I>(x, primitive, n, response, pdf_of, rng, score, reweight, counters);
+  if (images_) connect_via_mirrors<I>(x, primitive, n, response, rng, score, reweight, counters);
 }
 
-template <class Response, class Pdf>
+template <class I, class Response, class Pdf>
 void BackwardWalker::connect_to_sampled_light(const Vec3& x, int primitive, const Vec3& n,
                                               Response&& response, Pdf&& pdf_of, Rng& rng,
                                               WalkScore& score, double reweight,
@@ -193,10 +198,10 @@ void BackwardWalker::connect_to_sampled_light(const Vec3& x, int primitive, cons
   if (cos_light <= 0) return;
   const double emitted = lp.delta ? light.flux * light.emission_kernel(w) : light.radiance();
   if (emitted <= 0) return;
-  Importance imp;
+  I imp;
   double imp_scalar = 0;
   response(w, imp, imp_scalar);
-  if (imp.row[0] == 0 && imp_scalar == 0) return;
+  if (imp.first() == 0 && imp_scalar == 0) return;
   ++counters.shadow_rays;
   const SegmentTransmission t = scene_.transmission(x, lp.point, primitive, true);
   if (t.blocked) return;
@@ -212,7 +217,7 @@ void BackwardWalker::connect_to_sampled_light(const Vec3& x, int primitive, cons
   score.credit(lp.light, options_.polarized ? pol : scalar);
 }
 
-template <class Response>
+template <class I, class Response>
 void BackwardWalker::connect_via_mirrors(const Vec3& x, int primitive, const Vec3& n,
                                          Response&& response, Rng& rng, WalkScore& score,
                                          double reweight, PathCounters& counters,
@@ -224,7 +229,7 @@ void BackwardWalker::connect_via_mirrors(const Vec3& x, int primitive, const Vec
   // directions to x and to the light's point (the tree; every plane when there is none).
   const auto one_reflection = [&](const ImageTarget& t, int fixed) {
     auto one = [&](const int* chain) {
-      connect_chain(x, primitive, n, response, t, chain, 1, score, reweight, counters);
+      connect_chain<I>(x, primitive, n, response, t, chain, 1, score, reweight, counters);
     };
     if (scene_.mirror_tree.empty()) {
       for_each_chain(1, primitive, one);
@@ -248,7 +253,7 @@ void BackwardWalker::connect_via_mirrors(const Vec3& x, int primitive, const Vec
                    li < scene_.mirror_point_slot.size() ? scene_.mirror_point_slot[li] : -1);
     for (int k = 2; k <= depth; ++k)
       for_each_chain(k, primitive, [&](const int* chain) {
-        connect_chain(x, primitive, n, response, target, chain, k, score, reweight, counters);
+        connect_chain<I>(x, primitive, n, response, target, chain, k, score, reweight, counters);
       });
   }
   // Area lights: one sampled point for every chain, which then owns those paths (the walks
@@ -260,7 +265,7 @@ void BackwardWalker::connect_via_mirrors(const Vec3& x, int primitive, const Vec
     one_reflection(target, -1);
     for (int k = 2; k <= depth; ++k)
       for_each_chain(k, primitive, [&](const int* chain) {
-        connect_chain(x, primitive, n, response, target, chain, k, score, reweight, counters);
+        connect_chain<I>(x, primitive, n, response, target, chain, k, score, reweight, counters);
       });
   }
 }
@@ -290,7 +295,7 @@ void BackwardWalker::for_each_chain(int k, int primitive, Visit&& visit) const {
   }
 }
 
-template <class Response>
+template <class I, class Response>
 void BackwardWalker::connect_chain(const Vec3& x, int primitive, const Vec3& n, Response&& response,
                                    const ImageTarget& target, const int* chain, int k,
                                    WalkScore& score, double reweight,
@@ -335,10 +340,10 @@ void BackwardWalker::connect_chain(const Vec3& x, int primitive, const Vec3& n, 
     amount = light.flux * light.emission_kernel(w_light);
   }
   if (amount <= 0) return;
-  Importance imp;
+  I imp;
   double imp_scalar = 0;
   response(w_x, imp, imp_scalar);
-  if (imp.row[0] == 0 && imp_scalar == 0) return;
+  if (imp.first() == 0 && imp_scalar == 0) return;
   // From the light along the chain: each leg passes thin sheets with their matrices, each
   // facet reflects by its delta lobes.
   counters.shadow_rays += k + 1;
