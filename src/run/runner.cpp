@@ -364,7 +364,7 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   // Not known before the first round ends.
   std::atomic<double> last_error{std::numeric_limits<double>::quiet_NaN()};
   std::thread ticker;
-  if (settings.progress)
+  if (settings.progress && max_n > 0)
     ticker = std::thread([&] {
       auto next = std::chrono::steady_clock::now() + std::chrono::seconds(1);
       while (running) {
@@ -385,10 +385,11 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   struct Join {
     std::atomic<bool>& running;
     std::thread& t;
-    ~Join() {
+    void stop() {
       running = false;
       if (t.joinable()) t.join();
     }
+    ~Join() { stop(); }
   } join{running, ticker};
   for (std::uint64_t round_start = 0; round_start < n_chunks; round_start += round_size) {
     round_size = next_round_chunks(round_start, error.worst, sim.target_rel_error);
@@ -479,6 +480,7 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
     if (round_start == 0) estimator->balance(total, done, counters);
   }
 
+  join.stop();  // the histories' progress line ends here (cameras report their own)
   RunResult r;
   r.histories = done;
   r.seconds = seconds_since(start);
