@@ -5,6 +5,7 @@
 // both are a few lines, far cheaper to seed per history than std::mt19937, and the
 // standard library has no counter-based or cheaply splittable generator.
 
+#include <array>
 #include <cstdint>
 
 namespace stokeslux {
@@ -44,5 +45,21 @@ class Rng {
 
   std::uint64_t s_[4];
 };
+
+// Several uniform numbers for one call, drawn in a sequenced order: f(rng.uniform(),
+// rng.uniform()) would leave the order to the compiler (g++ draws the last argument
+// first, clang the first). These draw the last one first, as every g++ build of stokeslux
+// has, so the streams and results stay what they were, whatever the compiler.
+inline std::array<double, 2> draw2(Rng& rng) {
+  const double b = rng.uniform();
+  const double a = rng.uniform();
+  return {a, b};
+}
+inline std::array<double, 3> draw3(Rng& rng) {
+  const double c = rng.uniform();
+  const double b = rng.uniform();
+  const double a = rng.uniform();
+  return {a, b, c};
+}
 
 }  // namespace stokeslux

@@ -122,9 +122,11 @@ double blocked_fraction(const Scene& scene, int index, int samples) {
   double blocked = 0, total = 0;
   for (int i = 0; i < samples; ++i) {
     Rng rng(0x11647, static_cast<std::uint64_t>(index) * samples + i);
-    const Vec3 p = light.sample_point(rng.uniform(), rng.uniform());
+    const auto [u1, u2] = draw2(rng);
+    const Vec3 p = light.sample_point(u1, u2);
     double w;
-    const Vec3 d = light.sample_direction(rng.uniform(), rng.uniform(), w);
+    const auto [u3, u4] = draw2(rng);
+    const Vec3 d = light.sample_direction(u3, u4, w);
     total += w;
     const Hit h = scene.intersect({p, d}, body);
     if (!h.found()) continue;

@@ -33,7 +33,8 @@ void BackwardEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& cou
     // The walk: a cosine-weighted direction, weight cos / pdf = pi.
     WalkState s;
     s.origin = det.position;
-    s.dir = sample_cosine_hemisphere(det.normal, rng.uniform(), rng.uniform());
+    const auto [u1, u2] = draw2(rng);
+    s.dir = sample_cosine_hemisphere(det.normal, u1, u2);
     s.pol = {{kPi, 0, 0, 0}, make_frame(-s.dir, det.normal)};
     s.scalar = kPi;
     s.pdf = dot(s.dir, det.normal) / kPi;

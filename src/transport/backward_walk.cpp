@@ -63,8 +63,8 @@ void BackwardWalker::walk(WalkStateT<I> s, Rng& rng, WalkScore& score,
           [&](const Vec3& d_in) { return m.pdf(sf, s.dir, -d_in); }, rng, score, s.reweight,
           counters);
     }
-    const BxdfSample smp =
-        m.sample(sf, s.dir, rng.uniform(), rng.uniform(), rng.uniform(), TransportMode::radiance);
+    const auto [u1, u2, u3] = draw3(rng);
+    const BxdfSample smp = m.sample(sf, s.dir, u1, u2, u3, TransportMode::radiance);
     if (!smp.valid) return;
     if (pol_on) s.pol = interact_adjoint(s.pol, sf, -smp.direction, smp.weight);
     s.scalar *= smp.scalar_weight;

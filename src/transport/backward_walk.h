@@ -183,8 +183,9 @@ void BackwardWalker::connect_to_sampled_light(const Vec3& x, int primitive, cons
                                               Response&& response, Pdf&& pdf_of, Rng& rng,
                                               WalkScore& score, double reweight,
                                               PathCounters& counters, bool area_only) const {
-  const LightPoint lp = scene_.sample_light_point(scene_.lights.size() > 1 ? rng.uniform() : 0.0,
-                                                  rng.uniform(), rng.uniform());
+  const auto [u1, u2] = draw2(rng);  // then the light's choice (draw2: sequenced)
+  const double u_light = scene_.lights.size() > 1 ? rng.uniform() : 0.0;
+  const LightPoint lp = scene_.sample_light_point(u_light, u1, u2);
   if (area_only && lp.delta) return;
   const Light& light = scene_.lights[lp.light];
   Vec3 w = x - lp.point;  // the light's direction of travel
@@ -259,8 +260,8 @@ void BackwardWalker::connect_via_mirrors(const Vec3& x, int primitive, const Vec
   // Area lights: one sampled point for every chain, which then owns those paths (the walks
   // skip them: WalkState::chain).
   if (depth >= 1 && scene_.area_flux() > 0 && which != Images::point_lights) {
-    const LightPoint lp =
-        scene_.sample_area_light_point(rng.uniform(), rng.uniform(), rng.uniform());
+    const auto [u_light, u1, u2] = draw3(rng);
+    const LightPoint lp = scene_.sample_area_light_point(u_light, u1, u2);
     target = {lp.point, lp.light, lp.pdf_area};
     one_reflection(target, -1);
     for (int k = 2; k <= depth; ++k)

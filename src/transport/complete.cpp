@@ -157,7 +157,8 @@ void CompleteEstimator::specular_pass(std::size_t k, double weight, Rng& rng, Hi
                                       PathCounters& counters) const {
   constexpr double kPi = std::numbers::pi;
   const PointDetector& det = scene_.detectors[k];
-  const Vec3 dir = sample_cosine_hemisphere(det.normal, rng.uniform(), rng.uniform());
+  const auto [u1, u2] = draw2(rng);
+  const Vec3 dir = sample_cosine_hemisphere(det.normal, u1, u2);
   // The detector's importance for light arriving along -dir; cos / pdf = pi.
   Importance imp{{kPi, 0, 0, 0}, make_frame(-dir, det.normal)};
   double imp_scalar = kPi;

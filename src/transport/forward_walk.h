@@ -36,9 +36,11 @@ void forward_walk_from(const Scene& scene, const TransportOptions& options,
                        Rng& rng, PathCounters& counters, OnEmission&& on_emission,
                        OnSegment&& on_segment, OnCollision&& on_collision) {
   const Light& light = scene.lights[light_index];
-  const Vec3 p0 = light.sample_point(rng.uniform(), rng.uniform());
+  const auto [u1, u2] = draw2(rng);
+  const Vec3 p0 = light.sample_point(u1, u2);
   double emission_weight;
-  const Vec3 d0 = light.sample_direction(rng.uniform(), rng.uniform(), emission_weight);
+  const auto [u3, u4] = draw2(rng);
+  const Vec3 d0 = light.sample_direction(u3, u4, emission_weight);
   int prim = light_primitive[light_index];
   on_emission(p0, prim, light);
   log_path_event("emitted", p0, prim, -1, -1, flux * emission_weight, flux * emission_weight);
@@ -66,8 +68,8 @@ void forward_walk_from(const Scene& scene, const TransportOptions& options,
     const Material& m = scene.materials[hit.material];
     const SurfaceFrame sf = hit.surface();
     on_collision(hit, m, ray.dir, Q, q, q * reweight);
-    const BxdfSample s =
-        m.sample(sf, ray.dir, rng.uniform(), rng.uniform(), rng.uniform(), TransportMode::flux);
+    const auto [v1, v2, v3] = draw3(rng);
+    const BxdfSample s = m.sample(sf, ray.dir, v1, v2, v3, TransportMode::flux);
     if (!s.valid) {
       log_path_event("absorbed", hit.point, hit.primitive, hit.material);
       return;
