@@ -83,6 +83,22 @@ class NumberStream {
   [[noreturn]] void fail(const std::string& msg) const {
     throw InputError(fmt::format("{}:{}: {}", path_, line_ + 1, msg));
   }
+  // Whether at least n more numbers (tokens) follow: checked before a table the header
+  // sizes is allocated, so a header claiming 10^10 values cannot ask for 80 GB.
+  bool has_at_least(std::uint64_t n) const {
+    std::uint64_t found = 0;
+    std::size_t pos = pos_;
+    for (std::size_t line = line_; line < lines_.size() && found < n; ++line, pos = 0) {
+      const std::string& l = lines_[line];
+      bool in_token = false;
+      for (; pos < l.size(); ++pos) {
+        const bool sep = std::isspace(static_cast<unsigned char>(l[pos])) || l[pos] == ',';
+        if (!sep && !in_token && ++found >= n) return true;
+        in_token = !sep;
+      }
+    }
+    return found >= n;
+  }
 
  private:
   const std::string& path_;
@@ -162,6 +178,13 @@ std::shared_ptr<const Photometry> read_ies(const std::string& path) {
   in.next("the input watts");
   if (multiplier <= 0 || ballast <= 0)
     in.fail("the candela multiplier and ballast factor must be positive");
+  const std::uint64_t values = static_cast<std::uint64_t>(nv) * static_cast<std::uint64_t>(nh);
+  if (!in.has_at_least(static_cast<std::uint64_t>(nv + nh) + values))
+    throw InputError(
+        fmt::format("{}:{}: truncated file: the header promises {} vertical and {} "
+                    "horizontal angles and {} candela values, and the file holds "
+                    "fewer numbers",
+                    path, lines.size(), nv, nh, values));
   std::vector<double> gamma(nv), c(nh);
   for (double& g : gamma)
     g = in.next("a vertical angle");
@@ -238,11 +261,36 @@ std::shared_ptr<const Photometry> read_eulumdat(const std::string& path) {
   for (long k = 0; k < sets; ++k)
     lamp_flux += field(26 + 2 * sets + k, "the total flux of a lamp set");
   std::size_t at = 26 + 6 * sets + 10;  // after the lamp sets and 10 direct ratios
+  // A line per angle and per intensity: the file must hold them before they are stored.
+  if (at + static_cast<std::size_t>(mc + ng) > lines.size())
+    throw InputError(
+        fmt::format("{}:{}: truncated file: Mc = {} C angles and Ng = {} gamma "
+                    "angles promised, the file ends first",
+                    path, lines.size(), mc, ng));
   std::vector<double> c_all(mc), gamma(ng);
   for (long k = 0; k < mc; ++k)
     c_all[k] = field(at++, "a C angle");
+  // C angles: ascending in [0, 360), each once (a permuted or repeated plane would pair
+  // intensities with the wrong directions).
+  for (long k = 0; k < mc; ++k) {
+    const std::size_t line = at - mc + k + 1;
+    if (c_all[k] < 0 || c_all[k] >= 360)
+      throw InputError(fmt::format("{}:{}: C angle {} is outside [0, 360)", path, line, c_all[k]));
+    if (k && c_all[k] <= c_all[k - 1])
+      throw InputError(fmt::format("{}:{}: C angles must increase, but {} follows {}", path, line,
+                                   c_all[k], c_all[k - 1]));
+  }
   for (long k = 0; k < ng; ++k)
     gamma[k] = field(at++, "a gamma angle");
+  for (long k = 0; k < ng; ++k) {
+    const std::size_t line = at - ng + k + 1;
+    if (gamma[k] < 0 || gamma[k] > 180)
+      throw InputError(
+          fmt::format("{}:{}: gamma angle {} is outside [0, 180]", path, line, gamma[k]));
+    if (k && gamma[k] <= gamma[k - 1])
+      throw InputError(fmt::format("{}:{}: gamma angles must increase, but {} follows {}", path,
+                                   line, gamma[k], gamma[k - 1]));
+  }
   // The planes stored: all (0), one (1), C0-C180 (2), C90-C270 (3), C0-C90 (4).
   std::vector<double> c;
   for (double a : c_all) {
@@ -252,6 +300,19 @@ std::shared_ptr<const Photometry> read_eulumdat(const std::string& path) {
     if (keep) c.push_back(a);
   }
   if (isym == 1) c = {0};
+  // The kept planes must span the symmetry's range, or mirroring leaves directions
+  // without intensity (or, with no plane at all, nothing to read).
+  static const double kRange[5][2] = {{0, 0}, {0, 0}, {0, 180}, {90, 270}, {0, 90}};
+  if (c.empty() || (isym >= 2 && (c.front() != kRange[isym][0] || c.back() != kRange[isym][1])))
+    throw InputError(fmt::format(
+        "{}:3: the symmetry Isym {} needs C planes from {} to {}, and the file's C angles "
+        "({} to {}) do not give them",
+        path, isym, kRange[isym][0], kRange[isym][1], c_all.front(), c_all.back()));
+  if (at + c.size() * static_cast<std::size_t>(ng) > lines.size())
+    throw InputError(
+        fmt::format("{}:{}: truncated file: {} planes of {} intensities promised, "
+                    "the file ends first",
+                    path, lines.size(), c.size(), ng));
   std::vector<std::vector<double>> cd(c.size(), std::vector<double>(ng));
   for (auto& row : cd)
     for (double& v : row) {
@@ -262,8 +323,6 @@ std::shared_ptr<const Photometry> read_eulumdat(const std::string& path) {
                                      path, line + 1, v));
       v *= conversion * lamp_flux / 1000;
     }
-  NumberStream check(path, lines, 0);
-  check_ascending(gamma, 0, 180, "gamma angle", check);
   if (isym == 2) mirror_planes(c, cd, 0);
   if (isym == 3) mirror_planes(c, cd, 90);
   if (isym == 4) {

@@ -6,6 +6,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <vector>
+
+#include <fmt/format.h>
 
 #include "io/yaml_reader.h"
 
@@ -68,6 +71,79 @@ TEST(PhotometricFile, BadEulumdatFiles) {
   expect_error("short.ldt", "company\n1\n1\n24\n", ":4:", "truncated");
   expect_error("sym.ldt", "company\n1\n7\n24\n15\n37\n", ":3:", "symmetry indicator");
   expect_error("huge.ldt", "company\n1\n1\n24\n15\n1e9\n", ":6:", "number of intensities");
+}
+
+// An EULUMDAT file: symmetry isym, the C and gamma angles listed, `planes` planes of
+// intensities (cd/klm, all 100).
+std::string ldt(int isym, const std::vector<double>& c, const std::vector<double>& gamma,
+                std::size_t planes) {
+  std::vector<std::string> l = {"stokeslux",
+                                "1",
+                                std::to_string(isym),
+                                std::to_string(c.size()),
+                                "15",
+                                std::to_string(gamma.size()),
+                                "5",
+                                "report",
+                                "test",
+                                "1",
+                                "test.ldt",
+                                "2026",
+                                "100",
+                                "100",
+                                "50",
+                                "100",
+                                "100",
+                                "0",
+                                "0",
+                                "0",
+                                "0",
+                                "100",
+                                "100",
+                                "1.0",
+                                "0",
+                                "1",
+                                "1",
+                                "LED",
+                                "1000",
+                                "3000",
+                                "80",
+                                "20"};
+  for (int k = 0; k < 10; ++k)
+    l.push_back("0.5");
+  for (double a : c)
+    l.push_back(fmt::format("{}", a));
+  for (double g : gamma)
+    l.push_back(fmt::format("{}", g));
+  for (std::size_t k = 0; k < planes * gamma.size(); ++k)
+    l.push_back("100");
+  std::string out;
+  for (const std::string& x : l)
+    out += x + "\n";
+  return out;
+}
+
+TEST(PhotometricFile, EulumdatAnglesAndSymmetryAreChecked) {
+  const std::vector<double> gamma{0, 90, 180};
+  EXPECT_NO_THROW(read_photometric_file(write("ok.ldt", ldt(0, {0, 90, 180, 270}, gamma, 4))));
+  // Field 43 on: the first C angle is on line 43.
+  expect_error("unsorted.ldt", ldt(0, {0, 180, 90, 270}, gamma, 4), ":45:", "must increase");
+  expect_error("repeated.ldt", ldt(0, {0, 90, 90, 270}, gamma, 4), ":45:", "must increase");
+  expect_error("above.ldt", ldt(0, {0, 90, 180, 400}, gamma, 4), ":46:", "outside [0, 360)");
+  expect_error("gamma.ldt", ldt(0, {0, 90, 180, 270}, {0, 120, 90}, 4),
+               ":49:", "gamma angles must increase");
+  // Isym 2 keeps C0-C180; planes that leave it without any (or without its ends) used to
+  // crash or mirror into gaps.
+  expect_error("nokept.ldt", ldt(2, {190, 200, 300}, gamma, 0), ":3:", "Isym 2 needs C planes");
+  expect_error("noend.ldt", ldt(3, {90, 180}, gamma, 2), ":3:", "Isym 3 needs C planes");
+  // A header promising 10^5 x 10^5 values that the file does not hold: refused before the
+  // table is allocated.
+  std::string bomb = ldt(0, {0, 90}, gamma, 2);
+  bomb.replace(bomb.find("\n2\n15\n3\n"), 9, "\n100000\n15\n100000\n");
+  expect_error("bomb.ldt", bomb, ":", "truncated");
+  std::string ies = kGoodIes;
+  ies.replace(ies.find("1 1000 1 3 1"), 12, "1 1000 1 100000 100000");
+  expect_error("bomb.ies", ies, ":8:", "the header promises 100000 vertical");
 }
 
 TEST(PhotometricFile, UnknownExtensionAndMissingFile) {
