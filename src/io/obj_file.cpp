@@ -4,6 +4,8 @@
 
 #include <tiny_obj_loader.h>
 
+#include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -16,19 +18,43 @@ namespace stokeslux {
 
 namespace {
 
-// tinyobjloader reports no line numbers for face indices: a first pass over the text
-// finds faces that refer to vertices that do not exist (yet), with their lines.
-void check_face_indices(const std::string& path) {
+// At most this many vertices and faces (a few GB of mesh and accelerator): more is a
+// mistake, refused before anything is allocated for it.
+constexpr long kMaxObjVertices = 20'000'000, kMaxObjFaces = 20'000'000;
+
+// tinyobjloader reports no line numbers, and reads a vertex coordinate that is not a
+// number ("v nan 0 1", "v x y z", "v 1 2") as 0: a first pass over the text checks the
+// vertices (three finite numbers, then an optional w or colour) and finds faces that refer
+// to vertices that do not exist (yet), with their lines, and counts both.
+void check_obj_text(const std::string& path) {
   std::ifstream in(path);
   std::string line;
-  long vertices = 0;
+  long vertices = 0, faces = 0;
   for (long number = 1; std::getline(in, line); ++number) {
     std::istringstream words(line);
     std::string key;
     words >> key;
     if (key == "v") {
-      ++vertices;
+      std::string x;
+      int n = 0;
+      for (; words >> x; ++n) {
+        double v = 0;
+        const char* end = x.data() + x.size();
+        const auto [p, ec] = std::from_chars(x.data() + (x[0] == '+' ? 1 : 0), end, v);
+        if (ec != std::errc() || p != end || !std::isfinite(v))
+          throw InputError(fmt::format("{}:{}: vertex coordinate '{}' is not a finite number",
+                                       path, number, x));
+      }
+      if (n < 3)
+        throw InputError(
+            fmt::format("{}:{}: a vertex needs x, y and z, got {} numbers", path, number, n));
+      if (++vertices > kMaxObjVertices)
+        throw InputError(fmt::format("{}:{}: more than {} vertices (the limit)", path, number,
+                                     kMaxObjVertices));
     } else if (key == "f") {
+      if (++faces > kMaxObjFaces)
+        throw InputError(
+            fmt::format("{}:{}: more than {} faces (the limit)", path, number, kMaxObjFaces));
       std::string corner;
       int corners = 0;
       while (words >> corner) {
@@ -57,7 +83,7 @@ TriangleMesh read_obj(const std::string& path, const MeshTransform& transform,
                       const std::function<int(const std::string&, const std::string&,
                                               const MtlMaterial*)>& material_of) {
   check_readable(path, "mesh file");
-  check_face_indices(path);
+  check_obj_text(path);
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;
