@@ -135,7 +135,7 @@ std::vector<std::string> parse_columns(const std::string& text) {
 int run(const RunArgs& a) {
   const std::vector<std::string> columns = parse_columns(a.columns);
   const SceneFile file = load_scene_or_usage_error(a.scene, a.options.overrides());
-  if (!a.out.empty()) check_output_folder(a.out);
+  if (!a.out.empty()) check_output_folder(a.out, {a.scene});
   RunSettings settings = a.options.run_settings(file.settings);
   ProgressReporter progress;
   if (!a.quiet) settings.progress = [&](const Progress& p) { progress(p); };

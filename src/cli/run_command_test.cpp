@@ -139,6 +139,8 @@ TEST(RunCommand, BadInputExitsTwoAndLeavesNoOutputFile) {
       {"run " + kExample + " --set simulation.estimator=exact", "unknown value 'exact'"},
       {"run " + kExample + " --set nonsense", "expected KEY=VALUE"},
       {"run " + kExample + " --histories 0", "--histories"},
+      {"run " + kExample + " --seed -1", "--seed: must be a whole number from 0 to 2^53, got '-1'"},
+      {"run " + kExample + " --seed 2x", "got '2x'"},
   };
   for (const auto& c : cases) {
     const auto r = run_stokeslux(c.args + " --out " + out.string());
@@ -149,6 +151,19 @@ TEST(RunCommand, BadInputExitsTwoAndLeavesNoOutputFile) {
   const auto r = run_stokeslux("run " + kExample + " --out /nonexistent/dir/r.json");
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("does not exist"), std::string::npos) << r.output;
+  // A folder, or the scene itself, as --out: refused before the run.
+  const auto dir =
+      run_stokeslux("run " + kExample + " --out " + fs::temp_directory_path().string());
+  EXPECT_EQ(dir.status, 2) << dir.output;
+  EXPECT_NE(dir.output.find("it is a folder"), std::string::npos) << dir.output;
+  EXPECT_EQ(dir.output.find("histories in"), std::string::npos) << dir.output;
+  const fs::path scene = temp_path("self.yaml");
+  fs::copy_file(kExample, scene, fs::copy_options::overwrite_existing);
+  const auto size = fs::file_size(scene);
+  const auto self = run_stokeslux("run " + scene.string() + " --out " + scene.string());
+  EXPECT_EQ(self.status, 2) << self.output;
+  EXPECT_NE(self.output.find("over an input"), std::string::npos) << self.output;
+  EXPECT_EQ(fs::file_size(scene), size);
 }
 
 TEST(RunCommand, ErrorsInTheFileNameLineAndColumn) {

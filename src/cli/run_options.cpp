@@ -1,6 +1,10 @@
 #include "cli/run_options.h"
 
+#include <unistd.h>
+#include <charconv>
+
 #include <filesystem>
+#include <fstream>
 
 #include <fmt/format.h>
 
@@ -20,9 +24,16 @@ void RunOptions::add_to(CLI::App& cmd) {
         histories = n;
       },
       "number of histories (overrides the scene file)");
-  cmd.add_option_function<std::uint64_t>(
+  // As text: an unsigned parse would take -1 as 2^64 - 1. The scene file's range.
+  cmd.add_option_function<std::string>(
       "--seed",
-      [this](const std::uint64_t& s) {
+      [this](const std::string& text) {
+        std::uint64_t s = 0;
+        const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), s);
+        if (text.empty() || ec != std::errc() || p != text.data() + text.size() ||
+            s > (std::uint64_t(1) << 53))
+          throw CLI::ValidationError(
+              "--seed", fmt::format("must be a whole number from 0 to 2^53, got '{}'", text));
         seed = s;
         seed_given = true;
       },
@@ -69,12 +80,32 @@ SceneFile load_scene_or_usage_error(const std::string& path, const std::vector<O
   }
 }
 
-void check_output_folder(const std::string& path) {
-  const std::filesystem::path parent = std::filesystem::absolute(path).parent_path();
+void check_output_folder(const std::string& path, const std::vector<std::string>& inputs) {
+  namespace fs = std::filesystem;
+  const fs::path parent = fs::absolute(path).parent_path();
   std::error_code ec;
-  if (!std::filesystem::is_directory(parent, ec))
+  if (!fs::is_directory(parent, ec))
     throw UsageError(
         fmt::format("{}: cannot write: folder {} does not exist", path, parent.string()));
+  if (fs::is_directory(path, ec))
+    throw UsageError(
+        fmt::format("{}: cannot write: it is a folder (give a file name, e.g. "
+                    "{}/results.json)",
+                    path, path));
+  for (const std::string& in : inputs)
+    if (fs::exists(path, ec) && fs::equivalent(path, in, ec))
+      throw UsageError(
+          fmt::format("{}: cannot write the results over an input of the run ({})", path, in));
+  // Writable: the results go to a temporary file in the folder, renamed at the end
+  // (io/output_file.h); try one now rather than after the run.
+  const fs::path probe = parent / fmt::format(".stokeslux-write-test-{}", ::getpid());
+  {
+    std::ofstream test(probe);
+    if (!test)
+      throw UsageError(
+          fmt::format("{}: cannot write: folder {} is not writable", path, parent.string()));
+  }
+  fs::remove(probe, ec);
 }
 
 }  // namespace stokeslux

@@ -31,8 +31,9 @@ struct RunOptions {
 // Loads the scene with the overrides, turning input errors into UsageError.
 SceneFile load_scene_or_usage_error(const std::string& path, const std::vector<Override>& o);
 
-// Fails with UsageError unless the folder that would hold `path` exists, so that a long run
-// does not end in an unwritable output.
-void check_output_folder(const std::string& path);
+// Fails with UsageError unless `path` can be written (its folder exists and is writable,
+// it is not a folder, it is none of `inputs`), so that a long run does not end in an
+// unwritable output or overwrite its own scene.
+void check_output_folder(const std::string& path, const std::vector<std::string>& inputs = {});
 
 }  // namespace stokeslux

@@ -42,15 +42,15 @@ void check_obj_text(const std::string& path) {
         const char* end = x.data() + x.size();
         const auto [p, ec] = std::from_chars(x.data() + (x[0] == '+' ? 1 : 0), end, v);
         if (ec != std::errc() || p != end || !std::isfinite(v))
-          throw InputError(fmt::format("{}:{}: vertex coordinate '{}' is not a finite number",
-                                       path, number, x));
+          throw InputError(
+              fmt::format("{}:{}: vertex coordinate '{}' is not a finite number", path, number, x));
       }
       if (n < 3)
         throw InputError(
             fmt::format("{}:{}: a vertex needs x, y and z, got {} numbers", path, number, n));
       if (++vertices > kMaxObjVertices)
-        throw InputError(fmt::format("{}:{}: more than {} vertices (the limit)", path, number,
-                                     kMaxObjVertices));
+        throw InputError(
+            fmt::format("{}:{}: more than {} vertices (the limit)", path, number, kMaxObjVertices));
     } else if (key == "f") {
       if (++faces > kMaxObjFaces)
         throw InputError(

@@ -807,7 +807,14 @@ SceneFile load(const std::string& text, const std::string& name,
   const YamlReader reader(name, overrides);
   YAML::Node root;
   try {
-    root = YAML::Load(text);
+    // One document: a second (after a '---') would otherwise be ignored without a word.
+    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.size() > 1)
+      throw InputError(
+          fmt::format("{}:{}:{}: a scene file holds one YAML document, and a "
+                      "second starts here ('---' separates documents)",
+                      name, docs[1].Mark().line + 1, docs[1].Mark().column + 1));
+    root = docs.empty() ? YAML::Node() : docs[0];
   } catch (const YAML::ParserException& e) {
     throw InputError(fmt::format("{}:{}:{}: YAML syntax error: {}", name, e.mark.line + 1,
                                  e.mark.column + 1, e.msg));

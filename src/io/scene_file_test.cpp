@@ -461,5 +461,12 @@ TEST(SceneFile, CamerasAreCheckedWithTheirLines) {
   bad("position: [0, 0, 0], look_at: [0, 1, 0], zoom: 2", "scene.yaml:3:", "zoom");
 }
 
+TEST(SceneFile, ASecondYamlDocumentIsRefused) {
+  expect_error_at(
+      "lights: [{type: point, position: [0, 0, 1], flux: 1}]\n"
+      "detectors: [{position: [0, 0, 0], normal: [0, 0, 1]}]\n---\nlights: []\n",
+      "scene.yaml:4:", "one YAML document");
+}
+
 }  // namespace
 }  // namespace stokeslux

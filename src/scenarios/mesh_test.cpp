@@ -118,8 +118,7 @@ TEST(Mesh, BadObjFilesNameFileAndLine) {
       {"empty.obj", "v 0 0 0\n", "the mesh has no faces"},
       // Vertex coordinates that are not numbers used to read as 0.
       {"nan.obj", "v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", ":1: vertex coordinate 'nan'"},
-      {"words.obj", "v 0 0 0\nv abc def 0.5\nv 0 1 0\nf 1 2 3\n",
-       ":2: vertex coordinate 'abc'"},
+      {"words.obj", "v 0 0 0\nv abc def 0.5\nv 0 1 0\nf 1 2 3\n", ":2: vertex coordinate 'abc'"},
       {"two.obj", "v 0 0 0\nv 1 0 0\nv x y\nf 1 2 3\n", ":3: vertex coordinate 'x'"},
       {"short_v.obj", "v 0 0 0\nv 1 0\nv 0 1 0\nf 1 2 3\n", ":2: a vertex needs x, y and z"},
       {"inf.obj", "v 0 0 0\nv 1e999 0 0\nv 0 1 0\nf 1 2 3\n", ":2: vertex coordinate '1e999'"},
