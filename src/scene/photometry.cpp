@@ -34,7 +34,8 @@ Photometry::Photometry(std::vector<double> c_angles, std::vector<double> gamma_a
     : c_(std::move(c_angles)), gamma_(std::move(gamma_angles)), cd_(std::move(candela)) {
   cell_value_.resize(kGammaCells * kCCells);
   cell_cdf_.resize(kGammaCells * kCCells);
-  double sum = 0;
+  cell_sample_.resize(kGammaCells * kCCells);
+  double sum = 0, sampled = 0;
   for (int g = 0; g < kGammaCells; ++g) {
     // The cell's solid angle: dC * (cos g0 - cos g1).
     const double omega =
@@ -43,10 +44,19 @@ Photometry::Photometry(std::vector<double> c_angles, std::vector<double> gamma_a
       const double v = intensity(c + 0.5, g + 0.5);
       cell_value_[g * kCCells + c] = v;
       sum += v * omega;
-      cell_cdf_[g * kCCells + c] = sum;
+      // A cell whose centre is dark may still emit near its edge (a sharp cut-off): it is
+      // sampled by its brightest corner, or forward paths would never leave through it
+      // while the emission kernel counts it.
+      const double s = v > 0 ? v
+                             : std::max({intensity(c, g), intensity(c + 1, g), intensity(c, g + 1),
+                                         intensity(c + 1, g + 1)});
+      cell_sample_[g * kCCells + c] = s;
+      sampled += s * omega;
+      cell_cdf_[g * kCCells + c] = sampled;
     }
   }
   flux_ = sum;
+  sampled_ = sampled;
 }
 
 double Photometry::intensity(double c_deg, double gamma_deg) const {
@@ -83,7 +93,7 @@ double Photometry::intensity(const Vec3& d) const {
 }
 
 Vec3 Photometry::sample(double u1, double u2, double& weight) const {
-  const double target = u1 * flux_;
+  const double target = u1 * sampled_;
   const std::size_t cell = std::min<std::size_t>(
       static_cast<std::size_t>(std::upper_bound(cell_cdf_.begin(), cell_cdf_.end(), target) -
                                cell_cdf_.begin()),
@@ -97,9 +107,10 @@ Vec3 Photometry::sample(double u1, double u2, double& weight) const {
   const double phi = (c + u2) * kDeg;
   const double sin_g = std::sqrt(std::max(0.0, 1 - cos_g * cos_g));
   const Vec3 d{sin_g * std::cos(phi), sin_g * std::sin(phi), -cos_g};
-  // pdf = cell_value / flux per steradian.
-  const double v = cell_value_[cell];
-  weight = v > 0 ? intensity(d) / v : 0;
+  // pdf = cell_sample / sampled per steradian; the weight intensity / (flux pdf). Where no
+  // centre is dark, sampled == flux and the factor is exactly 1.
+  const double v = cell_sample_[cell];
+  weight = v > 0 ? intensity(d) / v * (sampled_ / flux_) : 0;
   return d;
 }
 

@@ -2,9 +2,10 @@
 // A goniometric intensity table in the C-gamma system (photometric type C): gamma = 0 is
 // the nadir of the luminaire (its local -z), C = 0 along local +x, C = 90 along local +y.
 // Intensities are interpolated bilinearly in (C, gamma); emission is sampled from a
-// 1-degree piecewise-constant table of the interpolated intensity, and the distribution is
-// normalized by the flux that table integrates to, so the sampled and the scored
-// distributions are the same.
+// 1-degree piecewise-constant table of the interpolated intensity (a cell whose centre is
+// dark by its brightest corner, so that no direction that emits is left out), with a
+// weight that corrects for the table, and the distribution is normalized by the flux the
+// cell centres integrate to.
 
 #include <string>
 #include <vector>
@@ -53,9 +54,12 @@ class Photometry {
  private:
   std::vector<double> c_, gamma_;
   std::vector<std::vector<double>> cd_;
-  std::vector<double> cell_cdf_;    // over kCells gamma x C cells of 1 degree
-  std::vector<double> cell_value_;  // interpolated intensity at each cell centre
-  double flux_ = 0;
+  std::vector<double> cell_cdf_;     // over kCells gamma x C cells of 1 degree, of cell_sample_
+  std::vector<double> cell_value_;   // interpolated intensity at each cell centre
+  std::vector<double> cell_sample_;  // what a cell is sampled by: its centre's, or if that is
+                                     // 0 its brightest corner's intensity
+  double flux_ = 0;                  // the cell centres' integral: the distribution's normalization
+  double sampled_ = 0;               // the sampling table's integral
 };
 
 }  // namespace stokeslux

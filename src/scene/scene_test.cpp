@@ -2,7 +2,9 @@
 
 #include <numbers>
 
+#include "core/rng.h"
 #include "scene/glare.h"
+#include "scene/photometry.h"
 
 #include <gtest/gtest.h>
 
@@ -139,6 +141,42 @@ TEST(Camera, PerspectiveAndFisheyeRaysAndThePixelFrame) {
   const Frame rim = c.pixel_frame({1, 0, 0});
   EXPECT_NEAR(dot(rim.ref, rim.dir), 0, 1e-15);
   EXPECT_NEAR(rim.y().z, 1, 1e-12);
+}
+
+}  // namespace
+}  // namespace stokeslux
+
+namespace stokeslux {
+namespace {
+
+// A spot that falls from 1000 cd at the nadir to 0 at 2.5 degrees: the 1-degree cell
+// [2, 3) has a dark centre but emits in its first half. Forward sampling must deliver the
+// emission kernel's whole integral (it missed a tenth of it when cells were sampled by
+// their centres).
+TEST(Photometry, ForwardSamplingDeliversTheKernelsIntegralAtASharpCutOff) {
+  const Photometry p({0}, {0, 2.5, 180}, {{1000, 0, 0}});
+  // The kernel's integral, intensity / flux over the sphere, finely (C-symmetric).
+  double integral = 0;
+  const int steps = 200000;
+  for (int i = 0; i < steps; ++i) {
+    const double g = (i + 0.5) / steps * std::numbers::pi;
+    integral += p.intensity(0, g * 180 / std::numbers::pi) * 2 * std::numbers::pi * std::sin(g) *
+                (std::numbers::pi / steps);
+  }
+  integral /= p.flux();
+  Rng rng(3, 0);
+  const int n = 200000;
+  double sum = 0, sum2 = 0;
+  for (int i = 0; i < n; ++i) {
+    const auto [u1, u2] = draw2(rng);
+    double w = 0;
+    p.sample(u1, u2, w);
+    sum += w;
+    sum2 += w * w;
+  }
+  const double mean = sum / n, err = std::sqrt((sum2 / n - mean * mean) / (n - 1));
+  EXPECT_NEAR(mean, integral, 4 * err + 1e-9);
+  EXPECT_LT(err, 0.01 * integral);  // sharp enough to see a tenth missing
 }
 
 }  // namespace
