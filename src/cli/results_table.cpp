@@ -72,18 +72,15 @@ std::string light_breakdown_table(const Scene& scene, const RunResult& r, std::s
 std::string camera_line(const Camera& cam, const CameraResult& c) {
   const std::size_t centre = static_cast<std::size_t>(c.height / 2) * c.width + c.width / 2;
   const bool pol = !c.stokes[0].empty();
-  const std::vector<Estimate>& lum = pol ? c.stokes[0] : c.scalar;
-  double sum = 0;
-  for (const Estimate& e : lum)
-    sum += e.mean;
+  const Estimate mean = c.mean_luminance();
   std::string s = fmt::format(
-      "camera {} ({} x {} {}, {} samples per pixel) in {}: mean {} {:.4g} cd/m^2; centre pixel "
+      "camera {} ({} x {} {}, {} samples per pixel) in {}: mean {} {} cd/m^2; centre pixel "
       "({}, {}):",
       c.name, c.width, c.height,
       cam.projection == Camera::Projection::fisheye ? std::string("fisheye")
                                                     : fmt::format("perspective {:g} deg", cam.fov),
       c.samples, format_duration(c.seconds), pol ? "S0" : "L_scalar",
-      sum / static_cast<double>(lum.size()), c.width / 2, c.height / 2);
+      format_with_error(mean.mean, mean.err), c.width / 2, c.height / 2);
   if (pol)
     for (int i = 0; i < 4; ++i)
       s += fmt::format(" S{} {}", i,

@@ -219,11 +219,7 @@ nlohmann::ordered_json cameras_json(const Scene& scene, const RunResult& r) {
     o["counters"] = {{"collisions", c.counters.collisions},
                      {"shadow_rays", c.counters.shadow_rays}};
     const bool pol = !c.stokes[0].empty();
-    const std::vector<Estimate>& lum = pol ? c.stokes[0] : c.scalar;
-    double sum = 0;
-    for (const Estimate& e : lum)
-      sum += e.mean;
-    o["mean_luminance"] = lum.empty() ? 0.0 : sum / static_cast<double>(lum.size());
+    put(o, "mean_luminance", c.mean_luminance());
     const std::size_t centre = static_cast<std::size_t>(c.height / 2) * c.width + c.width / 2;
     nlohmann::ordered_json p;
     p["x"] = c.width / 2;

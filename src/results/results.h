@@ -4,6 +4,7 @@
 // the direct and the indirect part, and counters of what the paths did.
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -127,6 +128,19 @@ struct CameraResult {
   // empty unless both transports ran.
   std::vector<Estimate> diff;
   PathCounters counters;
+
+  // The image's mean luminance (S0, or L_scalar without polarized transport) with its
+  // error: the pixels draw from streams of their own, so their errors add in quadrature.
+  Estimate mean_luminance() const {
+    const std::vector<Estimate>& lum = stokes[0].empty() ? scalar : stokes[0];
+    double sum = 0, var = 0;
+    for (const Estimate& e : lum) {
+      sum += e.mean;
+      var += e.err * e.err;
+    }
+    const double n = lum.empty() ? 1.0 : static_cast<double>(lum.size());
+    return {sum / n, std::sqrt(var) / n};
+  }
 };
 
 struct RunResult {
