@@ -32,6 +32,12 @@ std::string check_ior(Complex n) {
   if (n.imag() < 0)
     return fmt::format(
         "refractive index must have a non-negative imaginary part (extinction), got {}", n.imag());
+  // Beyond these the Fresnel formulas over- or underflow; no material is near them.
+  if (std::abs(n) > 1000 || n.real() < 1e-3)
+    return fmt::format(
+        "refractive index {}{:+}i is outside the range stokeslux accepts (real "
+        "part at least 0.001, magnitude at most 1000)",
+        n.real(), n.imag());
   return {};
 }
 

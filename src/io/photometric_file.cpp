@@ -198,6 +198,8 @@ std::shared_ptr<const Photometry> read_ies(const std::string& path) {
       v = in.next("a candela value");
       if (v < 0) in.fail(fmt::format("candela values must not be negative, got {}", v));
       v *= multiplier * ballast;
+      if (!std::isfinite(v))
+        in.fail("a candela value times the multiplier and the ballast factor overflows");
     }
   // Horizontal symmetry of type C files: 0 only, 0-90, 0-180 (or 90-270), 0-360.
   if (nh > 1) {
@@ -322,6 +324,11 @@ std::shared_ptr<const Photometry> read_eulumdat(const std::string& path) {
         throw InputError(fmt::format("{}:{}: luminous intensities must not be negative, got {}",
                                      path, line + 1, v));
       v *= conversion * lamp_flux / 1000;
+      if (!std::isfinite(v))
+        throw InputError(
+            fmt::format("{}:{}: the intensity times the conversion factor and the "
+                        "lamps' flux overflows",
+                        path, line + 1));
     }
   if (isym == 2) mirror_planes(c, cd, 0);
   if (isym == 3) mirror_planes(c, cd, 90);

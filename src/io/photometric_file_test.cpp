@@ -144,6 +144,10 @@ TEST(PhotometricFile, EulumdatAnglesAndSymmetryAreChecked) {
   std::string ies = kGoodIes;
   ies.replace(ies.find("1 1000 1 3 1"), 12, "1 1000 1 100000 100000");
   expect_error("bomb.ies", ies, ":8:", "the header promises 100000 vertical");
+  // A multiplier that makes a candela value overflow.
+  std::string big = kGoodIes;
+  big.replace(big.find("1 1000 1 3 1"), 12, "1 1000 1e308 3 1");
+  expect_error("overflow.ies", big, ":8:", "overflows");
 }
 
 TEST(PhotometricFile, UnknownExtensionAndMissingFile) {

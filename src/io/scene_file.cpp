@@ -23,6 +23,12 @@ namespace stokeslux {
 
 namespace {
 
+// The scene's limits (README, "Scene files"): beyond them the arithmetic of a scene of
+// lights and rooms over- or underflows, and no lighting problem needs them.
+constexpr double kMaxCoordinate = 1e6;  // m
+constexpr double kMinSize = 1e-6;       // m
+constexpr double kMaxFlux = 1e12;       // lm
+
 class SceneBuilder {
   // Sheet materials: their axis node and key path, for messages.
   std::map<int, std::pair<YAML::Node, std::string>> sheet_nodes_;
@@ -273,8 +279,20 @@ class SceneBuilder {
            0;
   }
 
+  // Positions and extents: within 10^6 m of the origin (the scene's limits, README).
   Vec3 point(const YAML::Node& s, const std::string& path, const char* key) {
-    return r_.vec3(r_.require(s, path, key), join(path, key));
+    const YAML::Node n = r_.require(s, path, key);
+    const Vec3 v = r_.vec3(n, join(path, key));
+    if (std::fabs(v.x) > kMaxCoordinate || std::fabs(v.y) > kMaxCoordinate ||
+        std::fabs(v.z) > kMaxCoordinate)
+      r_.fail(n, join(path, key),
+              fmt::format("coordinates must be within {:g} m of the origin", kMaxCoordinate));
+    return v;
+  }
+  // A size (a radius): from 10^-6 to 10^6 m.
+  double size(const YAML::Node& n, const std::string& path) const {
+    r_.positive(n, path);
+    return r_.in_range(n, path, kMinSize, kMaxCoordinate);
   }
 
   void surfaces(const YAML::Node& node, Scene& scene) {
@@ -315,7 +333,7 @@ class SceneBuilder {
           r_.check_map(s, path, {"type", "center", "normal", "radius", "material"});
           const Vec3 c = point(s, path, "center");
           const Vec3 n = r_.direction(r_.require(s, path, "normal"), join(path, "normal"));
-          const double radius = r_.positive(r_.require(s, path, "radius"), join(path, "radius"));
+          const double radius = size(r_.require(s, path, "radius"), join(path, "radius"));
           const int mat = material_ref(s, path);
           check_sheet_axis(mat, n, path);
           scene.primitives.push_back(make_disc(c, n, radius, mat));
@@ -324,7 +342,7 @@ class SceneBuilder {
         default: {
           r_.check_map(s, path, {"type", "center", "radius", "material", "facing"});
           const Vec3 c = point(s, path, "center");
-          const double radius = r_.positive(r_.require(s, path, "radius"), join(path, "radius"));
+          const double radius = size(r_.require(s, path, "radius"), join(path, "radius"));
           scene.primitives.push_back(
               make_sphere(c, radius, facing_inward(s, path), material_ref(s, path)));
           break;
@@ -397,7 +415,7 @@ class SceneBuilder {
           if (t.scale.x <= 0 || t.scale.y <= 0 || t.scale.z <= 0)
             r_.fail(tr["scale"], join(tp, "scale"), "scale factors must be positive");
         } else {
-          const double k = r_.positive(tr["scale"], join(tp, "scale"));
+          const double k = r_.in_range(tr["scale"], join(tp, "scale"), kMinSize, kMaxCoordinate);
           t.scale = {k, k, k};
         }
       }
@@ -459,7 +477,15 @@ class SceneBuilder {
       if (!l.IsMap()) r_.fail(l, path, "expected a map with a 'type'");
       const int type = r_.choice(r_.require(l, path, "type"), join(path, "type"),
                                  {"disc", "rect", "point", "luminaire"});
-      auto flux = [&] { return r_.positive(r_.require(l, path, "flux"), join(path, "flux")); };
+      // Flux: up to 10^12 lm (a stadium's lighting is 10^8).
+      auto flux = [&] {
+        const YAML::Node f = r_.require(l, path, "flux");
+        const double v = r_.positive(f, join(path, "flux"));
+        if (v > kMaxFlux)
+          r_.fail(f, join(path, "flux"),
+                  fmt::format("must be at most {:g} lm, got {}", kMaxFlux, v));
+        return v;
+      };
       const int index = static_cast<int>(scene.lights.size());
       Light light;
       switch (type) {
@@ -468,7 +494,7 @@ class SceneBuilder {
                        {"type", "center", "normal", "radius", "flux", "material", "polarization"});
           const Vec3 c = point(l, path, "center");
           const Vec3 n = r_.direction(r_.require(l, path, "normal"), join(path, "normal"));
-          const double radius = r_.positive(r_.require(l, path, "radius"), join(path, "radius"));
+          const double radius = size(r_.require(l, path, "radius"), join(path, "radius"));
           light = Light::disc(c, n, radius, flux());
           // The light's body absorbs unless it is given a material.
           Primitive body = make_disc(c, n, radius, l["material"] ? material_ref(l, path) : -1);
@@ -503,6 +529,11 @@ class SceneBuilder {
             r_.fail(file, join(path, "file"), e.what());
           }
           if (!(p->flux() > 0)) r_.fail(file, join(path, "file"), "the luminaire emits no light");
+          if (!(p->flux() <= kMaxFlux) && !l["flux"])
+            r_.fail(file, join(path, "file"),
+                    fmt::format("the luminaire's table emits {:g} lm, more than the {:g} lm a "
+                                "light may have (give `flux`)",
+                                p->flux(), kMaxFlux));
           const Rotation rot =
               l["rotate"] ? Rotation::from_degrees(r_.vec3(l["rotate"], join(path, "rotate")))
                           : Rotation{};
@@ -561,8 +592,12 @@ class SceneBuilder {
   }
 
   void check_rect_axes(const YAML::Node& s, const std::string& path, const Vec3& u, const Vec3& v) {
-    if (length(u) == 0) r_.fail(s["u"], join(path, "u"), "half-extent must not be zero");
-    if (length(v) == 0) r_.fail(s["v"], join(path, "v"), "half-extent must not be zero");
+    for (const auto& [key, e] : {std::pair{"u", u}, std::pair{"v", v}}) {
+      if (length(e) == 0) r_.fail(s[key], join(path, key), "half-extent must not be zero");
+      if (!(length(e) >= kMinSize))
+        r_.fail(s[key], join(path, key),
+                fmt::format("half-extent must be at least {:g} m", kMinSize));
+    }
     if (std::fabs(dot(u, v)) > 1e-9 * length(u) * length(v))
       r_.fail(s["v"], join(path, "v"), "u and v must be perpendicular");
   }
@@ -625,7 +660,7 @@ class SceneBuilder {
         continue;
       }
       det.normal = r_.direction(r_.require(d, path, "normal"), join(path, "normal"));
-      if (d["radius"]) det.radius = r_.positive(d["radius"], join(path, "radius"));
+      if (d["radius"]) det.radius = size(d["radius"], join(path, "radius"));
       det.exclusion_radius = exclusion_radius(d, path);
       scene.detectors.push_back(det);
     }
@@ -698,7 +733,7 @@ class SceneBuilder {
     // At most a million points: beyond that a grid is a mistake, not a calculation.
     g.nx = static_cast<int>(r_.integer(r_.require(d, path, "nx"), join(path, "nx"), 1, 1000));
     g.ny = static_cast<int>(r_.integer(r_.require(d, path, "ny"), join(path, "ny"), 1, 1000));
-    const double radius = d["radius"] ? r_.positive(d["radius"], join(path, "radius")) : 0.02;
+    const double radius = d["radius"] ? size(d["radius"], join(path, "radius")) : 0.02;
     const double exclusion = exclusion_radius(d, path);
     const Vec3 normal = normalize(cross(g.u, g.v));
     g.first = scene.detectors.size();
@@ -732,7 +767,8 @@ class SceneBuilder {
     if (s["target_rel_error"])
       rs.target_rel_error =
           r_.in_range(s["target_rel_error"], join(path, "target_rel_error"), 1e-9, 1);
-    if (s["time_limit"]) rs.time_limit = r_.positive(s["time_limit"], join(path, "time_limit"));
+    if (s["time_limit"])
+      rs.time_limit = r_.in_range(s["time_limit"], join(path, "time_limit"), 1e-3, 1e7);
     if (s["compare_mirror"]) {
       rs.compare_mirror = r_.in_range(s["compare_mirror"], join(path, "compare_mirror"), 0, 1);
       rs.transport.reweighted = rs.compare_mirror > 0;

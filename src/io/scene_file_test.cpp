@@ -468,5 +468,20 @@ TEST(SceneFile, ASecondYamlDocumentIsRefused) {
       "scene.yaml:4:", "one YAML document");
 }
 
+// Finite but extreme values used to give NaN results (exit 1, "a bug"): the limits refuse
+// them at their place in the file.
+TEST(SceneFile, ExtremeMagnitudesAreRefusedWithTheirLines) {
+  expect_error_at(with_line("radius: 0.05, flux: 1000", "radius: 0.05, flux: 1.7e308"),
+                  "scene.yaml:13:", "at most 1e+12 lm");
+  expect_error_at(with_line("radius: 0.05, flux: 1000", "radius: 1e-320, flux: 1000"),
+                  "scene.yaml:13:", "must be in [1e-06, 1000000], got 1e-320");
+  expect_error_at(with_line("ior: 1.5", "ior: 1e300"), "scene.yaml:2:", "outside the range");
+  expect_error_at(with_line("center: [0.5, 0.5, 0.9999]", "center: [0.5, 0.5, 1e7]"),
+                  "scene.yaml:13:", "within 1e+06 m");
+  expect_error_at(with_line("u: [0.2, 0, 0]", "u: [1e-9, 0, 0]"),
+                  "scene.yaml:9:", "half-extent must be at least");
+  expect_error_at(with_line("time_limit: 30", "time_limit: 1e300"), "scene.yaml:", "time_limit");
+}
+
 }  // namespace
 }  // namespace stokeslux
