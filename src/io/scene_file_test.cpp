@@ -483,5 +483,19 @@ TEST(SceneFile, ExtremeMagnitudesAreRefusedWithTheirLines) {
   expect_error_at(with_line("time_limit: 30", "time_limit: 1e300"), "scene.yaml:", "time_limit");
 }
 
+// Invalid UTF-8 in a name used to run the whole simulation and then fail writing the JSON.
+TEST(SceneFile, NamesMustBeUtf8) {
+  const std::string head = "lights: [{type: point, position: [0, 0, 1], flux: 1}]\ndetectors:\n";
+  expect_error_at(head + "  - {name: \"a\xff\xfe\", position: [0, 0, 0], normal: [0, 0, 1]}\n",
+                  "scene.yaml:3:", "not valid UTF-8");
+  expect_error_at(head + "  - {name: \"\xc0\xaf\", position: [0, 0, 0], normal: [0, 0, 1]}\n",
+                  "scene.yaml:3:", "not valid UTF-8");  // an overlong '/'
+  const SceneFile f = load_scene_text(head +
+                                          "  - {name: \"B\xc3\xbcro \xe2\x80\x93 Platz\", "
+                                          "position: [0, 0, 0], normal: [0, 0, 1]}\n",
+                                      "scene.yaml");
+  EXPECT_EQ(f.scene.detectors[0].name, "B\xc3\xbcro \xe2\x80\x93 Platz");
+}
+
 }  // namespace
 }  // namespace stokeslux

@@ -1,5 +1,7 @@
 #include "io/yaml_reader.h"
 
+#include <cstdint>
+
 #include <cmath>
 #include <set>
 
@@ -155,8 +157,48 @@ std::uint64_t YamlReader::integer(const YAML::Node& node, const std::string& pat
   return static_cast<std::uint64_t>(v);
 }
 
+namespace {
+
+// Whether s is well-formed UTF-8 (no overlong forms, surrogates or values past U+10FFFF):
+// names end up in JSON, CSV and pictures, which need it.
+bool valid_utf8(const std::string& s) {
+  for (std::size_t i = 0; i < s.size();) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    int n = 0;
+    std::uint32_t cp = 0;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if ((c & 0xE0) == 0xC0) {
+      n = 1;
+      cp = c & 0x1F;
+    } else if ((c & 0xF0) == 0xE0) {
+      n = 2;
+      cp = c & 0x0F;
+    } else if ((c & 0xF8) == 0xF0) {
+      n = 3;
+      cp = c & 0x07;
+    } else {
+      return false;
+    }
+    for (int k = 1; k <= n; ++k) {
+      if (i + k >= s.size()) return false;
+      const unsigned char d = static_cast<unsigned char>(s[i + k]);
+      if ((d & 0xC0) != 0x80) return false;
+      cp = (cp << 6) | (d & 0x3F);
+    }
+    static const std::uint32_t kMin[4] = {0, 0x80, 0x800, 0x10000};
+    if (cp < kMin[n] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return false;
+    i += n + 1;
+  }
+  return true;
+}
+
+}  // namespace
+
 std::string YamlReader::string(const YAML::Node& node, const std::string& path) const {
   if (!node.IsScalar()) fail(node, path, "expected a string");
+  if (!valid_utf8(node.Scalar())) fail(node, path, "not valid UTF-8 text");
   return node.Scalar();
 }
 
