@@ -30,7 +30,19 @@ std::vector<std::string> read_lines(const std::string& path) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     lines.push_back(line);
   }
+  if (lines.empty()) throw InputError(fmt::format("{}:1: the file is empty", path));
   return lines;
+}
+
+// Text from a file as a message may quote it: bytes that are not printable ASCII as \xNN
+// (a binary file's bytes would garble the terminal), at most 40 characters.
+std::string printable(std::string_view s) {
+  std::string out;
+  for (char ch : s.substr(0, 40)) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    out += c >= 0x20 && c < 0x7f ? std::string(1, ch) : fmt::format("\\x{:02x}", c);
+  }
+  return s.size() > 40 ? out + "..." : out;
 }
 
 bool parse_double(std::string_view s, double& v) {
@@ -70,7 +82,7 @@ class NumberStream {
       pos_ = end;
       double v;
       if (!parse_double(token, v) || !std::isfinite(v))
-        fail(fmt::format("expected {} (a finite number), got '{}'", what, token));
+        fail(fmt::format("expected {} (a finite number), got '{}'", what, printable(token)));
       return v;
     }
   }
@@ -243,7 +255,7 @@ std::shared_ptr<const Photometry> read_eulumdat(const std::string& path) {
     double v;
     if (!parse_double(lines[index], v) || !std::isfinite(v))
       throw InputError(fmt::format("{}:{}: expected {} (a finite number), got '{}'", path,
-                                   index + 1, what, lines[index]));
+                                   index + 1, what, printable(lines[index])));
     return v;
   };
   auto count = [&](std::size_t index, const char* what, long lo, long hi) {

@@ -65,12 +65,17 @@ TEST(PhotometricFile, BadIesFiles) {
   expect_error("order.ies", std::string(kGoodIes).replace(s.find("0 45 90"), 7, "0 90 45"),
                ":6:", "must increase");
   expect_error("notilt.ies", "IESNA:LM-63-2002\n[TEST] x\n", ":2:", "no TILT");
+  expect_error("empty.ies", "", ":1:", "the file is empty");
 }
 
 TEST(PhotometricFile, BadEulumdatFiles) {
   expect_error("short.ldt", "company\n1\n1\n24\n", ":4:", "truncated");
   expect_error("sym.ldt", "company\n1\n7\n24\n15\n37\n", ":3:", "symmetry indicator");
   expect_error("huge.ldt", "company\n1\n1\n24\n15\n1e9\n", ":6:", "number of intensities");
+  expect_error("empty.ldt", "", ":1:", "the file is empty");
+  // A binary file's bytes are quoted as \xNN, not sent to the terminal.
+  expect_error("binary.ldt", std::string("company\n1\n\x01\xff\x1b[2J\n"),
+               ":3:", "got '\\x01\\xff\\x1b[2J'");
 }
 
 // An EULUMDAT file: symmetry isym, the C and gamma angles listed, `planes` planes of

@@ -52,6 +52,7 @@ void apply_override(YAML::Node& root, const Override& o) {
       std::size_t idx = 0;
       try {
         std::size_t used = 0;
+        if (k.front() < '0' || k.front() > '9') throw std::invalid_argument(k);  // "-1"
         idx = std::stoul(k, &used);
         if (used != k.size()) throw std::invalid_argument(k);
       } catch (const std::exception&) {

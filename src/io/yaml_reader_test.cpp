@@ -28,6 +28,13 @@ TEST(Override, AppliesToMapsAndLists) {
   EXPECT_THROW(apply_override(root, {"a.b.c", "1"}), InputError);
   EXPECT_THROW(apply_override(root, {"a..b", "1"}), InputError);
   EXPECT_THROW(apply_override(root, {"a.b", "[1, "}), InputError);
+  // A negative index is named as given, not wrapped to 2^64 - 1.
+  try {
+    apply_override(root, {"l.-1.x", "1"});
+    ADD_FAILURE() << "l.-1 accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("got '-1'"), std::string::npos) << e.what();
+  }
 }
 
 TEST(YamlReader, ReportsTheOverrideThatSuppliedAValue) {
