@@ -116,10 +116,12 @@ int sweep(const SweepArgs& a) {
   const std::string table = sweep_markdown(scene, result);
   fmt::print("{}", table);
   try {
+    // The three are made first and written together: all of them or none.
+    const std::string csv = sweep_csv(scene, result), json = sweep_json(scene, result);
     fs::create_directories(out_dir);
-    write_file_atomically((fs::path(out_dir) / "table.md").string(), table);
-    write_file_atomically((fs::path(out_dir) / "sweep.csv").string(), sweep_csv(scene, result));
-    write_file_atomically((fs::path(out_dir) / "sweep.json").string(), sweep_json(scene, result));
+    write_files_atomically({{(fs::path(out_dir) / "table.md").string(), table},
+                            {(fs::path(out_dir) / "sweep.csv").string(), csv},
+                            {(fs::path(out_dir) / "sweep.json").string(), json}});
   } catch (const OutputError& e) {
     throw UsageError(e.what());
   } catch (const fs::filesystem_error& e) {

@@ -35,4 +35,31 @@ void write_file_atomically(const std::string& path,
   }
 }
 
+void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files) {
+  // Every file to its temporary name first; only when all are whole, the renames.
+  std::vector<std::string> tmps;
+  const auto drop = [&] {
+    for (const std::string& t : tmps)
+      std::remove(t.c_str());
+  };
+  for (const auto& [path, content] : files) {
+    const std::string tmp = fmt::format("{}.tmp-{}", path, ::getpid());
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (out) tmps.push_back(tmp);
+    out << content;
+    out.flush();
+    if (!out) {
+      const int e = errno;
+      drop();
+      throw OutputError(fmt::format("{}: cannot write: {}", path, std::strerror(e)));
+    }
+  }
+  for (std::size_t i = 0; i < files.size(); ++i)
+    if (std::rename(tmps[i].c_str(), files[i].first.c_str()) != 0) {
+      const int e = errno;
+      drop();
+      throw OutputError(fmt::format("{}: cannot write: {}", files[i].first, std::strerror(e)));
+    }
+}
+
 }  // namespace stokeslux

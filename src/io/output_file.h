@@ -6,6 +6,8 @@
 #include <ostream>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace stokeslux {
 
@@ -20,5 +22,8 @@ void write_file_atomically(const std::string& path, const std::string& content);
 // The content written by `write` into the stream, without holding it all in memory.
 void write_file_atomically(const std::string& path,
                            const std::function<void(std::ostream&)>& write);
+// Several files that belong together (a sweep's tables): all are written to temporary
+// names, then renamed; a failure before the renames leaves none of them.
+void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files);
 
 }  // namespace stokeslux
