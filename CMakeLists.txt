@@ -11,10 +11,17 @@ endif()
 
 option(STOKESLUX_WERROR "Treat compiler warnings as errors" ON)
 option(STOKESLUX_TESTS "Build the test suite" ON)
+option(STOKESLUX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(STOKESLUX_WERROR)
   add_compile_options(-Werror)
+endif()
+if(STOKESLUX_SANITIZE)
+  # Every undefined behaviour the sanitizer finds stops the test that met it.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 find_package(fmt REQUIRED)

@@ -26,6 +26,7 @@ install_missing_packages() {
 
 build_stokeslux() {
   local build_dir="$1"
-  cmake -S "$ROOT" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+  shift
+  cmake -S "$ROOT" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
   cmake --build "$build_dir" --parallel "$(nproc)"
 }

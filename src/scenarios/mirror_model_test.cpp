@@ -16,7 +16,6 @@ namespace {
 
 using testing::paper_room;
 using testing::run;
-constexpr double kPi = std::numbers::pi;
 
 // The one-plate scene of specular_paths_test: a disc at z = 0.5 shining up at a plate at
 // z = 1, detectors on the floor seeing its mirror image at z = 1.5.
