@@ -62,7 +62,7 @@ TEST(LightReport, CosineLuminaire) {
     EXPECT_NEAR(r.beam_angle[k], 120, 0.2);
     EXPECT_NEAR(r.field_angle[k], 2 * std::acos(0.1) * 180 / kPi, 0.2);
   }
-  ASSERT_NE(r.file, nullptr);
+  ASSERT_TRUE(r.file.has_value());
   EXPECT_EQ(r.file->format, "IES LM-63-2002");
   EXPECT_EQ(r.file->lamp_lumens, 4000);
   EXPECT_NEAR(r.lor, r.table_flux / 4000, 1e-12);

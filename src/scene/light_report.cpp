@@ -88,7 +88,7 @@ LightReport describe_light(const Light& light) {
       break;
     case LightKind::luminaire: {
       const Photometry& p = *light.photometry;
-      r.file = &p.info;
+      r.file = p.info;
       r.table_flux = p.flux();
       if (p.info.lamp_lumens > 0) r.lor = p.flux() / (p.info.lamp_lumens * p.info.ballast_factor);
       const double peak = p.peak(r.i_max_c, r.i_max_gamma);

@@ -8,6 +8,7 @@
 // of its emission stopped at once, by a surface closer than 1 cm or by the back of a
 // one-sided surface (a luminaire above the ceiling).
 
+#include <optional>
 #include <string>
 
 #include "scene/scene.h"
@@ -23,8 +24,10 @@ struct LightReport {
   // Full angles in degrees, in the two planes (360: every direction of the plane is above
   // the fraction, as for an isotropic source).
   double beam_angle[2] = {0, 0}, field_angle[2] = {0, 0};
-  // Luminaires: the file's declarations (null for the others) and what its table emits.
-  const PhotometricInfo* file = nullptr;
+  // Luminaires: the file's declarations (empty for the others) and what its table emits.
+  // A copy: the report outlives the light it describes (a sanitizer found a test reading
+  // a pointer into a destroyed light's table).
+  std::optional<PhotometricInfo> file;
   double table_flux = 0;                // lm
   double lor = 0;                       // table flux / (lamp lumens x ballast factor); 0: not known
   double i_max_c = 0, i_max_gamma = 0;  // degrees, the peak's direction in the file's angles
