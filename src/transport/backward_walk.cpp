@@ -106,14 +106,13 @@ void BackwardWalker::walk(WalkStateT<I> s, Rng& rng, WalkScore& score,
   ++counters.truncated;
 }
 
-void BackwardWalker::look(const PointDetector& det, Rng& rng, WalkScore& score,
-                          PathCounters& counters) const {
-  // The Stokes frame's reference: the world's z axis projected (x where they are parallel).
-  const Vec3 ref = std::fabs(det.normal.z) < 0.999 ? Vec3{0, 0, 1} : Vec3{1, 0, 0};
-  WalkState s;
-  s.origin = det.position;
-  s.dir = det.normal;
-  s.pol = {{1, 0, 0, 0}, make_frame(-s.dir, ref)};
+template <class I>
+void BackwardWalker::look_from(const Vec3& origin, const Vec3& dir, const I& importance, Rng& rng,
+                               WalkScore& score, PathCounters& counters) const {
+  WalkStateT<I> s;
+  s.origin = origin;
+  s.dir = dir;
+  s.pol = importance;
   s.scalar = 1;
   s.delta = true;
   s.from_detector = true;
@@ -122,20 +121,21 @@ void BackwardWalker::look(const PointDetector& det, Rng& rng, WalkScore& score,
   walk(s, rng, score, counters);
 }
 
+void BackwardWalker::look(const PointDetector& det, Rng& rng, WalkScore& score,
+                          PathCounters& counters) const {
+  // The Stokes frame's reference: the world's z axis projected (x where they are parallel).
+  const Vec3 ref = std::fabs(det.normal.z) < 0.999 ? Vec3{0, 0, 1} : Vec3{1, 0, 0};
+  look_from(det.position, det.normal, Importance{{1, 0, 0, 0}, make_frame(-det.normal, ref)}, rng,
+            score, counters);
+}
+
 void BackwardWalker::look_pixel(const Vec3& origin, const Vec3& dir, const Frame& frame, Rng& rng,
                                 WalkScore& score, PathCounters& counters) const {
-  WalkStateT<FullImportance> s;
-  s.origin = origin;
-  s.dir = dir;
-  s.pol.frame = frame;
+  FullImportance identity;  // the pixel reads all four components
+  identity.frame = frame;
   for (int i = 0; i < 4; ++i)
-    s.pol.rows[i][i] = 1;  // the identity: the pixel reads all four components
-  s.scalar = 1;
-  s.delta = true;
-  s.from_detector = true;
-  s.chain = -1;  // no mirror images from a pinhole: specular chains are found by hitting
-  s.reweight = options_.reweighted ? 1.0 : 0.0;
-  walk(s, rng, score, counters);
+    identity.rows[i][i] = 1;
+  look_from(origin, dir, identity, rng, score, counters);
 }
 
 template void BackwardWalker::walk(WalkStateT<Importance>, Rng&, WalkScore&, PathCounters&) const;

@@ -143,6 +143,10 @@ class BackwardWalker {
     int light = -1;
     double pdf_area = 0;  // area lights: the density of the sampled point
   };
+  // A pinhole's walk: from `origin` along `dir` with `importance`, the direction a delta.
+  template <class I>
+  void look_from(const Vec3& origin, const Vec3& dir, const I& importance, Rng& rng,
+                 WalkScore& score, PathCounters& counters) const;
   template <class Visit>
   void for_each_chain(int k, int primitive, Visit&& visit) const;
   template <class I, class Response>
