@@ -12,6 +12,7 @@ endif()
 option(STOKESLUX_WERROR "Treat compiler warnings as errors" ON)
 option(STOKESLUX_TESTS "Build the test suite" ON)
 option(STOKESLUX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(STOKESLUX_FUZZ "Build the libFuzzer targets of tests/fuzz (clang++, with ASan and UBSan)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(STOKESLUX_WERROR)
@@ -20,6 +21,12 @@ endif()
 if(STOKESLUX_SANITIZE)
   # Every undefined behaviour the sanitizer finds stops the test that met it.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(STOKESLUX_FUZZ)
+  # Coverage for libFuzzer in every library; only the fuzz targets link its main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
@@ -58,12 +65,21 @@ add_subdirectory(src/scenarios)
 find_program(CLANG_FORMAT clang-format)
 if(STOKESLUX_TESTS AND CLANG_FORMAT)
   file(GLOB_RECURSE STOKESLUX_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp
-       ${PROJECT_SOURCE_DIR}/src/*.h ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+       ${PROJECT_SOURCE_DIR}/src/*.h ${PROJECT_SOURCE_DIR}/bench/*.cpp
+       ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.h)
   add_test(NAME clang_format COMMAND ${CLANG_FORMAT} --dry-run -Werror ${STOKESLUX_SOURCES})
 endif()
 if(STOKESLUX_TESTS)
   # summary.md's conclusions follow from its numbers (tools/paper_summary.py).
   add_test(NAME paper_summary COMMAND /usr/bin/python3
            ${PROJECT_SOURCE_DIR}/tools/paper_summary_test.py)
+  # Every file of tests/bad_inputs is refused with its message, exit 2 and no output, in
+  # bounded memory and time.
+  add_test(NAME bad_inputs COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/bad_inputs/run.py
+           $<TARGET_FILE:stokeslux> $<$<BOOL:${STOKESLUX_SANITIZE}>:--sanitized>)
 endif()
-add_subdirectory(bench)
+if(STOKESLUX_FUZZ)
+  add_subdirectory(tests/fuzz)
+else()
+  add_subdirectory(bench)
+endif()

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
@@ -23,6 +24,17 @@ int main(int argc, char** argv) {
   add_fresnel_command(app, status);
   add_check_command(app, status);
   try {
+    // CLI11 would say only "A subcommand is required" for a misspelt one.
+    if (argc > 1 && argv[1][0] != '-') {
+      std::string names;
+      bool known = false;
+      for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+        known = known || sub->get_name() == argv[1];
+        names += (names.empty() ? "" : ", ") + sub->get_name();
+      }
+      if (!known)
+        throw UsageError(fmt::format("unknown command '{}' (the commands: {})", argv[1], names));
+    }
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     // --help and --version are "errors" with status 0 in CLI11.

@@ -135,7 +135,11 @@ std::vector<std::string> parse_columns(const std::string& text) {
 int run(const RunArgs& a) {
   const std::vector<std::string> columns = parse_columns(a.columns);
   const SceneFile file = load_scene_or_usage_error(a.scene, a.options.overrides());
-  if (!a.out.empty()) check_output_folder(a.out, {a.scene});
+  if (!a.out.empty()) {
+    std::vector<std::string> inputs = file.inputs;
+    inputs.push_back(a.scene);
+    check_output_folder(a.out, inputs);
+  }
   RunSettings settings = a.options.run_settings(file.settings);
   ProgressReporter progress;
   if (!a.quiet) settings.progress = [&](const Progress& p) { progress(p); };
@@ -207,9 +211,13 @@ void add_run_command(CLI::App& app, int& status) {
                 "grid pictures: one flat colour per point instead of interpolated shading");
   cmd->add_flag("--checks", args->checks,
                 "print the statistical checks of every detector (R, VOV, tail slope, trends)");
-  cmd->add_option("--replay-history", args->replay,
-                  "trace only history I (of the run's seed) and print its scores")
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option_function<std::string>(
+      "--replay-history",
+      [args](const std::string& text) {
+        args->replay = static_cast<std::int64_t>(
+            parse_whole_number("--replay-history", text, 0, (std::uint64_t(1) << 53) - 1));
+      },
+      "trace only history I (of the run's seed) and print its scores");
   args->options.add_to(*cmd);
   cmd->callback([args, &status] { status = run(*args); });
 }

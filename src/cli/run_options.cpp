@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 #include <charconv>
+#include <cmath>
 
 #include <filesystem>
 #include <fstream>
@@ -12,32 +13,48 @@
 
 namespace stokeslux {
 
+std::uint64_t parse_whole_number(const std::string& option, const std::string& text,
+                                 std::uint64_t lo, std::uint64_t hi) {
+  const auto fail = [&] {
+    const auto bound = [](std::uint64_t v) {
+      return v == (std::uint64_t(1) << 53) ? std::string("2^53") : std::to_string(v);
+    };
+    return CLI::ValidationError(
+        option,
+        fmt::format("must be a whole number from {} to {}, got '{}'", bound(lo), bound(hi), text));
+  };
+  const char* end = text.data() + text.size();
+  std::uint64_t n = 0;
+  if (auto [p, ec] = std::from_chars(text.data(), end, n); ec == std::errc() && p == end) {
+    if (n < lo || n > hi) throw fail();
+    return n;
+  }
+  // 1e6 as in the scene file; anything else that is not a whole number in range is refused
+  // (an unsigned parse would take -1 as 2^64 - 1).
+  double v = 0;
+  const auto [p, ec] = std::from_chars(text.data(), end, v);
+  if (text.empty() || ec != std::errc() || p != end || !(v >= static_cast<double>(lo)) ||
+      !(v <= static_cast<double>(hi)) || v != std::floor(v))
+    throw fail();
+  return static_cast<std::uint64_t>(v);
+}
+
 void RunOptions::add_to(CLI::App& cmd) {
   cmd.add_option("--set", sets, "override a scene key, e.g. materials.wall.specular_fraction=0.6")
       ->take_all();
-  cmd.add_option_function<std::uint64_t>(
+  cmd.add_option_function<std::string>(
       "--histories",
-      [this](const std::uint64_t& n) {
-        if (n < 1) throw CLI::ValidationError("--histories", "must be at least 1, got 0");
-        if (n > (std::uint64_t(1) << 53))
-          throw CLI::ValidationError("--histories", fmt::format("must be at most 2^53, got {}", n));
-        histories = n;
+      [this](const std::string& text) {
+        histories = parse_whole_number("--histories", text, 1, std::uint64_t(1) << 53);
       },
-      "number of histories (overrides the scene file)");
-  // As text: an unsigned parse would take -1 as 2^64 - 1. The scene file's range.
+      "number of histories, 1 to 2^53 (overrides the scene file)");
   cmd.add_option_function<std::string>(
       "--seed",
       [this](const std::string& text) {
-        std::uint64_t s = 0;
-        const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), s);
-        if (text.empty() || ec != std::errc() || p != text.data() + text.size() ||
-            s > (std::uint64_t(1) << 53))
-          throw CLI::ValidationError(
-              "--seed", fmt::format("must be a whole number from 0 to 2^53, got '{}'", text));
-        seed = s;
+        seed = parse_whole_number("--seed", text, 0, std::uint64_t(1) << 53);
         seed_given = true;
       },
-      "random seed (overrides the scene file)");
+      "random seed, 0 to 2^53 (overrides the scene file)");
   cmd.add_option("--threads", threads, "worker threads (default: every core)")
       ->check(CLI::Range(1, 4096));
 }

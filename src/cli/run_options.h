@@ -28,6 +28,11 @@ struct RunOptions {
   RunSettings run_settings(const SimulationSettings& s) const;
 };
 
+// The text of a whole-number option (digits, or 1e6 notation) in [lo, hi]; else
+// CLI::ValidationError naming the option and the text as given.
+std::uint64_t parse_whole_number(const std::string& option, const std::string& text,
+                                 std::uint64_t lo, std::uint64_t hi);
+
 // Loads the scene with the overrides, turning input errors into UsageError.
 SceneFile load_scene_or_usage_error(const std::string& path, const std::vector<Override>& o);
 

@@ -98,7 +98,7 @@ int sweep(const SweepArgs& a) {
   std::vector<SceneFile> files;
   for (const std::string& v : values) {
     std::vector<Override> o = base;
-    o.push_back({param.key, v});
+    o.push_back({param.key, v, "--param"});
     files.push_back(load_scene_or_usage_error(a.scene, o));
   }
 

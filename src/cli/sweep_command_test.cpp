@@ -101,7 +101,7 @@ TEST(SweepCommand, ABadValueStopsEverythingBeforeAnyRun) {
   const auto r = run_stokeslux(
       "sweep " + kExample + " --param materials.wall.specular_fraction=0,2 --out " + dir.string());
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("--set materials.wall.specular_fraction=2"), std::string::npos)
+  EXPECT_NE(r.output.find("--param materials.wall.specular_fraction=2"), std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(dir));
   const auto m = run_stokeslux("sweep " + kExample + " --param nokey --out " + dir.string());

@@ -169,7 +169,10 @@ std::shared_ptr<const Photometry> read_ies(const std::string& path) {
     for (long k = 0; k < 2 * n; ++k)
       in.next("a tilt angle or factor");
   } else if (tilt.find("NONE") == std::string::npos) {
-    in.fail("TILT=<file> (tilt data in another file) is not supported; use TILT=NONE or INCLUDE");
+    throw InputError(
+        fmt::format("{}:{}: TILT=<file> (tilt data in another file) is not "
+                    "supported; use TILT=NONE or INCLUDE",
+                    path, i + 1));
   }
   const double lamps = in.next("the number of lamps");
   const double lumens_per_lamp = in.next("the lumens per lamp");

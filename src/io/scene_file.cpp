@@ -1,5 +1,7 @@
 #include "io/scene_file.h"
 
+#include "io/yaml_document.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -28,6 +30,12 @@ namespace {
 constexpr double kMaxCoordinate = 1e6;  // m
 constexpr double kMinSize = 1e-6;       // m
 constexpr double kMaxFlux = 1e12;       // lm
+// Counts: each detector point takes about 1.6 kB of tallies, each camera pixel 250 bytes,
+// so a million points or 4 megapixels in all stay within 2 GB; more lights or surface
+// entries than these are mistakes.
+constexpr std::size_t kMaxDetectorPoints = 1'000'000;
+constexpr std::size_t kMaxLights = 100'000;
+constexpr std::size_t kMaxSurfaces = 1'000'000;
 
 class SceneBuilder {
   // Sheet materials: their axis node and key path, for messages.
@@ -101,6 +109,7 @@ class SceneBuilder {
     limit_chain_depth(out);
     out.warnings = warnings_;
     out.mtl_materials = mtl_descriptions_;
+    out.inputs = inputs_;
     return out;
   }
 
@@ -134,7 +143,7 @@ class SceneBuilder {
     materials_ = &scene.materials;
     if (!node.IsMap()) r_.fail(node, path, "expected a map from material names to materials");
     for (const auto& kv : node) {
-      const std::string name = kv.first.as<std::string>();
+      const std::string name = r_.key(kv.first, path);
       if (names_.count(name)) r_.fail(kv.first, path, fmt::format("duplicate material '{}'", name));
       names_[name] = static_cast<int>(scene.materials.size());
       scene.material_names.push_back(name);
@@ -297,6 +306,10 @@ class SceneBuilder {
 
   void surfaces(const YAML::Node& node, Scene& scene) {
     r_.sequence(node, "surfaces");
+    if (node.size() > kMaxSurfaces)
+      r_.fail(node, "surfaces",
+              fmt::format("{} surfaces is more than the {} a scene may have (meshes hold more)",
+                          node.size(), kMaxSurfaces));
     for (std::size_t i = 0; i < node.size(); ++i) {
       const YAML::Node s = node[i];
       const std::string path = join("surfaces", i);
@@ -382,6 +395,7 @@ class SceneBuilder {
         {"type", "file", "material", "materials", "default_material", "transform", "facing"});
     const YAML::Node file = r_.require(s, path, "file");
     const std::string full = (base_dir_ / r_.string(file, join(path, "file"))).string();
+    inputs_.push_back(full);
     if (s["material"] && (s["materials"] || s["default_material"]))
       r_.fail(s["material"], join(path, "material"),
               "give either one material or a materials map with a default_material");
@@ -398,9 +412,10 @@ class SceneBuilder {
       if (!m.IsMap())
         r_.fail(m, join(path, "materials"),
                 "expected a map from OBJ groups or usemtl names to materials");
-      for (const auto& kv : m)
-        map[kv.first.as<std::string>()] =
-            material_ref_at(kv.second, join(join(path, "materials"), kv.first.as<std::string>()));
+      for (const auto& kv : m) {
+        const std::string name = r_.key(kv.first, join(path, "materials"));
+        map[name] = material_ref_at(kv.second, join(join(path, "materials"), name));
+      }
     }
     if (single == -2 && map.empty() && fallback == -2 && !from_mtl)
       r_.fail(s, path, "missing key 'material' (or 'materials' with 'default_material')");
@@ -471,6 +486,10 @@ class SceneBuilder {
   void lights(const YAML::Node& node, Scene& scene) {
     r_.sequence(node, "lights");
     if (node.size() == 0) r_.fail(node, "lights", "at least one light is needed");
+    if (node.size() > kMaxLights)
+      r_.fail(
+          node, "lights",
+          fmt::format("{} lights is more than the {} a scene may have", node.size(), kMaxLights));
     for (std::size_t i = 0; i < node.size(); ++i) {
       const YAML::Node l = node[i];
       const std::string path = join("lights", i);
@@ -522,6 +541,7 @@ class SceneBuilder {
           const YAML::Node file = r_.require(l, path, "file");
           const std::string rel = r_.string(file, join(path, "file"));
           const std::string full = (base_dir_ / rel).string();
+          inputs_.push_back(full);
           std::shared_ptr<const Photometry> p;
           try {
             p = read_photometric_file(full);
@@ -605,6 +625,10 @@ class SceneBuilder {
   void detectors(const YAML::Node& node, Scene& scene) {
     r_.sequence(node, "detectors");
     if (node.size() == 0) r_.fail(node, "detectors", "at least one detector is needed");
+    if (node.size() > kMaxDetectorPoints)
+      r_.fail(node, "detectors",
+              fmt::format("{} detectors is more than the {} points a scene may have", node.size(),
+                          kMaxDetectorPoints));
     std::map<std::string, int> seen;
     for (std::size_t i = 0; i < node.size(); ++i) {
       const YAML::Node d = node[i];
@@ -629,6 +653,10 @@ class SceneBuilder {
         r_.check_map(d, path, {"type", "name", "position", "direction", "up"});
       else
         r_.check_map(d, path, {"type", "name", "position", "normal", "radius", "exclusion_radius"});
+      if (scene.detectors.size() >= kMaxDetectorPoints)
+        r_.fail(d, path,
+                fmt::format("the detectors have more than the {} points a scene may have",
+                            kMaxDetectorPoints));
       PointDetector det;
       det.name = d["name"] ? r_.string(d["name"], join(path, "name")) : fmt::format("P{}", i);
       if (det.name.empty()) r_.fail(d["name"], join(path, "name"), "must not be empty");
@@ -706,6 +734,13 @@ class SceneBuilder {
       r_.fail(d["width"] ? d["width"] : d, join(path, "width"),
               fmt::format("{} x {} pixels is more than the {} a camera may have", c.width, c.height,
                           kMaxCameraPixels));
+    std::size_t pixels = c.pixels();
+    for (const Camera& other : scene.cameras)
+      pixels += other.pixels();
+    if (pixels > kMaxCameraPixels)
+      r_.fail(d, path,
+              fmt::format("the cameras have {} pixels in all, more than the {} a scene may have",
+                          pixels, kMaxCameraPixels));
     scene.cameras.push_back(c);
   }
 
@@ -733,6 +768,12 @@ class SceneBuilder {
     // At most a million points: beyond that a grid is a mistake, not a calculation.
     g.nx = static_cast<int>(r_.integer(r_.require(d, path, "nx"), join(path, "nx"), 1, 1000));
     g.ny = static_cast<int>(r_.integer(r_.require(d, path, "ny"), join(path, "ny"), 1, 1000));
+    if (scene.detectors.size() + std::size_t(g.nx) * g.ny > kMaxDetectorPoints)
+      r_.fail(d, path,
+              fmt::format("with this grid's {} points the detectors have {} in all, more than the "
+                          "{} a scene may have",
+                          g.nx * g.ny, scene.detectors.size() + std::size_t(g.nx) * g.ny,
+                          kMaxDetectorPoints));
     const double radius = d["radius"] ? size(d["radius"], join(path, "radius")) : 0.02;
     const double exclusion = exclusion_radius(d, path);
     const Vec3 normal = normalize(cross(g.u, g.v));
@@ -826,7 +867,8 @@ class SceneBuilder {
   }
 
   const YamlReader& r_;
-  std::filesystem::path base_dir_;  // relative file names start here
+  std::filesystem::path base_dir_;   // relative file names start here
+  std::vector<std::string> inputs_;  // the files the scene names
   std::vector<std::string> warnings_;
   std::vector<std::string> mtl_descriptions_;  // materials built from MTL files
   std::optional<YAML::Node> luminance_node_;   // the first luminance detector, for messages
@@ -841,20 +883,12 @@ class SceneBuilder {
 SceneFile load(const std::string& text, const std::string& name,
                const std::vector<Override>& overrides) {
   const YamlReader reader(name, overrides);
-  YAML::Node root;
-  try {
-    // One document: a second (after a '---') would otherwise be ignored without a word.
-    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.size() > 1)
-      throw InputError(
-          fmt::format("{}:{}:{}: a scene file holds one YAML document, and a "
-                      "second starts here ('---' separates documents)",
-                      name, docs[1].Mark().line + 1, docs[1].Mark().column + 1));
-    root = docs.empty() ? YAML::Node() : docs[0];
-  } catch (const YAML::ParserException& e) {
-    throw InputError(fmt::format("{}:{}:{}: YAML syntax error: {}", name, e.mark.line + 1,
-                                 e.mark.column + 1, e.msg));
-  }
+  YAML::Node root = load_one_document(text, name);
+  if (!root.IsDefined() || root.IsNull())
+    throw InputError(
+        fmt::format("{}:1:1: the scene file is empty: a scene is a map with lights, "
+                    "detectors and surfaces",
+                    name));
   if (!root.IsMap())
     reader.fail(root, "", "a scene must be a map with lights, detectors and surfaces");
   for (const Override& o : overrides)

@@ -18,6 +18,7 @@ struct SceneFile {
   std::vector<std::string> warnings;  // e.g. meshes with open edges
   // Materials built from meshes' MTL files (materials: from_mtl): "mtl:NAME: what".
   std::vector<std::string> mtl_materials;
+  std::vector<std::string> inputs;  // the files it names (meshes, photometric files)
 };
 
 // Reads and checks the scene file after applying the overrides in order. Throws InputError

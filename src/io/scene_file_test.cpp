@@ -465,7 +465,17 @@ TEST(SceneFile, ASecondYamlDocumentIsRefused) {
   expect_error_at(
       "lights: [{type: point, position: [0, 0, 1], flux: 1}]\n"
       "detectors: [{position: [0, 0, 0], normal: [0, 0, 1]}]\n---\nlights: []\n",
-      "scene.yaml:4:", "one YAML document");
+      "scene.yaml:3:", "one YAML document");
+  expect_error_at("lights: []\n...\ndetectors: []\n", "scene.yaml:3:1:", "one YAML document");
+}
+
+// yaml-cpp's LoadAll looped for ever, allocating gigabytes, on a ',' it could not place
+// (found by fuzzing); deep nesting gave "bad file".
+TEST(SceneFile, YamlTheParserCannotPlaceIsASyntaxErrorAtItsPlace) {
+  expect_error_at(",\n", "scene.yaml:1:1:", "',' cannot stand here");
+  expect_error_at(", normal: [0, 0, -1]\nlights: []\n", "scene.yaml:1:1:", "cannot stand here");
+  expect_error_at(std::string(3000, '[') + std::string(3000, ']'),
+                  "scene.yaml:1:", "YAML nesting deeper than");
 }
 
 // Finite but extreme values used to give NaN results (exit 1, "a bug"): the limits refuse

@@ -59,8 +59,8 @@ void apply_override(YAML::Node& root, const Override& o) {
         throw InputError(fmt::format("{}: expected a list index, got '{}'", o.text(), k));
       }
       if (idx >= cur.size())
-        throw InputError(fmt::format("{}: index {} is out of range (the list has {} entries)",
-                                     o.text(), idx, cur.size()));
+        throw InputError(fmt::format("{}: index {} is out of range (the list has {} {})", o.text(),
+                                     idx, cur.size(), cur.size() == 1 ? "entry" : "entries"));
       if (last) {
         cur[idx] = value;
         return;
@@ -102,7 +102,7 @@ void YamlReader::check_map(const YAML::Node& node, const std::string& path,
   if (!node.IsMap()) fail(node, path, "expected a map of keys and values");
   std::set<std::string> seen;
   for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = this->key(kv.first, path);
     bool known = false;
     for (const char* a : allowed)
       known = known || key == a;
@@ -201,6 +201,13 @@ std::string YamlReader::string(const YAML::Node& node, const std::string& path) 
   if (!node.IsScalar()) fail(node, path, "expected a string");
   if (!valid_utf8(node.Scalar())) fail(node, path, "not valid UTF-8 text");
   return node.Scalar();
+}
+
+std::string YamlReader::key(const YAML::Node& node, const std::string& path) const {
+  if (!node.IsScalar())
+    fail(node, path,
+         fmt::format("a key must be a plain name, got a {}", node.IsMap() ? "map" : "list"));
+  return string(node, path);
 }
 
 int YamlReader::choice(const YAML::Node& node, const std::string& path,

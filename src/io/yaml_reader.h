@@ -19,9 +19,10 @@ namespace stokeslux {
 
 // A --set KEY=VALUE override.
 struct Override {
-  std::string key;    // dotted path: materials.wall.specular_fraction, surfaces.0.radius
-  std::string value;  // YAML text
-  std::string text() const { return "--set " + key + "=" + value; }
+  std::string key;               // dotted path: materials.wall.specular_fraction, surfaces.0.radius
+  std::string value;             // YAML text
+  std::string option = "--set";  // the option it came from, for messages (sweep: --param)
+  std::string text() const { return option + " " + key + "=" + value; }
 };
 
 // Parses "KEY=VALUE"; throws InputError if there is no '=' or the key is empty.
@@ -51,6 +52,8 @@ class YamlReader {
   std::uint64_t integer(const YAML::Node& node, const std::string& path, std::uint64_t lo,
                         std::uint64_t hi) const;
   std::string string(const YAML::Node& node, const std::string& path) const;
+  // A map's key at path: text (a list or map as a key is refused).
+  std::string key(const YAML::Node& node, const std::string& path) const;
   // One of `choices`; returns its index.
   int choice(const YAML::Node& node, const std::string& path,
              std::initializer_list<const char*> choices) const;
