@@ -1,9 +1,11 @@
 // Fixed-seed regression over the outputs: every result `run` (JSON and console table) and
-// `sweep` (CSV and Markdown) wrote before tallies became channels x bins is still there,
-// with the same value, for the same seed and one thread. The files in golden/ were written
-// by the build before that change. Left out: times and what follows from them (seconds,
-// histories/s, FOM), and the error of dE / E_scalar, which now carries the covariance of
-// dE and E_scalar.
+// `sweep` (CSV and Markdown) wrote is still there, with the same value, for the same seed
+// and one thread. The files in golden/ were first written by the build before tallies
+// became channels x bins (the renamed headings below map that format), and rewritten when
+// the backward walks of `complete` and `backward` got a random stream per detector (a
+// detector's result no longer depends on the other detectors: the new values agreed with
+// the old within 2.1 standard errors at every detector). Left out: times and what follows
+// from them (seconds, histories/s, FOM), and the error of dE / E_scalar.
 
 #include <gtest/gtest.h>
 

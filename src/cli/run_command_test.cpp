@@ -193,7 +193,9 @@ TEST(RunCommand, MessagesSayWhatIsWrong) {
   const std::string scene = std::string(STOKESLUX_SOURCE_DIR) + "/examples/paper_room.yaml";
   const auto zero = run_stokeslux("run " + scene + " --histories 0");
   EXPECT_EQ(zero.status, 2);
-  EXPECT_NE(zero.output.find("--histories: must be a whole number from 1 to 2^53, got '0'"), std::string::npos) << zero.output;
+  EXPECT_NE(zero.output.find("--histories: must be a whole number from 1 to 2^53, got '0'"),
+            std::string::npos)
+      << zero.output;
   // A missing file: the path given, the path it resolved to, and the system's reason.
   const auto missing = run_stokeslux("run no_such_dir/scene.yaml");
   EXPECT_EQ(missing.status, 2);

@@ -34,6 +34,14 @@ class Rng {
   // Uniform in [0, 1) with 53 random bits.
   double uniform() { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53; }
 
+  // A stream of its own for `key` (a detector's), seeded from this generator's state and
+  // the key without advancing it: what a history draws for one detector then depends on
+  // the history and that detector only, not on the other detectors or their order.
+  Rng derived(std::uint64_t key) const {
+    std::uint64_t x = s_[0] ^ rotl(s_[1], 17) ^ rotl(s_[2], 31) ^ rotl(s_[3], 47);
+    return Rng(splitmix64(x), key);
+  }
+
  private:
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   static std::uint64_t splitmix64(std::uint64_t& x) {

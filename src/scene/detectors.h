@@ -3,7 +3,9 @@
 // counts from the normal's hemisphere only, weighted by the cosine (illuminance). A
 // detector reads intensity, so polarization enters only through the light's history.
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/vec3.h"
 
@@ -24,6 +26,11 @@ struct PointDetector {
   // variance bought with a bias (local_estimate.cpp). 0: off.
   double exclusion_radius = 0;
 };
+
+// The key of each detector's random stream in the estimators that walk from detectors
+// (Rng::derived): a hash of its name (FNV-1a), so a detector keeps its stream when others
+// are added, removed or reordered; an unnamed one is keyed by its index.
+std::vector<std::uint64_t> detector_stream_keys(const std::vector<PointDetector>& detectors);
 
 // A calculation grid (EN 12464-1 style): nx * ny points at the cell centres of the
 // rectangle corner + [0, 1] u + [0, 1] v, all with normal u x v. Its points are ordinary

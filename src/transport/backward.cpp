@@ -7,10 +7,12 @@
 
 namespace stokeslux {
 
-void BackwardEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& counters) const {
+void BackwardEstimator::trace(Rng& history_rng, HistoryScores& scores,
+                              PathCounters& counters) const {
   constexpr double kPi = std::numbers::pi;
   for (std::size_t k = 0; k < scene_.detectors.size(); ++k) {
     const PointDetector& det = scene_.detectors[k];
+    Rng rng = history_rng.derived(stream_keys_[k]);
     WalkScore score;
     score.by_light = scores.light_row(k);
     if (det.luminance()) {

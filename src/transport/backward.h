@@ -16,7 +16,8 @@ class BackwardEstimator : public Estimator {
       : scene_(scene),
         options_(options),
         walker_(scene, options),
-        exact_(exact_direct_light(scene, options)) {}
+        exact_(exact_direct_light(scene, options)),
+        stream_keys_(detector_stream_keys(scene.detectors)) {}
   void trace(Rng& rng, HistoryScores& scores, PathCounters& counters) const override;
   const ExactDirect* exact_part() const override { return exact_.any ? &exact_ : nullptr; }
 
@@ -25,6 +26,7 @@ class BackwardEstimator : public Estimator {
   TransportOptions options_;
   BackwardWalker walker_;
   ExactDirect exact_;  // the point-like lights' direct light, not scored per history
+  std::vector<std::uint64_t> stream_keys_;  // each detector's walks draw from their own stream
 };
 
 }  // namespace stokeslux

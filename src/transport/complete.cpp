@@ -83,6 +83,7 @@ CompleteEstimator::CompleteEstimator(const Scene& scene, const TransportOptions&
       local_(scene, options),
       walker_(scene, options),
       split_(scene.detectors.size(), options.specular_split > 0 ? options.specular_split : 1),
+      stream_keys_(detector_stream_keys(scene.detectors)),
       specular_part_(has_specular_surface(scene)),
       point_images_(scene.detectors.size()) {
   if (!walker_.uses_images()) return;
@@ -103,16 +104,21 @@ CompleteEstimator::CompleteEstimator(const Scene& scene, const TransportOptions&
   }
 }
 
-void CompleteEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& counters) const {
+void CompleteEstimator::trace(Rng& history_rng, HistoryScores& scores,
+                              PathCounters& counters) const {
   const std::uint64_t work0 = work(counters);
   std::uint64_t work_split = 0;
-  local_.trace(rng, scores, counters);
+  // The forward path draws from the history's stream; each detector's walks from one of
+  // their own (keyed by the detector), derived from the stream's state before the path.
+  const Rng history_start = history_rng;
+  local_.trace(history_rng, scores, counters);
   scores.local_pol = scores.pol;
   scores.local_scalar = scores.scalar;
   std::fill(scores.split_pol.begin(), scores.split_pol.end(), 0.0);
   std::fill(scores.split_scalar.begin(), scores.split_scalar.end(), 0.0);
   for (std::size_t k = 0; k < scene_.detectors.size(); ++k) {
     const PointDetector& det = scene_.detectors[k];
+    Rng rng = history_start.derived(stream_keys_[k]);
     if (det.luminance()) {
       // The local estimate cannot see a pinhole: its whole luminance is a backward walk.
       WalkScore look;

@@ -53,8 +53,9 @@ class CompleteEstimator : public Estimator {
   TransportOptions options_;
   LocalEstimator local_;
   BackwardWalker walker_;
-  std::vector<double> split_;  // passes per history, per detector
-  bool specular_part_;         // some material has a delta or null lobe
+  std::vector<double> split_;               // passes per history, per detector
+  std::vector<std::uint64_t> stream_keys_;  // each detector's walks draw from their own stream
+  bool specular_part_;                      // some material has a delta or null lobe
   // The point-like lights seen at each detector through mirror images: no random number
   // is drawn for them, so they are a constant of the run.
   std::vector<WalkScore> point_images_;
