@@ -9,7 +9,9 @@ is smaller than two standard errors). Horizontal grids are drawn in room coordin
 seen from above, with the outline of the scene's surfaces and the lights' positions;
 other grids along their own u and v axes.
 
-usage: plot_grid.py [--no-smooth] GRID.csv ...
+usage: plot_grid.py [--no-smooth] [--into FOLDER] GRID.csv ...
+
+--into FOLDER writes the pictures there (same names) instead of beside the tables.
 """
 import math
 import os
@@ -125,9 +127,11 @@ def picture(meta, columns, values, title, unit, path, smooth, diverging=False, m
     save(fig, path)
 
 
-def plot(path, smooth):
+def plot(path, smooth, into=None):
     meta, columns = read_grid(path)
     base = path[:-4] if path.endswith(".csv") else path
+    if into:
+        base = os.path.join(into, os.path.basename(base))
     name = meta.get("grid", os.path.basename(base))
     for key, suffix, label in (("E_pol", "pol", "with polarization"),
                                ("E_scalar", "scalar", "without polarization")):
@@ -149,11 +153,14 @@ def plot(path, smooth):
 
 def main(argv):
     smooth = "--no-smooth" not in argv
-    paths = [a for a in argv if a != "--no-smooth"]
-    if not paths or any(p.startswith("-") for p in paths):
+    argv = [a for a in argv if a != "--no-smooth"]
+    into = None
+    if len(argv) >= 2 and argv[0] == "--into":
+        into, argv = argv[1], argv[2:]
+    if not argv or any(p.startswith("-") for p in argv):
         sys.exit(__doc__)
-    for p in paths:
-        plot(p, smooth)
+    for p in argv:
+        plot(p, smooth, into)
 
 
 if __name__ == "__main__":

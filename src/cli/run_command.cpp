@@ -71,16 +71,14 @@ int replay(const RunArgs& a, const SceneFile& file, const RunSettings& settings)
   return finite ? 0 : 1;
 }
 
-// Each camera beside the JSON OUT.json: OUT_NAME.exr, and its pictures OUT_NAME_*.png drawn
-// by tools/plot_camera.py from a temporary OUT_NAME.planes.npy. False if a plot failed.
-bool write_camera_images(const RunResult& r, const std::string& out,
-                         const std::function<void(const std::string&)>& say) {
-  const std::string prefix =
-      (std::filesystem::path(out).parent_path() / std::filesystem::path(out).stem()).string();
-  bool ok = true;
+// Each camera beside the JSON OUT.json: OUT_NAME.exr (into `results`), and its pictures
+// OUT_NAME_*.png (into `pictures`) drawn by tools/plot_camera.py from a temporary
+// OUT_NAME.planes.npy. False if a plot failed.
+bool write_camera_files(const RunResult& r, const std::string& stem, const StagedFiles& results,
+                        const StagedFiles& pictures) {
   for (std::size_t c = 0; c < r.cameras.size(); ++c) {
     const CameraResult& cam = r.cameras[c];
-    const std::string base = fmt::format("{}_{}", prefix, cam.name);
+    const std::string base = fmt::format("{}_{}", stem, cam.name);
     const std::size_t n = static_cast<std::size_t>(cam.width) * cam.height;
     // S0..S3, L_scalar, S0_err, dL, dL_err; NaN where not computed.
     std::vector<float> planes(8 * n, std::numeric_limits<float>::quiet_NaN());
@@ -94,22 +92,17 @@ bool write_camera_images(const RunResult& r, const std::string& out,
     put(5, cam.stokes[0], true);
     put(6, cam.diff, false);
     put(7, cam.diff, true);
-    const std::string npy = base + ".planes.npy";
-    try {
-      write_camera_exr(base + ".exr", cam);
-      write_npy(npy, {8, static_cast<std::size_t>(cam.height), static_cast<std::size_t>(cam.width)},
-                planes);
-    } catch (const OutputError& e) {
-      throw UsageError(e.what());
-    }
-    say(fmt::format("camera {} written to {}.exr\n", cam.name, base));
-    const bool plotted = run_python_tool("plot_camera.py", {npy, base, cam.name});
+    const std::string npy = pictures.path_for(base + ".planes.npy");
+    write_camera_exr(results.path_for(base + ".exr"), cam);
+    write_npy(npy, {8, static_cast<std::size_t>(cam.height), static_cast<std::size_t>(cam.width)},
+              planes);
+    const bool plotted =
+        run_python_tool("plot_camera.py", {npy, pictures.path_for(base), cam.name});
     std::error_code ignored;
     std::filesystem::remove(npy, ignored);
-    if (plotted) say(fmt::format("camera {}'s pictures written to {}_*.png\n", cam.name, base));
-    ok = ok && plotted;
+    if (!plotted) return false;
   }
-  return ok;
+  return true;
 }
 
 // --columns KEY,KEY,... (or all), checked before the run.
@@ -130,6 +123,53 @@ std::vector<std::string> parse_columns(const std::string& text) {
     keys.push_back(key);
   }
   return keys;
+}
+
+// --out OUT.json: the results (OUT.json, OUT_GRID.csv per grid, OUT_CAMERA.exr per
+// camera) appear together or not at all, then the pictures of every grid and camera, also
+// together or not at all (a plot that fails keeps the results: exit 1). False if a plot
+// failed.
+bool write_output_files(const RunArgs& a, const SceneFile& file, const RunResult& result,
+                        const std::function<void(const std::string&)>& say) {
+  namespace fs = std::filesystem;
+  const std::string folder = fs::path(a.out).parent_path().string();
+  const std::string stem = fs::path(a.out).stem().string();
+  const std::string prefix = (fs::path(folder) / stem).string();
+  try {
+    {
+      StagedFiles results(folder);
+      write_file_atomically(
+          results.path_for(fs::path(a.out).filename().string()),
+          [&](std::ostream& out) { write_results_json(out, file.scene, result, a.scene); });
+      for (std::size_t g = 0; g < file.scene.grids.size(); ++g)
+        write_file_atomically(
+            results.path_for(fmt::format("{}_{}.csv", stem, file.scene.grids[g].name)),
+            grid_csv(file.scene, result, g));
+      StagedFiles pictures(folder);
+      // The EXRs are results; the planes the camera plots read are scratch in `pictures`.
+      const bool cameras_plotted = write_camera_files(result, stem, results, pictures);
+      results.commit();
+      say(fmt::format("results written to {}\n", a.out));
+      if (!file.scene.grids.empty()) say(fmt::format("grid tables written to {}_*.csv\n", prefix));
+      for (const CameraResult& cam : result.cameras)
+        say(fmt::format("camera {} written to {}_{}.exr\n", cam.name, prefix, cam.name));
+      if (!cameras_plotted) return false;
+      if (!file.scene.grids.empty()) {
+        std::vector<std::string> args = {"--into", pictures.folder()};
+        if (a.no_smooth) args.push_back("--no-smooth");
+        for (const DetectorGrid& g : file.scene.grids)
+          args.push_back(fmt::format("{}_{}.csv", prefix, g.name));
+        if (!run_python_tool("plot_grid.py", args)) return false;
+      }
+      pictures.commit();
+    }
+    if (!file.scene.grids.empty()) say(fmt::format("grid pictures written to {}_*.png\n", prefix));
+    for (const CameraResult& cam : result.cameras)
+      say(fmt::format("camera {}'s pictures written to {}_{}_*.png\n", cam.name, prefix, cam.name));
+  } catch (const OutputError& e) {
+    throw UsageError(e.what());
+  }
+  return true;
 }
 
 int run(const RunArgs& a) {
@@ -162,36 +202,7 @@ int run(const RunArgs& a) {
   if (a.checks) say(checks_table(file.scene, result));
   for (const std::string& w : failed_checks(file.scene, result))
     fmt::print(stderr, "stokeslux: warning: {}\n", w);
-  if (!a.out.empty()) {
-    try {
-      write_file_atomically(
-          a.out, [&](std::ostream& out) { write_results_json(out, file.scene, result, a.scene); });
-    } catch (const OutputError& e) {
-      throw UsageError(e.what());
-    }
-    say(fmt::format("results written to {}\n", a.out));
-    if (!file.scene.grids.empty()) {
-      // Each grid beside the JSON: OUT_GRID.csv, and its pictures OUT_GRID_E_pol.png etc.
-      const std::string prefix =
-          (std::filesystem::path(a.out).parent_path() / std::filesystem::path(a.out).stem())
-              .string();
-      std::vector<std::string> args;
-      if (a.no_smooth) args.push_back("--no-smooth");
-      for (std::size_t g = 0; g < file.scene.grids.size(); ++g) {
-        const std::string csv = fmt::format("{}_{}.csv", prefix, file.scene.grids[g].name);
-        try {
-          write_file_atomically(csv, grid_csv(file.scene, result, g));
-        } catch (const OutputError& e) {
-          throw UsageError(e.what());
-        }
-        args.push_back(csv);
-      }
-      say(fmt::format("grid tables written to {}_*.csv\n", prefix));
-      if (!run_python_tool("plot_grid.py", args)) return 1;
-      say(fmt::format("grid pictures written to {}_*.png\n", prefix));
-    }
-    if (!write_camera_images(result, a.out, say)) return 1;
-  }
+  if (!a.out.empty() && !write_output_files(a, file, result, say)) return 1;
   return 0;
 }
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <sstream>
 
 #include <filesystem>
@@ -119,6 +121,35 @@ TEST(RunCommand, OfficeExampleWritesGridPictures) {
   }
   fs::remove(stem + "_workplane.csv");
   fs::remove(out);
+}
+
+// A plot that fails leaves the results (JSON, grid tables) and no picture at all: not the
+// pictures drawn before it failed, nor the staging folder they were drawn in.
+TEST(RunCommand, GridPicturesAppearAllOrNone) {
+  const fs::path dir = temp_path("pictures_all_or_none");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // A "python" that draws every picture and then fails.
+  const fs::path python = dir / "python_then_fail.sh";
+  {
+    std::ofstream sh(python);
+    sh << "#!/bin/sh\n/usr/bin/python3 \"$@\"\nexit 1\n";
+  }
+  fs::permissions(python, fs::perms::owner_all);
+  setenv("STOKESLUX_PYTHON", python.c_str(), 1);
+  const std::string office = std::string(STOKESLUX_SOURCE_DIR) + "/examples/office/office.yaml";
+  const auto r = run_stokeslux("run " + office + " --histories 2000 -q --out " +
+                               (dir / "office.json").string());
+  unsetenv("STOKESLUX_PYTHON");
+  EXPECT_EQ(r.status, 1) << r.output;
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(dir))
+    left.push_back(e.path().filename().string());
+  std::sort(left.begin(), left.end());
+  const std::vector<std::string> expected = {"office.json", "office_workplane.csv",
+                                             "python_then_fail.sh"};
+  EXPECT_EQ(left, expected) << r.output;
+  fs::remove_all(dir);
 }
 
 TEST(RunCommand, SetOverridesAndSeedChangeTheRun) {

@@ -133,16 +133,21 @@ int sweep(const SweepArgs& a) {
                out_dir);
     return 1;
   };
-  if (!run_python_tool("plot_sweep.py", {(fs::path(out_dir) / "sweep.csv").string(),
-                                         (fs::path(out_dir) / "sweep.png").string()}))
-    return kept();
-  if (files.front().settings.transport.reweighted) {
+  // The pictures appear together or not at all.
+  const bool models = files.front().settings.transport.reweighted;
+  try {
+    StagedFiles pictures(out_dir);
+    const std::string csv = (fs::path(out_dir) / "sweep.csv").string();
+    if (!run_python_tool("plot_sweep.py", {csv, pictures.path_for("sweep.png")})) return kept();
     // Three surface models on the same paths: their own picture.
-    if (!run_python_tool("plot_models.py", {(fs::path(out_dir) / "sweep.csv").string(),
-                                            (fs::path(out_dir) / "models.png").string()}))
+    if (models && !run_python_tool("plot_models.py", {csv, pictures.path_for("models.png")}))
       return kept();
-    fmt::print("models.png (polarized Fresnel, scalar Fresnel, mirror) written to {}\n", out_dir);
+    pictures.commit();
+  } catch (const OutputError& e) {
+    throw UsageError(e.what());
   }
+  if (models)
+    fmt::print("models.png (polarized Fresnel, scalar Fresnel, mirror) written to {}\n", out_dir);
   fmt::print("table.md, sweep.csv, sweep.json and sweep.png written to {}\n", out_dir);
   return 0;
 }

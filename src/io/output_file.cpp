@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 
 #include <fmt/format.h>
@@ -60,6 +61,43 @@ void write_files_atomically(const std::vector<std::pair<std::string, std::string
       drop();
       throw OutputError(fmt::format("{}: cannot write: {}", files[i].first, std::strerror(e)));
     }
+}
+
+StagedFiles::StagedFiles(const std::string& final_folder) : final_(final_folder) {
+  namespace fs = std::filesystem;
+  const fs::path folder = final_.empty() ? fs::path(".") : fs::path(final_);
+  for (int attempt = 0;; ++attempt) {
+    const fs::path p = folder / fmt::format(".stokeslux-staging-{}-{}", ::getpid(), attempt);
+    std::error_code ec;
+    if (fs::create_directory(p, ec)) {
+      staging_ = p.string();
+      return;
+    }
+    if (ec || attempt > 100)
+      throw OutputError(
+          fmt::format("{}: cannot write: {}", p.string(), ec ? ec.message() : "exists"));
+  }
+}
+
+StagedFiles::~StagedFiles() {
+  std::error_code ec;
+  std::filesystem::remove_all(staging_, ec);
+}
+
+std::string StagedFiles::path_for(const std::string& name) const {
+  return (std::filesystem::path(staging_) / name).string();
+}
+
+void StagedFiles::commit() {
+  namespace fs = std::filesystem;
+  const fs::path folder = final_.empty() ? fs::path(".") : fs::path(final_);
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(staging_, ec)) {
+    fs::rename(e.path(), folder / e.path().filename(), ec);
+    if (ec)
+      throw OutputError(fmt::format("{}: cannot write: {}", (folder / e.path().filename()).string(),
+                                    ec.message()));
+  }
 }
 
 }  // namespace stokeslux
