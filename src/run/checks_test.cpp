@@ -248,6 +248,33 @@ TEST(Checks, ANonFiniteScoreStopsTheRunAtItsHistoryAndReplays) {
   EXPECT_GT(counters.collisions, 0u);
 }
 
+// The last guard: any result that is not finite stops the run with its name, whatever
+// produced it (a sum overflowing, a derived quantity); an undefined UGR (NaN) does not.
+TEST(Checks, ANonFiniteResultIsNeverReported) {
+  const SceneFile f = load_scene_text(kRoom, "room");
+  RunResult r = run(f, 2000);
+  EXPECT_NO_THROW(check_results_finite(f.scene, r));
+  r.glare.push_back({"eye", 0, {std::nan(""), 0}, {1, 0.1}, {}});
+  EXPECT_NO_THROW(check_results_finite(f.scene, r));
+  const auto expect_refused = [&](RunResult bad, const std::string& what) {
+    try {
+      check_results_finite(f.scene, bad);
+      ADD_FAILURE() << what << " passed";
+    } catch (const NonFiniteScore& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  RunResult a = r;
+  a.detectors[3].diff.err = std::numeric_limits<double>::infinity();
+  expect_refused(a, "detector P12's dE");
+  RunResult b = r;
+  b.glare.back().background.mean = std::nan("");
+  expect_refused(b, "observer eye's background luminance");
+  RunResult c = r;
+  c.detectors[0].reweighted_diff.mean = -std::numeric_limits<double>::infinity();
+  expect_refused(c, "detector P11's dE_angular");
+}
+
 // Peak memory of a run with a grid of a million points: channels x bins per buffer, a
 // bounded pool of buffers.
 TEST(Checks, AMillionPointGridRunsInLessThanTwoGigabytes) {

@@ -310,6 +310,50 @@ GridMetrics grid_metrics(const DetectorGrid& g, const std::vector<DetectorResult
   return m;
 }
 
+NonFiniteScore::NonFiniteScore(const std::string& what)
+    : std::runtime_error(fmt::format("{} is not a finite number: a bug (please report it with "
+                                     "the scene)",
+                                     what)) {}
+
+void check_results_finite(const Scene& scene, const RunResult& r) {
+  const auto check = [](const Estimate& e, const std::string& what) {
+    if (!std::isfinite(e.mean) || !std::isfinite(e.err)) throw NonFiniteScore(what);
+  };
+  for (std::size_t k = 0; k < r.detectors.size(); ++k) {
+    const DetectorResult& d = r.detectors[k];
+    const std::string& name = k < scene.detectors.size() ? scene.detectors[k].name : "?";
+    const std::pair<const Estimate*, const char*> parts[] = {{&d.pol, "E_pol"},
+                                                             {&d.scalar, "E_scalar"},
+                                                             {&d.diff, "dE"},
+                                                             {&d.direct, "E_direct"},
+                                                             {&d.indirect, "E_indirect"},
+                                                             {&d.local_pol, "E_pol_local"},
+                                                             {&d.local_scalar, "E_scalar_local"},
+                                                             {&d.missed, "missed"},
+                                                             {&d.reweighted, "E_mirror"},
+                                                             {&d.reweighted_diff, "dE_angular"}};
+    for (const auto& [e, what] : parts)
+      check(*e, fmt::format("detector {}'s {}", name, what));
+    for (std::size_t j = 0; j < d.by_light.size(); ++j)
+      check(d.by_light[j], fmt::format("detector {}'s E from light {}", name, j));
+  }
+  for (std::size_t g = 0; g < r.grids.size(); ++g)
+    for (const GridMetrics* m : {&r.grids[g].pol, &r.grids[g].scalar})
+      for (const Estimate* e : {&m->avg, &m->min, &m->max, &m->u0})
+        check(*e, fmt::format("a metric of grid {}",
+                              g < scene.grids.size() ? scene.grids[g].name : "?"));
+  for (const GlareResult& g : r.glare) {
+    check(g.background, fmt::format("observer {}'s background luminance", g.name));
+    if (!std::isnan(g.ugr.mean)) check(g.ugr, fmt::format("observer {}'s UGR", g.name));
+  }
+  for (const CameraResult& c : r.cameras) {
+    for (const std::vector<Estimate>* image :
+         {&c.stokes[0], &c.stokes[1], &c.stokes[2], &c.stokes[3], &c.scalar, &c.diff})
+      for (std::size_t p = 0; p < image->size(); ++p)
+        check((*image)[p], fmt::format("camera {}'s pixel {}", c.name, p));
+  }
+}
+
 RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   const auto start = std::chrono::steady_clock::now();
   const SimulationSettings& sim = settings.simulation;
@@ -551,6 +595,7 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
       by.push_back(x);
     }
   }
+  check_results_finite(scene, r);
   return r;
 }
 

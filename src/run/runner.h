@@ -58,8 +58,15 @@ struct RunSettings {
 // A history whose score is NaN or infinite: a bug, reported with what replays it.
 struct NonFiniteScore : std::runtime_error {
   NonFiniteScore(std::uint64_t history, std::uint64_t seed);
-  std::uint64_t history, seed;
+  explicit NonFiniteScore(const std::string& what);  // a result, not one history
+  std::uint64_t history = 0, seed = 0;
 };
+
+// The last guard before anything is printed or written: every estimate and error of the
+// run (detectors, their parts and lights, grids, cameras, glare backgrounds) is finite;
+// else NonFiniteScore naming the first that is not. A UGR is NaN only where it is not
+// defined (no luminaire in view, no indirect light), which is reported as such.
+void check_results_finite(const Scene& scene, const RunResult& r);
 
 // Throws NonFiniteScore, and std::invalid_argument for a target detector the scene lacks.
 RunResult run_simulation(const Scene& scene, const RunSettings& settings);
