@@ -84,11 +84,23 @@ void apply_override(YAML::Node& root, const Override& o) {
 std::string YamlReader::location(const YAML::Node& node, const std::string& path) const {
   for (auto it = overrides_.rbegin(); it != overrides_.rend(); ++it)
     if (path == it->key || path.rfind(it->key + ".", 0) == 0) return it->text();
+  // An override inside the node, or beside it in the same map (--set materials.wall.type
+  // makes the file's reflectance an unknown key): the error is the override's doing too.
+  const std::size_t dot = path.rfind('.');
+  const std::string parent = dot == std::string::npos ? "" : path.substr(0, dot);
+  std::string cause;
+  for (auto it = overrides_.rbegin(); it != overrides_.rend() && cause.empty(); ++it)
+    if (it->key.rfind(path + ".", 0) == 0 ||
+        (!parent.empty() && it->key.rfind(parent + ".", 0) == 0))
+      cause = it->text();
   if (node.IsDefined()) {
     const YAML::Mark m = node.Mark();
-    if (m.line >= 0) return fmt::format("{}:{}:{}", file_, m.line + 1, m.column + 1);
+    if (m.line >= 0) {
+      const std::string at = fmt::format("{}:{}:{}", file_, m.line + 1, m.column + 1);
+      return cause.empty() ? at : fmt::format("{} (with {})", at, cause);
+    }
   }
-  return file_;
+  return cause.empty() ? file_ : cause;
 }
 
 void YamlReader::fail(const YAML::Node& node, const std::string& path,
