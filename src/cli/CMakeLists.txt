@@ -1,4 +1,4 @@
-add_library(stokeslux_cli STATIC fresnel_command.cpp light_table.cpp check_command.cpp run_command.cpp sweep_command.cpp
+add_library(stokeslux_cli STATIC interrupt.cpp fresnel_command.cpp light_table.cpp check_command.cpp run_command.cpp sweep_command.cpp
                                  run_options.cpp results_table.cpp python_tool.cpp)
 target_link_libraries(stokeslux_cli PUBLIC stokeslux_run stokeslux_io CLI11::CLI11)
 target_compile_definitions(stokeslux_cli PRIVATE STOKESLUX_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
@@ -8,7 +8,7 @@ target_link_libraries(stokeslux PRIVATE stokeslux_cli)
 
 stokeslux_layer_tests(cli_tests SOURCES fresnel_command_test.cpp run_command_test.cpp
                       sweep_command_test.cpp regression_test.cpp check_command_test.cpp
-                      camera_output_test.cpp
+                      camera_output_test.cpp interrupt_test.cpp
                       LIBS stokeslux_cli)
 if(STOKESLUX_TESTS)
   add_dependencies(cli_tests stokeslux)

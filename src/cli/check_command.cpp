@@ -86,7 +86,16 @@ int check(const CheckArgs& a) {
   } catch (const fs::filesystem_error& e) {
     throw UsageError(fmt::format("--out {}: {}", a.out, e.what()));
   }
-  if (!run_python_tool("plot_scene.py", {geometry, prefix})) return 1;
+  // The two views appear together or not at all.
+  try {
+    StagedFiles views(fs::path(prefix).parent_path().string());
+    if (!run_python_tool("plot_scene.py",
+                         {geometry, views.path_for(fs::path(a.scene).stem().string())}))
+      return 1;
+    views.commit();
+  } catch (const OutputError& e) {
+    throw UsageError(e.what());
+  }
   fmt::print("views written to {}_top.png and {}_side.png ({} warning{})\n", prefix, prefix,
              warnings.size(), warnings.size() == 1 ? "" : "s");
   return 0;

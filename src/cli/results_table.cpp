@@ -261,6 +261,8 @@ std::string results_table(const Scene& scene, const RunResult& r,
         100 * r.settings.target_rel_error);
   if (r.stop_reason == StopReason::time_limit)
     s += fmt::format("; stopped at the time limit of {}", format_duration(r.settings.time_limit));
+  if (r.stop_reason == StopReason::interrupted)
+    s += "; INTERRUPTED (a signal): the results of the histories done so far";
   if (r.counters.truncated)
     s += fmt::format("; WARNING: {} histories hit the bounce limit (biased low)",
                      r.counters.truncated);

@@ -1,5 +1,7 @@
 #include "cli/run_command.h"
 
+#include "cli/interrupt.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -184,6 +186,8 @@ int run(const RunArgs& a) {
   ProgressReporter progress;
   if (!a.quiet) settings.progress = [&](const Progress& p) { progress(p); };
   if (a.replay >= 0) return replay(a, file, settings);
+  const InterruptGuard interrupt;
+  settings.interrupt = interrupt.flag();
   RunResult result;
   try {
     result = run_simulation(file.scene, settings);
@@ -191,6 +195,10 @@ int run(const RunArgs& a) {
     progress.finish();
     fmt::print(stderr, "stokeslux: error: {}\n", e.what());
     return 1;
+  } catch (const RunInterrupted& e) {
+    progress.finish();
+    fmt::print(stderr, "stokeslux: {}: nothing written\n", e.what());
+    return interrupt.exit_status();
   }
   progress.finish();
   // --quiet: warnings and errors only (the results are in --out).
@@ -203,6 +211,11 @@ int run(const RunArgs& a) {
   for (const std::string& w : failed_checks(file.scene, result))
     fmt::print(stderr, "stokeslux: warning: {}\n", w);
   if (!a.out.empty() && !write_output_files(a, file, result, say)) return 1;
+  if (result.stop_reason == StopReason::interrupted) {
+    fmt::print(stderr, "stokeslux: interrupted after {} histories: the results so far{}\n",
+               result.histories, a.out.empty() ? " are above" : " are written");
+    return interrupt.exit_status();
+  }
   return 0;
 }
 

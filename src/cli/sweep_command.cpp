@@ -1,5 +1,7 @@
 #include "cli/sweep_command.h"
 
+#include "cli/interrupt.h"
+
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -103,13 +105,27 @@ int sweep(const SweepArgs& a) {
   }
 
   Sweep result{a.scene, param.key, {}};
+  // A signal stops the value running at its next chunk; the values done so far (that one
+  // included, marked interrupted) are written, the rest are not run.
+  const InterruptGuard interrupt;
   for (std::size_t i = 0; i < files.size(); ++i) {
     RunSettings settings = a.options.run_settings(files[i].settings);
+    settings.interrupt = interrupt.flag();
     ProgressReporter progress(
         fmt::format("[{} = {}, {}/{}] ", param.key, values[i], i + 1, values.size()));
     settings.progress = [&](const Progress& p) { progress(p); };
-    result.points.push_back({values[i], run_simulation(files[i].scene, settings)});
+    try {
+      result.points.push_back({values[i], run_simulation(files[i].scene, settings)});
+    } catch (const RunInterrupted&) {
+      progress.finish();
+      break;
+    }
     progress.finish();
+    if (result.points.back().result.stop_reason == StopReason::interrupted) break;
+  }
+  if (interrupt.signal() != 0 && result.points.empty()) {
+    fmt::print(stderr, "stokeslux: interrupted before any history was done: nothing written\n");
+    return interrupt.exit_status();
   }
 
   const Scene& scene = files.front().scene;
@@ -149,6 +165,11 @@ int sweep(const SweepArgs& a) {
   if (models)
     fmt::print("models.png (polarized Fresnel, scalar Fresnel, mirror) written to {}\n", out_dir);
   fmt::print("table.md, sweep.csv, sweep.json and sweep.png written to {}\n", out_dir);
+  if (interrupt.signal() != 0) {
+    fmt::print(stderr, "stokeslux: interrupted: {} of {} values written\n", result.points.size(),
+               values.size());
+    return interrupt.exit_status();
+  }
   return 0;
 }
 

@@ -43,6 +43,8 @@ const char* stop_reason_name(StopReason r) {
       return "time_limit";
     case StopReason::unscored:
       return "unscored";
+    case StopReason::interrupted:
+      return "interrupted";
   }
   return "?";
 }

@@ -10,7 +10,7 @@ namespace stokeslux {
 
 enum class EstimatorKind { local, complete, backward, direct };
 enum class PolarizationMode { on, off, both };
-enum class StopReason { histories, target_rel_error, time_limit, unscored };
+enum class StopReason { histories, target_rel_error, time_limit, unscored, interrupted };
 // What target_rel_error applies to.
 enum class TargetQuantity { primary, pol, scalar, diff };
 

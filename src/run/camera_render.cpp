@@ -24,7 +24,8 @@ std::uint64_t camera_seed(std::uint64_t seed, std::size_t camera) {
 }  // namespace
 
 CameraResult render_camera(const Scene& scene, std::size_t index, const SimulationSettings& sim,
-                           int threads, const std::function<void(const Progress&)>& progress) {
+                           int threads, const std::function<void(const Progress&)>& progress,
+                           const std::atomic<bool>* interrupt) {
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -43,6 +44,7 @@ CameraResult render_camera(const Scene& scene, std::size_t index, const Simulati
 
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (int y = 0; y < cam.height; ++y) {
+    if (interrupt && interrupt->load()) continue;
     PathCounters& mine = counters[omp_get_thread_num()];
     for (int x = 0; x < cam.width; ++x) {
       const std::size_t pixel = static_cast<std::size_t>(y) * cam.width + x;

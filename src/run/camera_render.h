@@ -8,6 +8,7 @@
 // p * samples + s), and each pixel's samples are summed in order by one thread, so the
 // image does not depend on the number of threads.
 
+#include <atomic>
 #include <functional>
 
 #include "results/results.h"
@@ -17,7 +18,10 @@
 namespace stokeslux {
 
 // progress: called now and then from one thread at a time, with done/total in pixels.
+// interrupt: once set, the rows not yet begun are skipped (the result is then incomplete:
+// the caller drops it).
 CameraResult render_camera(const Scene& scene, std::size_t camera, const SimulationSettings& sim,
-                           int threads, const std::function<void(const Progress&)>& progress = {});
+                           int threads, const std::function<void(const Progress&)>& progress = {},
+                           const std::atomic<bool>* interrupt = nullptr);
 
 }  // namespace stokeslux

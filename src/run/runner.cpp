@@ -385,6 +385,7 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
                      history, trace_start);
   std::vector<HistoryScores> scratch(threads, blank);
 
+  const auto interrupted = [&] { return settings.interrupt && settings.interrupt->load(); };
   // A scene of cameras alone traces no histories.
   const std::uint64_t max_n = scene.detectors.empty() ? 0 : sim.max_histories();
   const std::uint64_t n_chunks = (max_n + kChunk - 1) / kChunk;
@@ -448,7 +449,7 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
       HistoryScores& mine = scratch[omp_get_thread_num()];
       for (;;) {
         if (sim.time_limit > 0 && seconds_since(start) >= sim.time_limit) out_of_time = true;
-        if (out_of_time) break;
+        if (out_of_time || interrupted()) break;
         ChunkBuffer* buffer = merger.acquire();
         if (!buffer) break;
         const std::int64_t c = next++;
@@ -500,6 +501,10 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
                       static_cast<double>(done), error.worst, sim.target_rel_error)));
       report(p);
     }
+    if (interrupted()) {
+      reason = StopReason::interrupted;
+      break;
+    }
     if (out_of_time) {
       reason = StopReason::time_limit;
       break;
@@ -525,6 +530,7 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   }
 
   join.stop();  // the histories' progress line ends here (cameras report their own)
+  if (reason == StopReason::interrupted && done == 0 && max_n > 0) throw RunInterrupted();
   RunResult r;
   r.histories = done;
   r.seconds = seconds_since(start);
@@ -580,8 +586,20 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   }
   for (const GlareObserver& o : scene.observers)
     r.glare.push_back(rate_glare(scene, o, r.detectors[o.detector]));
-  for (std::size_t c = 0; c < scene.cameras.size(); ++c)
-    r.cameras.push_back(render_camera(scene, c, sim, threads, settings.progress));
+  for (std::size_t c = 0; c < scene.cameras.size(); ++c) {
+    // A camera the interruption cut short, or did not let begin, is left out.
+    if (interrupted()) {
+      r.stop_reason = StopReason::interrupted;
+      break;
+    }
+    CameraResult image =
+        render_camera(scene, c, sim, threads, settings.progress, settings.interrupt);
+    if (interrupted()) {
+      r.stop_reason = StopReason::interrupted;
+      break;
+    }
+    r.cameras.push_back(std::move(image));
+  }
   // E by light: each entry's bin after the grids'.
   const std::size_t first_light_bin = n_det + scene.grids.size();
   for (std::size_t k = 0; k < n_det && n_light_bins > 0; ++k) {

@@ -53,6 +53,15 @@ struct RunSettings {
   int threads = 0;                                // 0: every core
   std::function<void(const Progress&)> progress;  // called between rounds of chunks
   EstimatorMaker estimator;
+  // Set (by a signal handler: cli/interrupt.h) to stop at the next chunk: the histories
+  // done so far make the results, stop_reason interrupted; cameras not finished by then
+  // are left out.
+  const std::atomic<bool>* interrupt = nullptr;
+};
+
+// A run interrupted before its first chunk of histories was done: nothing to report.
+struct RunInterrupted : std::runtime_error {
+  RunInterrupted() : std::runtime_error("interrupted before any history was done") {}
 };
 
 // A history whose score is NaN or infinite: a bug, reported with what replays it.
