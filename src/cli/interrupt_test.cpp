@@ -71,24 +71,23 @@ void expect_interrupted_results(const fs::path& out, const Ended& e) {
   EXPECT_NE(e.output.find("interrupted after"), std::string::npos) << e.output;
 }
 
-TEST(Interrupt, SigintWritesTheResultsSoFarAndExits130) {
-  const fs::path out = fs::temp_directory_path() / "stokeslux_sigint.json";
+// One signal 1.5 s into a run of 10^9 histories: the run's exit status and its JSON.
+void expect_one_signal_writes_results(int sig, int status, const std::string& name) {
+  const fs::path out = fs::temp_directory_path() / ("stokeslux_" + name + ".json");
   fs::remove(out);
   const Ended e = run_and_signal(
-      "run " + kRoom + " --histories 1e9 --threads 2 -q --out " + out.string(), {{1.5, SIGINT}});
-  EXPECT_EQ(e.status, 130) << e.output;
+      "run " + kRoom + " --histories 1e9 --threads 2 -q --out " + out.string(), {{1.5, sig}});
+  EXPECT_EQ(e.status, status) << e.output;
   expect_interrupted_results(out, e);
   fs::remove(out);
 }
 
+TEST(Interrupt, SigintWritesTheResultsSoFarAndExits130) {
+  expect_one_signal_writes_results(SIGINT, 130, "sigint");
+}
+
 TEST(Interrupt, SigtermWritesTheResultsSoFarAndExits143) {
-  const fs::path out = fs::temp_directory_path() / "stokeslux_sigterm.json";
-  fs::remove(out);
-  const Ended e = run_and_signal(
-      "run " + kRoom + " --histories 1e9 --threads 2 -q --out " + out.string(), {{1.5, SIGTERM}});
-  EXPECT_EQ(e.status, 143) << e.output;
-  expect_interrupted_results(out, e);
-  fs::remove(out);
+  expect_one_signal_writes_results(SIGTERM, 143, "sigterm");
 }
 
 // A second SIGINT while the first waits for the chunks in flight (seconds each here: a

@@ -316,12 +316,13 @@ NonFiniteScore::NonFiniteScore(const std::string& what)
                                      what)) {}
 
 void check_results_finite(const Scene& scene, const RunResult& r) {
-  const auto check = [](const Estimate& e, const std::string& what) {
-    if (!std::isfinite(e.mean) || !std::isfinite(e.err)) throw NonFiniteScore(what);
+  // The names are formatted only for a value that fails: a grid or an image has millions.
+  const auto bad = [](const Estimate& e) {
+    return !std::isfinite(e.mean) || !std::isfinite(e.err);
   };
   for (std::size_t k = 0; k < r.detectors.size(); ++k) {
     const DetectorResult& d = r.detectors[k];
-    const std::string& name = k < scene.detectors.size() ? scene.detectors[k].name : "?";
+    const auto name = [&] { return k < scene.detectors.size() ? scene.detectors[k].name : "?"; };
     const std::pair<const Estimate*, const char*> parts[] = {{&d.pol, "E_pol"},
                                                              {&d.scalar, "E_scalar"},
                                                              {&d.diff, "dE"},
@@ -333,25 +334,28 @@ void check_results_finite(const Scene& scene, const RunResult& r) {
                                                              {&d.reweighted, "E_mirror"},
                                                              {&d.reweighted_diff, "dE_angular"}};
     for (const auto& [e, what] : parts)
-      check(*e, fmt::format("detector {}'s {}", name, what));
+      if (bad(*e)) throw NonFiniteScore(fmt::format("detector {}'s {}", name(), what));
     for (std::size_t j = 0; j < d.by_light.size(); ++j)
-      check(d.by_light[j], fmt::format("detector {}'s E from light {}", name, j));
+      if (bad(d.by_light[j]))
+        throw NonFiniteScore(fmt::format("detector {}'s E from light {}", name(), j));
   }
   for (std::size_t g = 0; g < r.grids.size(); ++g)
     for (const GridMetrics* m : {&r.grids[g].pol, &r.grids[g].scalar})
       for (const Estimate* e : {&m->avg, &m->min, &m->max, &m->u0})
-        check(*e, fmt::format("a metric of grid {}",
-                              g < scene.grids.size() ? scene.grids[g].name : "?"));
+        if (bad(*e))
+          throw NonFiniteScore(fmt::format("a metric of grid {}",
+                                           g < scene.grids.size() ? scene.grids[g].name : "?"));
   for (const GlareResult& g : r.glare) {
-    check(g.background, fmt::format("observer {}'s background luminance", g.name));
-    if (!std::isnan(g.ugr.mean)) check(g.ugr, fmt::format("observer {}'s UGR", g.name));
+    if (bad(g.background))
+      throw NonFiniteScore(fmt::format("observer {}'s background luminance", g.name));
+    if (!std::isnan(g.ugr.mean) && bad(g.ugr))
+      throw NonFiniteScore(fmt::format("observer {}'s UGR", g.name));
   }
-  for (const CameraResult& c : r.cameras) {
+  for (const CameraResult& c : r.cameras)
     for (const std::vector<Estimate>* image :
          {&c.stokes[0], &c.stokes[1], &c.stokes[2], &c.stokes[3], &c.scalar, &c.diff})
       for (std::size_t p = 0; p < image->size(); ++p)
-        check((*image)[p], fmt::format("camera {}'s pixel {}", c.name, p));
-  }
+        if (bad((*image)[p])) throw NonFiniteScore(fmt::format("camera {}'s pixel {}", c.name, p));
 }
 
 RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
