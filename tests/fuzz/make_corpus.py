@@ -100,6 +100,8 @@ def main():
         text = re.sub(r"file: [\w.-]+\.obj", "file: mesh.obj", text)
         text = re.sub(r"file: [\w.-]+\.ies", "file: light.ies", text)
         write(corpus / "scene" / path.name, text)
+    # Found by fuzzing: yaml-cpp 0.7's LoadAll looped for ever on a ',' it could not place.
+    write(corpus / "scene" / "comma_loop.yaml", ", normal: [0, 0, -1]\nlights: []\n")
     write(corpus / "scene" / "ldt_light.yaml", """\
 materials:
   wall: {type: lambert, reflectance: 0.5}
