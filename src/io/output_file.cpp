@@ -63,9 +63,10 @@ void write_files_atomically(const std::vector<std::pair<std::string, std::string
     }
 }
 
-StagedFiles::StagedFiles(const std::string& final_folder) : final_(final_folder) {
+StagedFiles::StagedFiles(const std::string& final_folder)
+    : final_(final_folder.empty() ? "." : final_folder) {
   namespace fs = std::filesystem;
-  const fs::path folder = final_.empty() ? fs::path(".") : fs::path(final_);
+  const fs::path folder(final_);
   for (int attempt = 0;; ++attempt) {
     const fs::path p = folder / fmt::format(".stokeslux-staging-{}-{}", ::getpid(), attempt);
     std::error_code ec;
@@ -90,7 +91,7 @@ std::string StagedFiles::path_for(const std::string& name) const {
 
 void StagedFiles::commit() {
   namespace fs = std::filesystem;
-  const fs::path folder = final_.empty() ? fs::path(".") : fs::path(final_);
+  const fs::path folder(final_);
   std::error_code ec;
   for (const fs::directory_entry& e : fs::directory_iterator(staging_, ec)) {
     fs::rename(e.path(), folder / e.path().filename(), ec);

@@ -734,13 +734,11 @@ class SceneBuilder {
       r_.fail(d["width"] ? d["width"] : d, join(path, "width"),
               fmt::format("{} x {} pixels is more than the {} a camera may have", c.width, c.height,
                           kMaxCameraPixels));
-    std::size_t pixels = c.pixels();
-    for (const Camera& other : scene.cameras)
-      pixels += other.pixels();
-    if (pixels > kMaxCameraPixels)
+    camera_pixels_ += c.pixels();
+    if (camera_pixels_ > kMaxCameraPixels)
       r_.fail(d, path,
               fmt::format("the cameras have {} pixels in all, more than the {} a scene may have",
-                          pixels, kMaxCameraPixels));
+                          camera_pixels_, kMaxCameraPixels));
     scene.cameras.push_back(c);
   }
 
@@ -869,6 +867,7 @@ class SceneBuilder {
   const YamlReader& r_;
   std::filesystem::path base_dir_;   // relative file names start here
   std::vector<std::string> inputs_;  // the files the scene names
+  std::size_t camera_pixels_ = 0;    // of the cameras read so far
   std::vector<std::string> warnings_;
   std::vector<std::string> mtl_descriptions_;  // materials built from MTL files
   std::optional<YAML::Node> luminance_node_;   // the first luminance detector, for messages

@@ -591,11 +591,8 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   for (const GlareObserver& o : scene.observers)
     r.glare.push_back(rate_glare(scene, o, r.detectors[o.detector]));
   for (std::size_t c = 0; c < scene.cameras.size(); ++c) {
-    // A camera the interruption cut short, or did not let begin, is left out.
-    if (interrupted()) {
-      r.stop_reason = StopReason::interrupted;
-      break;
-    }
+    // A camera the interruption cut short, or did not let begin (it then skips every
+    // row), is left out.
     CameraResult image =
         render_camera(scene, c, sim, threads, settings.progress, settings.interrupt);
     if (interrupted()) {
