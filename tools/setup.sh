@@ -9,6 +9,7 @@ STOKESLUX_PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-matplotlib clang-format
   libembree-dev libtinyobjloader-dev libopenexr-dev
+  openmpi-bin libopenmpi-dev
 )
 
 install_missing_packages() {

@@ -51,6 +51,7 @@ nlohmann::ordered_json results_head(const RunResult& r, const std::string& scene
   j["histories"] = r.histories;
   j["seconds"] = r.seconds;
   j["threads"] = r.threads;
+  j["ranks"] = r.ranks;
   j["seed"] = r.settings.seed;
   j["estimator"] = estimator_name(r.settings.estimator);
   j["polarization"] = polarization_name(r.settings.polarization);

@@ -68,6 +68,27 @@ void ErrorHistory::chunk_merged(std::uint64_t chunks, std::uint64_t n, double t,
   step_ *= 2;
 }
 
+void ErrorHistory::write(ByteWriter& out) const {
+  out.put<std::uint64_t>(bins_);
+  out.put<std::uint64_t>(diff_bins_);
+  out.put(step_);
+  out.put_vector(n_);
+  out.put_vector(t_);
+  out.put_vector(r_);
+}
+
+void ErrorHistory::read(ByteReader& in) {
+  if (in.get<std::uint64_t>() != bins_ || in.get<std::uint64_t>() != diff_bins_)
+    throw BadBytes("the error history is of other bins");
+  step_ = in.get<std::uint64_t>();
+  n_ = in.get_vector<std::uint64_t>(kMaxSnapshots);
+  t_ = in.get_vector<double>(kMaxSnapshots);
+  r_ = in.get_vector<float>(kMaxSnapshots * (bins_ + diff_bins_));
+  if (step_ == 0 || (step_ & (step_ - 1)) != 0 || t_.size() != n_.size() ||
+      r_.size() != n_.size() * (bins_ + diff_bins_))
+    throw BadBytes("the error history does not fit together");
+}
+
 float ErrorHistory::rel_error(std::size_t i, std::size_t bin, Checked c) const {
   const std::size_t row = bins_ + diff_bins_;
   if (c == Checked::E) return r_[i * row + bin];

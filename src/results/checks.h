@@ -42,6 +42,9 @@ class ErrorHistory {
       : bins_(bins), diff_bins_(paired ? std::min(bins, TallyArray::kTailBins) : 0) {}
   // After `chunks` chunks (n histories, t seconds) merged into `total`.
   void chunk_merged(std::uint64_t chunks, std::uint64_t n, double t, const TallyArray& total);
+  // The snapshots, for an MPI broadcast or a checkpoint; read() into one of the same bins.
+  void write(ByteWriter& out) const;
+  void read(ByteReader& in);
   std::size_t size() const { return n_.size(); }
   std::uint64_t histories(std::size_t i) const { return n_[i]; }
   double seconds(std::size_t i) const { return t_[i]; }

@@ -146,7 +146,8 @@ struct CameraResult {
 struct RunResult {
   std::uint64_t histories = 0;
   double seconds = 0;
-  int threads = 0;
+  int threads = 0;  // per MPI rank
+  int ranks = 1;    // MPI ranks
   SimulationSettings settings;
   StopReason stop_reason = StopReason::histories;
   std::vector<DetectorResult> detectors;  // in the order of Scene::detectors

@@ -85,6 +85,78 @@ void TallyArray::merge(const TallyArray& o) {
         keep_large(c, b, o.tail_[c][b * kTailSize + i]);
 }
 
+void TallyArray::write(ByteWriter& out) const {
+  out.put<std::uint64_t>(bins_);
+  out.put<std::uint64_t>(layout_.size());
+  out.put_vector(sums_);
+  out.put_vector(powers_);
+  for (int c = 0; c < kCheckedCount; ++c) {
+    out.put_vector(tail_count_[c]);
+    // Each bin's heap as it is (its order too), the bins one after another.
+    std::vector<double> kept;
+    for (std::size_t b = 0; b < tail_count_[c].size(); ++b)
+      kept.insert(
+          kept.end(), tail_[c].begin() + static_cast<std::ptrdiff_t>(b * kTailSize),
+          tail_[c].begin() + static_cast<std::ptrdiff_t>(b * kTailSize + tail_count_[c][b]));
+    out.put_vector(kept);
+  }
+}
+
+void TallyArray::read(ByteReader& in) {
+  if (in.get<std::uint64_t>() != bins_ || in.get<std::uint64_t>() != layout_.size())
+    throw BadBytes("the tallies are of another layout");
+  in.get_exact(sums_.data(), sums_.size());
+  in.get_exact(powers_.data(), powers_.size());
+  for (int c = 0; c < kCheckedCount; ++c) {
+    in.get_exact(tail_count_[c].data(), tail_count_[c].size());
+    std::size_t total = 0;
+    for (std::uint16_t n : tail_count_[c]) {
+      if (n > kTailSize) throw BadBytes("a tail holds too many scores");
+      total += n;
+    }
+    const std::vector<double> kept = in.get_vector<double>(total);
+    if (kept.size() != total) throw BadBytes("a tail has the wrong size");
+    std::size_t at = 0;
+    for (std::size_t b = 0; b < tail_count_[c].size(); ++b) {
+      double* h = &tail_[c][b * kTailSize];
+      for (std::size_t i = 0; i < tail_count_[c][b]; ++i)
+        h[i] = kept[at++];
+      // keep_large relies on the heap's order (a checkpoint is user input).
+      if (!std::is_heap(h, h + tail_count_[c][b], std::greater<>()) ||
+          !std::all_of(h, h + tail_count_[c][b], [](double x) { return std::isfinite(x); }))
+        throw BadBytes("a tail is not in order");
+    }
+  }
+}
+
+void TallyArray::write_bins(ByteWriter& out, std::size_t first, std::size_t n) const {
+  out.put_array(&sums_[first * layout_.size()], n * layout_.size());
+  out.put_array(&powers_[first], n);
+}
+
+void TallyArray::read_bins(ByteReader& in, std::size_t first, std::size_t n) {
+  if (first + n > bins_) throw BadBytes("bins past the array's end");
+  in.get_exact(&sums_[first * layout_.size()], n * layout_.size());
+  in.get_exact(&powers_[first], n);
+}
+
+std::vector<double> TallyArray::tail_floors(const TallyArray& total) {
+  std::vector<double> f;
+  for (int c = 0; c < kCheckedCount; ++c)
+    for (std::size_t b = 0; b < total.tail_count_[c].size(); ++b)
+      f.push_back(total.tail_count_[c][b] == kTailSize ? total.tail_[c][b * kTailSize]
+                                                       : -std::numeric_limits<double>::infinity());
+  return f;
+}
+
+void TallyArray::set_tail_floor(const std::vector<double>& floors) {
+  std::size_t at = 0;
+  for (int c = 0; c < kCheckedCount; ++c)
+    for (std::size_t b = 0; b < tail_floor_[c].size(); ++b)
+      tail_floor_[c][b] =
+          at < floors.size() ? floors[at++] : -std::numeric_limits<double>::infinity();
+}
+
 void TallyArray::keep_large(int c, std::size_t bin, double x) {
   double* h = &tail_[c][bin * kTailSize];
   std::uint16_t& n = tail_count_[c][bin];

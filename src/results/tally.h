@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/bytes.h"
 #include "core/stats.h"
 #include "results/channels.h"
 #include "results/history.h"
@@ -89,6 +90,20 @@ class TallyArray {
   void set_tail_floor(const TallyArray& total);
   // Adds another array's histories (after this one's, for reproducible sums).
   void merge(const TallyArray& o);
+  // The sums, power sums and kept scores (not the offsets: those come from the estimator
+  // on every rank), for an MPI message or a checkpoint; read() takes them into an array of
+  // the same layout and bins (BadBytes where they do not fit), leaving it bit-identical to
+  // the one written.
+  void write(ByteWriter& out) const;
+  void read(ByteReader& in);
+  // Bins [first, first + n) alone (their sums and power sums, not kept scores): the
+  // pieces of one array filled on several ranks (a camera's rows).
+  void write_bins(ByteWriter& out, std::size_t first, std::size_t n) const;
+  void read_bins(ByteReader& in, std::size_t first, std::size_t n);
+  // The floors of set_tail_floor as numbers (those of `total`), for ranks that do not hold
+  // the merged total.
+  static std::vector<double> tail_floors(const TallyArray& total);
+  void set_tail_floor(const std::vector<double>& floors);
   // One history's values for a bin, one per layout column.
   void add(std::size_t bin, const double* values) {
     SampleSum* row = &sums_[bin * layout_.size()];

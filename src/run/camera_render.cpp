@@ -23,9 +23,10 @@ std::uint64_t camera_seed(std::uint64_t seed, std::size_t camera) {
 
 }  // namespace
 
-CameraResult render_camera(const Scene& scene, std::size_t index, const SimulationSettings& sim,
-                           int threads, const std::function<void(const Progress&)>& progress,
-                           const std::atomic<bool>* interrupt) {
+std::optional<CameraResult> render_camera(const Scene& scene, std::size_t index,
+                                          const SimulationSettings& sim, int threads,
+                                          const std::function<void(const Progress&)>& progress,
+                                          const std::atomic<bool>* interrupt, Team& team) {
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -41,9 +42,12 @@ CameraResult render_camera(const Scene& scene, std::size_t index, const Simulati
   std::atomic<std::uint64_t> rows_done{0};
   std::mutex report;
   double last_report = 0;
+  const int ranks = team.size(), me = team.rank();
+  const int my_rows = (cam.height - me + ranks - 1) / ranks;  // rows me, me + ranks, ...
 
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-  for (int y = 0; y < cam.height; ++y) {
+  for (int i = 0; i < my_rows; ++i) {
+    const int y = me + i * ranks;
     if (interrupt && interrupt->load()) continue;
     PathCounters& mine = counters[omp_get_thread_num()];
     for (int x = 0; x < cam.width; ++x) {
@@ -70,10 +74,11 @@ CameraResult render_camera(const Scene& scene, std::size_t index, const Simulati
     if (progress) {
       std::lock_guard lock(report);
       const double now = elapsed();
-      if (now - last_report >= 1 || done == static_cast<std::uint64_t>(cam.height)) {
+      if (now - last_report >= 1 || done == static_cast<std::uint64_t>(my_rows)) {
         last_report = now;
         Progress p;
-        p.done = done * cam.width;
+        // This rank's share, as a share of the whole.
+        p.done = std::min<std::uint64_t>(done * ranks, cam.height) * cam.width;
         p.total = cam.pixels();
         p.elapsed = now;
         p.unit = "pixels";
@@ -83,13 +88,58 @@ CameraResult render_camera(const Scene& scene, std::size_t index, const Simulati
     }
   }
 
+  std::vector<std::int64_t> stopped = {interrupt && interrupt->load() ? 1 : 0};
+  team.max_all(stopped);
+  if (stopped[0]) return std::nullopt;
+  PathCounters all;
+  for (const PathCounters& c : counters)
+    all.merge(c);
+  if (ranks > 1) {
+    // The other ranks' rows to the root (in rank order: the counters' sum is then
+    // reproducible), then the whole image to every rank.
+    const auto put_rows = [&](ByteWriter& out, int rank) {
+      for (int y = rank; y < cam.height; y += ranks)
+        tallies.write_bins(out, static_cast<std::size_t>(y) * cam.width, cam.width);
+    };
+    const auto get_rows = [&](ByteReader& in, int rank) {
+      for (int y = rank; y < cam.height; y += ranks)
+        tallies.read_bins(in, static_cast<std::size_t>(y) * cam.width, cam.width);
+    };
+    std::vector<std::uint8_t> bytes;
+    if (team.root()) {
+      for (int rank = 1; rank < ranks; ++rank) {
+        team.receive_from(rank, bytes);
+        ByteReader in(bytes);
+        all.merge(in.get<PathCounters>());
+        get_rows(in, rank);
+      }
+    } else {
+      ByteWriter out;
+      out.put(all);
+      put_rows(out, me);
+      team.send_to_root(out.bytes());
+    }
+    ByteWriter whole;
+    if (team.root()) {
+      whole.put(all);
+      for (int rank = 0; rank < ranks; ++rank)
+        put_rows(whole, rank);
+    }
+    team.broadcast(whole.bytes());
+    if (!team.root()) {
+      ByteReader in(whole.bytes());
+      all = in.get<PathCounters>();
+      for (int rank = 0; rank < ranks; ++rank)
+        get_rows(in, rank);
+    }
+  }
+
   CameraResult r;
   r.name = cam.name;
   r.width = cam.width;
   r.height = cam.height;
   r.samples = cam.samples;
-  for (const PathCounters& c : counters)
-    r.counters.merge(c);
+  r.counters = all;
   const auto image = [&](Channel c) {
     std::vector<Estimate> out(cam.pixels());
     for (std::size_t p = 0; p < out.size(); ++p) {

@@ -10,18 +10,23 @@
 
 #include <atomic>
 #include <functional>
+#include <optional>
 
 #include "results/results.h"
 #include "run/runner.h"
+#include "run/team.h"
 #include "scene/scene.h"
 
 namespace stokeslux {
 
 // progress: called now and then from one thread at a time, with done/total in pixels.
-// interrupt: once set, the rows not yet begun are skipped (the result is then incomplete:
-// the caller drops it).
-CameraResult render_camera(const Scene& scene, std::size_t camera, const SimulationSettings& sim,
-                           int threads, const std::function<void(const Progress&)>& progress = {},
-                           const std::atomic<bool>* interrupt = nullptr);
+// interrupt: once set, the rows not yet begun are skipped, and the image is not returned.
+// With MPI ranks (collective): row y is rendered by rank y mod ranks, the root gathers
+// them, and every rank returns the image (none if any rank was interrupted).
+std::optional<CameraResult> render_camera(const Scene& scene, std::size_t camera,
+                                          const SimulationSettings& sim, int threads,
+                                          const std::function<void(const Progress&)>& progress = {},
+                                          const std::atomic<bool>* interrupt = nullptr,
+                                          Team& team = solo_team());
 
 }  // namespace stokeslux

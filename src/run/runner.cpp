@@ -16,6 +16,7 @@
 #include <fmt/format.h>
 
 #include "run/camera_render.h"
+#include "run/chunk_merger.h"
 #include "transport/estimator_factory.h"
 
 namespace stokeslux {
@@ -96,99 +97,6 @@ TargetError target_error(const TallyArray& total, const std::vector<std::size_t>
   }
   return e;
 }
-
-struct ChunkBuffer {
-  TallyArray tallies;
-  PathCounters counters;
-  std::uint64_t histories = 0;
-  bool partial = false;  // cut short by the time limit
-};
-
-// The pool of chunk buffers and the merge in chunk order. A thread takes a buffer before
-// it takes a chunk, so the lowest chunk not yet merged is always being traced by a thread
-// that holds one: whatever waits behind it is freed when it is handed in, and the pool
-// never deadlocks.
-class ChunkMerger {
- public:
-  ChunkMerger(const TallyLayout& layout, std::size_t bins, std::size_t limit, TallyArray& total,
-              PathCounters& counters, ErrorHistory& history,
-              std::chrono::steady_clock::time_point start)
-      : layout_(layout),
-        bins_(bins),
-        limit_(limit),
-        total_(total),
-        counters_(counters),
-        history_(history),
-        start_(start) {}
-
-  void start_round(std::uint64_t first_chunk, std::size_t chunks) {
-    first_chunk_ = first_chunk;
-    ready_.assign(chunks, nullptr);
-    next_ = 0;
-  }
-  // A buffer to trace into, nullptr once the run stops early.
-  ChunkBuffer* acquire() {
-    std::unique_lock lock(m_);
-    cv_.wait(lock, [&] { return stopping_ || !free_.empty() || owned_.size() < limit_; });
-    if (stopping_) return nullptr;
-    if (free_.empty()) {
-      owned_.push_back(std::make_unique<ChunkBuffer>(ChunkBuffer{TallyArray(layout_, bins_), {}}));
-      return owned_.back().get();
-    }
-    ChunkBuffer* b = free_.back();
-    free_.pop_back();
-    return b;
-  }
-  void give_back(ChunkBuffer* b) {
-    std::lock_guard lock(m_);
-    free_.push_back(b);
-    cv_.notify_all();
-  }
-  // Chunk c of the round is done: merged now if every one before it is, else kept. A chunk
-  // cut short by the time limit is the last merged: the histories merged stay a prefix.
-  void hand_in(std::size_t c, ChunkBuffer* b) {
-    std::lock_guard lock(m_);
-    ready_[c] = b;
-    while (!cut_ && next_ < ready_.size() && ready_[next_]) {
-      ChunkBuffer* r = ready_[next_];
-      total_.merge(r->tallies);
-      counters_.merge(r->counters);
-      merged_ += r->histories;
-      ++next_;
-      history_.chunk_merged(first_chunk_ + next_, merged_, seconds_since(start_), total_);
-      free_.push_back(r);
-      if (r->partial) cut_ = stopping_ = true;
-    }
-    cv_.notify_all();
-  }
-  // Histories merged since the run began.
-  std::uint64_t merged() const { return merged_; }
-  // The largest scores a chunk need keep: those above the merged total's smallest kept.
-  void set_tail_floor(TallyArray& t) {
-    std::lock_guard lock(m_);
-    t.set_tail_floor(total_);
-  }
-  void stop() {
-    std::lock_guard lock(m_);
-    stopping_ = true;
-    cv_.notify_all();
-  }
-
- private:
-  const TallyLayout& layout_;
-  std::size_t bins_, limit_;
-  TallyArray& total_;
-  PathCounters& counters_;
-  ErrorHistory& history_;
-  std::chrono::steady_clock::time_point start_;
-  std::mutex m_;
-  std::condition_variable cv_;
-  std::vector<std::unique_ptr<ChunkBuffer>> owned_;
-  std::vector<ChunkBuffer*> free_, ready_;
-  std::uint64_t first_chunk_ = 0, merged_ = 0;
-  std::size_t next_ = 0;
-  bool stopping_ = false, cut_ = false;
-};
 
 // Buffers beyond one per thread (and one to spare) while they stay small: finished
 // chunks then rarely wait for a free one.
@@ -361,11 +269,16 @@ void check_results_finite(const Scene& scene, const RunResult& r) {
 RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   const auto start = std::chrono::steady_clock::now();
   const SimulationSettings& sim = settings.simulation;
+  Team& team = settings.team ? *settings.team : solo_team();
+  const bool root = team.root(), many = team.size() > 1;
   const std::vector<std::size_t> targets = target_bins(scene, sim);
   const std::unique_ptr<Estimator> estimator =
       settings.estimator ? settings.estimator(scene, sim)
                          : make_estimator(sim.estimator, scene, sim.transport);
-  const int threads = settings.threads > 0 ? settings.threads : omp_get_num_procs();
+  // Ranks sharing a machine share its cores.
+  const int threads = settings.threads > 0
+                          ? settings.threads
+                          : std::max(1, omp_get_num_procs() / team.ranks_on_this_machine());
   const std::size_t n_det = scene.detectors.size();
   // Grid averages after the points, then the breakdown by light.
   const HistoryScores blank = history_scores_for(scene);
@@ -374,46 +287,59 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   const LocalPart local = local_part(sim.estimator);
   const TallyLayout layout = run_layout(sim);
   const Channel target = target_channel(sim, layout);
+  const std::function<void(const Progress&)> progress = root ? settings.progress : nullptr;
 
-  TallyArray total(layout, n_tally);
+  RunState state(layout, n_tally);
+  TallyArray& total = state.total;
+  PathCounters& counters = state.counters;
+  ErrorHistory& history = state.history;
+  if (settings.resume) {
+    // Of the same scene (the caller checked): its numbers, and where it stood.
+    ByteWriter copy;
+    settings.resume->write(copy);
+    ByteReader in(copy.bytes());
+    state.read(in);
+    estimator->restore_balance(state.balance);
+  }
   if (const ExactDirect* exact = estimator->exact_part()) {
     TallyArray part(layout, n_tally);
     add_history(exact->scores, local, scene.grids, part);
     total.set_offsets(part);
   }
-  PathCounters counters;
-  ErrorHistory history(n_tally, layout.paired);
-  // The FOM trend's clock starts with the histories, not with the estimator's set-up.
-  const auto trace_start = std::chrono::steady_clock::now();
+  // The FOM trend's clock starts with the histories, not with the estimator's set-up
+  // (and goes on from a resumed run's).
+  const auto trace_start = std::chrono::steady_clock::now() -
+                           std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                               std::chrono::duration<double>(state.traced_seconds));
+  const double earlier_seconds = state.seconds;  // the sittings before this one
   ChunkMerger merger(layout, n_tally, pool_limit(threads, layout, n_tally), total, counters,
-                     history, trace_start);
+                     history, trace_start, team, static_cast<bool>(settings.checkpoint));
+  merger.set_merged(state.done);
+  merger.start_round(state.round_start, 0, static_cast<std::size_t>(state.round_merged));
   std::vector<HistoryScores> scratch(threads, blank);
 
   const auto interrupted = [&] { return settings.interrupt && settings.interrupt->load(); };
   // A scene of cameras alone traces no histories.
   const std::uint64_t max_n = scene.detectors.empty() ? 0 : sim.max_histories();
   const std::uint64_t n_chunks = (max_n + kChunk - 1) / kChunk;
-  std::uint64_t done = 0;  // histories merged so far: always a prefix of 0, 1, 2, ...
+  std::uint64_t& done = state.done;  // histories merged so far: always a prefix of 0, 1, 2, ...
   StopReason reason = StopReason::histories;
-  TargetError error;
-  std::uint64_t converged_at = 0;  // histories when every scored target met the target
-  std::uint64_t round_size = 0;
-  std::atomic<std::uint64_t> bad_history{std::numeric_limits<std::uint64_t>::max()};
+  TargetError error = target_error(total, targets, target, done);
   // Rounds may be long: the time limit is looked at within chunks, and the progress line
   // is also refreshed every second from the histories traced (errors as of the last round).
   const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                     std::chrono::duration<double>(sim.time_limit));
-  std::atomic<std::uint64_t> traced{0};
+  std::atomic<std::uint64_t> traced{done};
   std::mutex progress_lock;
   const auto report = [&](const Progress& p) {
     std::lock_guard lock(progress_lock);
-    settings.progress(p);
+    progress(p);
   };
   std::atomic<bool> running{true};
   // Not known before the first round ends.
   std::atomic<double> last_error{std::numeric_limits<double>::quiet_NaN()};
   std::thread ticker;
-  if (settings.progress && max_n > 0)
+  if (progress && max_n > 0)
     ticker = std::thread([&] {
       auto next = std::chrono::steady_clock::now() + std::chrono::seconds(1);
       while (running) {
@@ -421,7 +347,8 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
         if (std::chrono::steady_clock::now() < next) continue;
         next += std::chrono::seconds(1);
         Progress p;
-        p.done = std::min(traced.load(), max_n);
+        // With other ranks, the root's histories merged (its own traced are a share).
+        p.done = std::min(many ? merger.merged() : traced.load(), max_n);
         p.total = max_n;
         p.elapsed = seconds_since(start);
         p.rel_error = last_error.load();
@@ -440,13 +367,148 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
     }
     ~Join() { stop(); }
   } join{running, ticker};
-  for (std::uint64_t round_start = 0; round_start < n_chunks; round_start += round_size) {
-    round_size = next_round_chunks(round_start, error.worst, sim.target_rel_error);
-    const auto in_round = static_cast<std::int64_t>(std::min(round_size, n_chunks - round_start));
-    merger.start_round(round_start, static_cast<std::size_t>(in_round));
-    // Threads take chunks in index order and finish every chunk they take, so whatever
-    // the time limit stops, the chunks done form a prefix of the round.
-    std::atomic<std::int64_t> next{0};
+
+  // Checkpoints: where the run stands (at the round's start, within it or past it).
+  auto last_checkpoint = std::chrono::steady_clock::now();
+  const auto checkpoint = [&](std::uint64_t round_start, std::uint64_t round_size, bool stopping) {
+    if (!root || !settings.checkpoint) return;
+    if (!stopping && seconds_since(last_checkpoint) < settings.checkpoint_every) return;
+    state.seconds = earlier_seconds + seconds_since(start);
+    state.traced_seconds = seconds_since(trace_start);
+    state.balance = estimator->balance_state();
+    std::optional<MergedPrefix>& prefix = merger.prefix();
+    if (prefix) {
+      // Cut by the time limit: the boundary before the chunk cut short.
+      RunState before;
+      before.total = std::move(prefix->total);
+      before.counters = prefix->counters;
+      before.history = std::move(prefix->history);
+      before.done = prefix->histories;
+      before.round_start = round_start;
+      before.round_chunks = round_size;
+      before.round_merged = prefix->round_chunks_merged;
+      before.converged_at = state.converged_at;
+      before.balanced = state.balanced;
+      before.balance = state.balance;
+      before.seconds = state.seconds;
+      before.traced_seconds = state.traced_seconds;
+      prefix.reset();
+      settings.checkpoint(before);
+    } else if (merger.round_merged() < round_size) {
+      // Within the round (interrupted, or the run's last round, shorter than its size).
+      state.round_start = round_start;
+      state.round_chunks = round_size;
+      state.round_merged = merger.round_merged();
+      settings.checkpoint(state);
+    } else {
+      state.round_start = round_start + round_size;
+      state.round_chunks = state.round_merged = 0;
+      settings.checkpoint(state);
+    }
+    last_checkpoint = std::chrono::steady_clock::now();
+  };
+
+  // The end of a round on every rank: the root decides from the merged tallies whether
+  // the run goes on, and tells the others (with the round's error, from which every rank
+  // sizes the next round alike). `any_interrupted`, `any_out_of_time`: on some rank.
+  const auto decide = [&](bool any_interrupted, bool any_out_of_time) {
+    std::int64_t code = -1;
+    std::uint64_t bad = std::numeric_limits<std::uint64_t>::max();
+    if (root) {
+      if (const auto b = merger.bad_history()) bad = *b;
+      done = merger.merged();
+      error = target_error(total, targets, target, done);
+      last_error = error.worst;
+      if (progress) {
+        Progress p;
+        p.done = done;
+        p.total = max_n;
+        p.elapsed = seconds_since(start);
+        p.rel_error = error.worst;
+        p.target_rel_error = sim.target_rel_error;
+        p.time_limit = sim.time_limit;
+        if (sim.target_rel_error > 0 && std::isfinite(error.worst))
+          p.predicted = std::max<std::uint64_t>(
+              done, static_cast<std::uint64_t>(predicted_for_target(
+                        static_cast<double>(done), error.worst, sim.target_rel_error)));
+        report(p);
+      }
+      if (any_interrupted) {
+        code = static_cast<std::int64_t>(StopReason::interrupted);
+      } else if (any_out_of_time) {
+        code = static_cast<std::int64_t>(StopReason::time_limit);
+      } else if (sim.target_rel_error > 0 && done > 0) {
+        if (error.worst < sim.target_rel_error) {
+          code = static_cast<std::int64_t>(StopReason::target_rel_error);
+        } else if (error.unscored > 0 && error.scored_worst < sim.target_rel_error) {
+          // Unscored target detectors cannot converge: give up on them once the others
+          // have long met the target.
+          if (state.converged_at == 0) state.converged_at = done;
+          if (done >= kUnscoredPatience * state.converged_at)
+            code = static_cast<std::int64_t>(StopReason::unscored);
+        }
+      }
+    }
+    if (many) {
+      ByteWriter out;
+      out.put(code);
+      out.put(bad);
+      out.put(done);
+      out.put(error.worst);
+      out.put_vector(TallyArray::tail_floors(total));
+      team.broadcast(out.bytes());
+      ByteReader in(out.bytes());
+      code = in.get<std::int64_t>();
+      bad = in.get<std::uint64_t>();
+      done = in.get<std::uint64_t>();
+      error.worst = in.get<double>();
+      merger.set_remote_floors(in.get_vector<double>(out.bytes().size()));
+    }
+    if (bad != std::numeric_limits<std::uint64_t>::max()) throw NonFiniteScore(bad, sim.seed);
+    if (code >= 0) {
+      reason = static_cast<StopReason>(code);
+      return true;
+    }
+    // After the pilot, while no thread traces: the estimator may rebalance its work from
+    // the tallies so far (a deterministic function of them: reproducibility holds; every
+    // rank gets the root's to balance alike).
+    if (!state.balanced && done > 0) {
+      if (many) {
+        ByteWriter out;
+        if (root) state.write_tallies(out);
+        team.broadcast(out.bytes());
+        if (!root) {
+          ByteReader in(out.bytes());
+          state.read_tallies(in);
+        }
+      }
+      estimator->balance(total, done, counters);
+      state.balanced = true;
+    }
+    return false;
+  };
+
+  std::uint64_t round_start = state.round_start, round_size = state.round_chunks;
+  std::uint64_t resumed_in_round = state.round_merged;
+  std::uint64_t last_start = round_start, last_size = round_size;
+  // Resumed at a round's end: its stopping rules first (they may differ from the last
+  // sitting's; looking again is harmless).
+  bool stopped = false;
+  if (settings.resume && round_size == 0 && done > 0) {
+    std::vector<std::int64_t> flags = {interrupted() ? 1 : 0};
+    team.max_all(flags);
+    stopped = decide(flags[0] != 0, false);
+  }
+  for (; !stopped && round_start < n_chunks; round_start += round_size) {
+    if (resumed_in_round == 0)
+      round_size = next_round_chunks(round_start, error.worst, sim.target_rel_error);
+    const auto in_round = std::min(round_size, n_chunks - round_start);
+    merger.start_round(round_start, static_cast<std::size_t>(in_round),
+                       static_cast<std::size_t>(std::min(resumed_in_round, in_round)));
+    resumed_in_round = 0;
+    // Threads take this rank's chunks in index order and finish every chunk they take, so
+    // whatever the time limit stops, the chunks done form a prefix of the round.
+    std::atomic<std::uint64_t> next{0};
     std::atomic<bool> out_of_time{false};
 #pragma omp parallel num_threads(threads)
     {
@@ -456,7 +518,7 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
         if (out_of_time || interrupted()) break;
         ChunkBuffer* buffer = merger.acquire();
         if (!buffer) break;
-        const std::int64_t c = next++;
+        const std::uint64_t c = merger.first_local() + next++ * merger.step();
         if (c >= in_round) {
           merger.give_back(buffer);
           break;
@@ -470,74 +532,43 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
                                              buffer->tallies, buffer->counters, scene.grids,
                                              {sim.time_limit > 0 ? &deadline : nullptr, &traced});
         buffer->histories = end.end - first;
-        buffer->partial = !end.bad && end.end < first + count;
-        if (buffer->partial) out_of_time = true;
-        if (end.bad) {
-          const std::uint64_t bad = end.end;
-          // Every chunk before this one was taken before it and is finished: the smallest
-          // index recorded is the run's first bad history.
-          std::uint64_t seen = bad_history.load();
-          while (bad < seen && !bad_history.compare_exchange_weak(seen, bad)) {
-          }
-          merger.give_back(buffer);
-          merger.stop();
-          break;
-        }
+        buffer->bad_history = end.end;
+        buffer->end = end.bad                   ? ChunkBuffer::End::bad
+                      : end.end < first + count ? ChunkBuffer::End::cut
+                                                : ChunkBuffer::End::whole;
+        if (buffer->end == ChunkBuffer::End::cut) out_of_time = true;
+        // This rank's chunks after a bad one are not needed: the run ends with it.
+        if (end.bad) merger.stop();
         merger.hand_in(static_cast<std::size_t>(c), buffer);
       }
     }
-    if (bad_history.load() != std::numeric_limits<std::uint64_t>::max())
-      throw NonFiniteScore(bad_history.load(), sim.seed);
-    done = merger.merged();
-    error = target_error(total, targets, target, done);
-    last_error = error.worst;
-    if (settings.progress) {
-      Progress p;
-      p.done = done;
-      p.total = max_n;
-      p.elapsed = seconds_since(start);
-      p.rel_error = error.worst;
-      p.target_rel_error = sim.target_rel_error;
-      p.time_limit = sim.time_limit;
-      if (sim.target_rel_error > 0 && std::isfinite(error.worst))
-        p.predicted = std::max<std::uint64_t>(
-            done, static_cast<std::uint64_t>(predicted_for_target(
-                      static_cast<double>(done), error.worst, sim.target_rel_error)));
-      report(p);
-    }
-    if (interrupted()) {
-      reason = StopReason::interrupted;
-      break;
-    }
-    if (out_of_time) {
-      reason = StopReason::time_limit;
-      break;
-    }
-    if (sim.target_rel_error > 0 && done > 0) {
-      if (error.worst < sim.target_rel_error) {
-        reason = StopReason::target_rel_error;
-        break;
-      }
-      // Unscored target detectors cannot converge: give up on them once the others have
-      // long met the target.
-      if (error.unscored > 0 && error.scored_worst < sim.target_rel_error) {
-        if (converged_at == 0) converged_at = done;
-        if (done >= kUnscoredPatience * converged_at) {
-          reason = StopReason::unscored;
-          break;
-        }
-      }
-    }
-    // Between rounds, while no thread traces: the estimator may rebalance its work from
-    // the tallies so far (a deterministic function of them: reproducibility holds).
-    if (round_start == 0) estimator->balance(total, done, counters);
+    merger.finish_round();
+    std::vector<std::int64_t> flags = {interrupted() ? 1 : 0, out_of_time ? 1 : 0};
+    team.max_all(flags);
+    stopped = decide(flags[0] != 0, flags[1] != 0);
+    checkpoint(round_start, round_size, stopped);
+    last_start = round_start;
+    last_size = round_size;
   }
+  if (!stopped) checkpoint(last_start, last_size, true);  // every history asked for was done
 
   join.stop();  // the histories' progress line ends here (cameras report their own)
   if (reason == StopReason::interrupted && done == 0 && max_n > 0) throw RunInterrupted();
+  if (many && max_n > 0) {
+    // Every rank reports the root's tallies: whatever it computes from them (an error
+    // too) is the same on every rank.
+    ByteWriter out;
+    if (root) state.write_tallies(out);
+    team.broadcast(out.bytes());
+    if (!root) {
+      ByteReader in(out.bytes());
+      state.read_tallies(in);
+    }
+  }
   RunResult r;
   r.histories = done;
-  r.seconds = seconds_since(start);
+  r.seconds = earlier_seconds + seconds_since(start);
+  r.ranks = team.size();
   r.threads = threads;
   r.settings = sim;
   r.stop_reason = reason;
@@ -593,13 +624,13 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   for (std::size_t c = 0; c < scene.cameras.size(); ++c) {
     // A camera the interruption cut short, or did not let begin (it then skips every
     // row), is left out.
-    CameraResult image =
-        render_camera(scene, c, sim, threads, settings.progress, settings.interrupt);
-    if (interrupted()) {
+    std::optional<CameraResult> image =
+        render_camera(scene, c, sim, threads, progress, settings.interrupt, team);
+    if (!image) {
       r.stop_reason = StopReason::interrupted;
       break;
     }
-    r.cameras.push_back(std::move(image));
+    r.cameras.push_back(std::move(*image));
   }
   // E by light: each entry's bin after the grids'.
   const std::size_t first_light_bin = n_det + scene.grids.size();

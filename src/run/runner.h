@@ -3,11 +3,11 @@
 // standard errors and statistical checks.
 //
 // Reproducibility: history i always draws from Rng(seed, i), histories are grouped into
-// fixed chunks whose sums are merged in chunk order, so the numbers do not depend on the
-// number of threads. A run stops after `histories`, or, between rounds of chunks, once the
-// target quantity's relative error is below `target_rel_error` at every target detector
-// (deterministic too), or when `time_limit` has passed (the histories done then depend on
-// the machine).
+// fixed chunks whose sums are merged in chunk order (run/chunk_merger.h), so the numbers
+// do not depend on the number of threads or MPI ranks. A run stops after `histories`, or, between
+// rounds of chunks, once the target quantity's relative error is below `target_rel_error` at every
+// target detector (deterministic too), or when `time_limit` has passed (the histories done then
+// depend on the machine).
 //
 // Memory: a chunk's tallies go to a buffer from a pool of at most threads + 1 (or a few
 // more where they are small); a finished chunk waits there until the chunks before it
@@ -25,6 +25,8 @@
 #include "results/checks.h"
 #include "results/results.h"
 #include "results/tally.h"
+#include "run/run_state.h"
+#include "run/team.h"
 #include "scene/scene.h"
 #include "transport/estimator.h"
 
@@ -57,6 +59,19 @@ struct RunSettings {
   // done so far make the results, stop_reason interrupted; cameras not finished by then
   // are left out.
   const std::atomic<bool>* interrupt = nullptr;
+  // The MPI ranks sharing the run (run/team.h); null: this process alone. Every rank
+  // calls run_simulation with the same scene and settings; the root's progress is shown,
+  // and every rank returns the same results.
+  Team* team = nullptr;
+  // Called on the root with where the run stands: at the end of a round at least
+  // `checkpoint_every` seconds after the last call, and when the run stops (however it
+  // stops: the chunk boundary before a chunk the time limit cut short).
+  std::function<void(const RunState&)> checkpoint;
+  double checkpoint_every = 0;
+  // A checkpoint's state of this scene and settings (the caller checked: checkpoint.h) to
+  // go on from: the results are those of a run never stopped, where the stopping rules
+  // are the same.
+  const RunState* resume = nullptr;
 };
 
 // A run interrupted before its first chunk of histories was done: nothing to report.

@@ -168,8 +168,8 @@ TEST(Camera, APolarizerInFrontOfTheLensPassesOrStopsTheBrewsterReflection) {
 TEST(Camera, TheImageIsTheSameAtOneAndTwoThreads) {
   const SceneFile f =
       load_scene_text(testing::replaced(kWall, "samples: 400", "samples: 16"), "wall.yaml");
-  const CameraResult a = render_camera(f.scene, 0, f.settings, 1);
-  const CameraResult b = render_camera(f.scene, 0, f.settings, 2);
+  const CameraResult a = *render_camera(f.scene, 0, f.settings, 1);
+  const CameraResult b = *render_camera(f.scene, 0, f.settings, 2);
   ASSERT_EQ(a.stokes[0].size(), b.stokes[0].size());
   for (std::size_t k = 0; k < a.stokes[0].size(); ++k) {
     for (int c = 0; c < 4; ++c) {

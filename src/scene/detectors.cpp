@@ -1,5 +1,7 @@
 #include "scene/detectors.h"
 
+#include "core/hash.h"
+
 namespace stokeslux {
 
 std::vector<std::uint64_t> detector_stream_keys(const std::vector<PointDetector>& detectors) {
@@ -11,10 +13,7 @@ std::vector<std::uint64_t> detector_stream_keys(const std::vector<PointDetector>
       keys.push_back(k);
       continue;
     }
-    std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a, 64 bits
-    for (unsigned char c : name)
-      h = (h ^ c) * 0x100000001b3ULL;
-    keys.push_back(h);
+    keys.push_back(Fnv1a().add(name).value());
   }
   return keys;
 }

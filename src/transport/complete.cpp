@@ -273,4 +273,13 @@ void CompleteEstimator::balance(const TallyArray& tallies, std::uint64_t n,
   }
 }
 
+void CompleteEstimator::restore_balance(const std::vector<double>& state) {
+  const double most = std::max(kMaxSplit, options_.specular_split);
+  if (state.size() != split_.size() || !std::all_of(state.begin(), state.end(), [most](double s) {
+        return std::isfinite(s) && s > 0 && s <= most;
+      }))
+    throw std::invalid_argument("the specular splits do not fit this scene");
+  split_ = state;
+}
+
 }  // namespace stokeslux

@@ -38,6 +38,8 @@ class CompleteEstimator : public Estimator {
   // scores.local_* receive the local-estimate part alone.
   void trace(Rng& rng, HistoryScores& scores, PathCounters& counters) const override;
   void balance(const TallyArray& tallies, std::uint64_t n, const PathCounters& counters) override;
+  std::vector<double> balance_state() const override { return split_; }
+  void restore_balance(const std::vector<double>& state) override;
   std::vector<double> specular_split() const override {
     return specular_part_ ? split_ : std::vector<double>{};
   }

@@ -3,6 +3,7 @@
 // One virtual call per history (not per collision).
 
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 #include "core/rng.h"
@@ -26,6 +27,13 @@ class Estimator {
   // unbiased whatever it chooses, and the histories stay independent, so the errors hold.
   virtual void balance(const TallyArray& tallies, std::uint64_t n, const PathCounters& counters) {
     (void)tallies, (void)n, (void)counters;
+  }
+  // What balance() decided, for a checkpoint or another MPI rank, and its restoring (the
+  // same numbers: the histories after it trace as they would have). restore_balance
+  // throws std::invalid_argument for numbers that cannot be this estimator's.
+  virtual std::vector<double> balance_state() const { return {}; }
+  virtual void restore_balance(const std::vector<double>& state) {
+    if (!state.empty()) throw std::invalid_argument("this estimator keeps no balance");
   }
   // complete: the specular-part passes per history and detector; empty for the others.
   virtual std::vector<double> specular_split() const { return {}; }
