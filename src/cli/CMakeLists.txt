@@ -1,5 +1,5 @@
 add_library(stokeslux_cli STATIC interrupt.cpp fresnel_command.cpp light_table.cpp check_command.cpp run_command.cpp sweep_command.cpp
-                                 run_options.cpp results_table.cpp python_tool.cpp)
+                                 run_options.cpp results_table.cpp python_tool.cpp mpi_job.cpp)
 target_link_libraries(stokeslux_cli PUBLIC stokeslux_run stokeslux_io CLI11::CLI11)
 target_compile_definitions(stokeslux_cli PRIVATE STOKESLUX_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 

@@ -9,6 +9,7 @@
 
 #include "cli/check_command.h"
 #include "cli/fresnel_command.h"
+#include "cli/mpi_job.h"
 #include "cli/run_command.h"
 #include "cli/sweep_command.h"
 #include "cli/usage_error.h"
@@ -23,7 +24,16 @@ int main(int argc, char** argv) {
   add_sweep_command(app, status);
   add_fresnel_command(app, status);
   add_check_command(app, status);
+  // Every return leaves the MPI job (after the root has written); an abort does not.
+  struct Leave {
+    ~Leave() { end_job(); }
+  } leave;
+  const auto say = [](const std::string& text) {
+    // An error every rank meets alike is the root's to say.
+    if (job_team().root()) fmt::print(stderr, "{}", text);
+  };
   try {
+    start_job(argc, argv);
     // CLI11 would say only "A subcommand is required" for a misspelt one.
     if (argc > 1 && argv[1][0] != '-') {
       std::string names;
@@ -41,13 +51,21 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : kUsageErrorStatus;
   } catch (const UsageError& e) {
-    fmt::print(stderr, "stokeslux: error: {}\n", e.what());
+    // Before the run (alike on every rank), or the root's output after it.
+    say(fmt::format("stokeslux: error: {}\n", e.what()));
     return kUsageErrorStatus;
   } catch (const NonFiniteScore& e) {
-    fmt::print(stderr, "stokeslux: error: {}\n", e.what());
+    say(fmt::format("stokeslux: error: {}\n", e.what()));
     return 1;
+  } catch (const OtherRankFailed& e) {
+    return e.status;
+  } catch (const AgreedError& e) {
+    print_error(fmt::format("stokeslux: error: {}\n", e.what()));
+    return e.status;
   } catch (const std::exception& e) {
-    fmt::print(stderr, "stokeslux: internal error: {}\n", e.what());
+    print_error(fmt::format("stokeslux: internal error: {}\n", e.what()));
+    // The other ranks would wait for this one at the next collective.
+    if (job_team().size() > 1) job_team().abort(1);
     return 1;
   }
   return status;

@@ -9,9 +9,11 @@
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "cli/light_table.h"
+#include "cli/mpi_job.h"
 #include "cli/python_tool.h"
 #include "cli/results_table.h"
 #include "cli/run_options.h"
@@ -36,6 +38,8 @@ struct RunArgs {
   bool quiet = false;
   std::string columns;
   std::int64_t replay = -1;
+  std::string checkpoint, resume;
+  double checkpoint_every = 300;
   RunOptions options;
 };
 
@@ -175,45 +179,111 @@ bool write_output_files(const RunArgs& a, const SceneFile& file, const RunResult
 }
 
 int run(const RunArgs& a) {
-  const std::vector<std::string> columns = parse_columns(a.columns);
-  const SceneFile file = load_scene_or_usage_error(a.scene, a.options.overrides());
-  if (!a.out.empty()) {
-    std::vector<std::string> inputs = file.inputs;
+  Team& team = job_team();
+  std::vector<std::string> columns;
+  std::optional<SceneFile> loaded;
+  RunSettings settings;
+  CheckpointIdentity identity;
+  // --resume FILE goes on writing FILE unless --checkpoint names another.
+  const std::string checkpoint_path = a.checkpoint.empty() ? a.resume : a.checkpoint;
+  std::optional<RunState> resumed;
+  ByteWriter resumed_bytes;
+  // Every rank loads the scene; the root alone checks what it will write and reads the
+  // checkpoint. An error on any rank ends them all here (cli/mpi_job.h).
+  agree_on([&] {
+    columns = parse_columns(a.columns);
+    loaded = load_scene_or_usage_error(a.scene, a.options.overrides());
+    std::vector<std::string> inputs = loaded->inputs;
     inputs.push_back(a.scene);
-    check_output_folder(a.out, inputs);
+    if (team.root() && !a.out.empty()) check_output_folder(a.out, inputs);
+    if (team.root() && !checkpoint_path.empty()) {
+      if (!a.out.empty() &&
+          std::filesystem::absolute(a.out) == std::filesystem::absolute(checkpoint_path))
+        throw UsageError(fmt::format("--checkpoint {}: the same file as --out", checkpoint_path));
+      check_output_folder(checkpoint_path, inputs);
+    }
+    settings = a.options.run_settings(loaded->settings);
+    identity = checkpoint_identity(*loaded, a.options.overrides(), settings.simulation);
+    if (team.root() && !a.resume.empty()) {
+      resumed.emplace(run_layout(settings.simulation), run_bins(loaded->scene));
+      try {
+        read_checkpoint(a.resume, identity, *resumed);
+      } catch (const CheckpointError& e) {
+        throw UsageError(fmt::format("--resume {}", e.what()));
+      }
+      resumed->write(resumed_bytes);
+    }
+  });
+  const SceneFile& file = *loaded;
+  if (!a.resume.empty() && team.size() > 1) {
+    // The root's checkpoint to every rank: they need not share a file system.
+    team.broadcast(resumed_bytes.bytes());
+    if (!team.root()) {
+      resumed.emplace(run_layout(settings.simulation), run_bins(file.scene));
+      ByteReader in(resumed_bytes.bytes());
+      resumed->read(in);
+    }
   }
-  RunSettings settings = a.options.run_settings(file.settings);
   ProgressReporter progress;
   if (!a.quiet) settings.progress = [&](const Progress& p) { progress(p); };
   if (a.replay >= 0) return replay(a, file, settings);
   const InterruptGuard interrupt;
   settings.interrupt = interrupt.flag();
+  settings.team = &team;
+  if (resumed) settings.resume = &*resumed;
+  std::uint64_t checkpointed = 0;  // histories in the last checkpoint written
+  bool checkpoint_failed = false;
+  if (!checkpoint_path.empty()) {
+    settings.checkpoint_every = a.checkpoint_every;
+    settings.checkpoint = [&](const RunState& s) {
+      // A checkpoint that cannot be written (a full disk) costs the run nothing else.
+      try {
+        write_checkpoint(checkpoint_path, identity, s);
+        checkpointed = s.done;
+        checkpoint_failed = false;
+      } catch (const OutputError& e) {
+        if (!checkpoint_failed) {
+          progress.finish();
+          fmt::print(stderr, "stokeslux: warning: checkpoint not written: {}\n", e.what());
+        }
+        checkpoint_failed = true;
+      }
+    };
+  }
   RunResult result;
   try {
     result = run_simulation(file.scene, settings);
   } catch (const NonFiniteScore& e) {
     progress.finish();
-    fmt::print(stderr, "stokeslux: error: {}\n", e.what());
+    if (team.root()) fmt::print(stderr, "stokeslux: error: {}\n", e.what());
     return 1;
   } catch (const RunInterrupted& e) {
     progress.finish();
-    fmt::print(stderr, "stokeslux: {}: nothing written\n", e.what());
+    if (team.root()) fmt::print(stderr, "stokeslux: {}: nothing written\n", e.what());
     return interrupt.exit_status();
   }
   progress.finish();
-  // --quiet: warnings and errors only (the results are in --out).
+  // --quiet: warnings and errors only (the results are in --out). The root alone speaks
+  // and writes.
   const auto say = [&](const std::string& text) {
-    if (!a.quiet) fmt::print("{}", text);
+    if (!a.quiet && team.root()) fmt::print("{}", text);
   };
   say(light_table(file.scene));
   say(results_table(file.scene, result, columns));
   if (a.checks) say(checks_table(file.scene, result));
-  for (const std::string& w : failed_checks(file.scene, result))
-    fmt::print(stderr, "stokeslux: warning: {}\n", w);
-  if (!a.out.empty() && !write_output_files(a, file, result, say)) return 1;
+  if (team.root())
+    for (const std::string& w : failed_checks(file.scene, result))
+      fmt::print(stderr, "stokeslux: warning: {}\n", w);
+  if (team.root() && !a.out.empty() && !write_output_files(a, file, result, say)) return 1;
+  if (team.root() && !checkpoint_path.empty() && !checkpoint_failed)
+    say(fmt::format("checkpoint written to {} ({} histories)\n", checkpoint_path, checkpointed));
   if (result.stop_reason == StopReason::interrupted) {
-    fmt::print(stderr, "stokeslux: interrupted after {} histories: the results so far{}\n",
-               result.histories, a.out.empty() ? " are above" : " are written");
+    if (team.root())
+      fmt::print(stderr, "stokeslux: interrupted after {} histories: the results so far{}{}\n",
+                 result.histories, a.out.empty() ? " are above" : " are written",
+                 checkpoint_path.empty() || checkpoint_failed
+                     ? std::string()
+                     : fmt::format("; go on with --resume {}", checkpoint_path));
     return interrupt.exit_status();
   }
   return 0;
@@ -242,6 +312,15 @@ void add_run_command(CLI::App& app, int& status) {
             parse_whole_number("--replay-history", text, 0, (std::uint64_t(1) << 53) - 1));
       },
       "trace only history I (of the run's seed) and print its scores");
+  cmd->add_option("--checkpoint", args->checkpoint,
+                  "keep the run's state in this file (at round ends, every --checkpoint-every "
+                  "seconds, and when it stops), to go on from with --resume");
+  cmd->add_option("--checkpoint-every", args->checkpoint_every,
+                  "seconds between checkpoints (default 300)")
+      ->check(CLI::Range(0.0, 1e7));
+  cmd->add_option("--resume", args->resume,
+                  "go on from this checkpoint (of the same scene, seed and version), and keep "
+                  "writing it unless --checkpoint names another file");
   args->options.add_to(*cmd);
   cmd->callback([args, &status] { status = run(*args); });
 }

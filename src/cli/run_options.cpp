@@ -1,6 +1,7 @@
 #include "cli/run_options.h"
 
 #include <unistd.h>
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -10,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "cli/usage_error.h"
+#include "core/hash.h"
 
 namespace stokeslux {
 
@@ -84,6 +86,29 @@ RunSettings RunOptions::run_settings(const SimulationSettings& s) const {
   apply(r.simulation);
   r.threads = threads;
   return r;
+}
+
+CheckpointIdentity checkpoint_identity(const SceneFile& file, const std::vector<Override>& o,
+                                       const SimulationSettings& s) {
+  Fnv1a h;
+  const auto add_file = [&](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw UsageError(fmt::format("{}: cannot read", path));
+    std::vector<char> buffer(1 << 16);
+    while (in.read(buffer.data(), static_cast<std::streamsize>(buffer.size())) || in.gcount() > 0)
+      h.add(buffer.data(), static_cast<std::size_t>(in.gcount()));
+    h.add("\0", 1);
+  };
+  add_file(file.path);
+  for (const std::string& input : file.inputs)
+    add_file(input);
+  const std::vector<std::string> stopping = {
+      "simulation.histories",        "simulation.target_rel_error", "simulation.target_quantity",
+      "simulation.target_detectors", "simulation.time_limit",       "simulation.seed"};
+  for (const Override& x : o)
+    if (std::find(stopping.begin(), stopping.end(), x.key) == stopping.end())
+      h.add(x.key).add("=", 1).add(x.value).add("\0", 1);
+  return {program_version(), h.value(), s.seed, estimator_name(s.estimator)};
 }
 
 SceneFile load_scene_or_usage_error(const std::string& path, const std::vector<Override>& o) {

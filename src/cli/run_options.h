@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "io/scene_file.h"
+#include "run/checkpoint.h"
 #include "run/runner.h"
 
 namespace stokeslux {
@@ -32,6 +33,14 @@ struct RunOptions {
 // CLI::ValidationError naming the option and the text as given.
 std::uint64_t parse_whole_number(const std::string& option, const std::string& text,
                                  std::uint64_t lo, std::uint64_t hi);
+
+// What a checkpoint of this run must match (run/checkpoint.h): the program's version, a
+// fingerprint of the scene file's bytes, of each file it reads and of the --set options
+// (but those of the stopping rules, simulation.histories, target_*, time_limit and seed,
+// which a resumed run may change: the seed is compared by itself), the seed and the
+// estimator.
+CheckpointIdentity checkpoint_identity(const SceneFile& file, const std::vector<Override>& o,
+                                       const SimulationSettings& s);
 
 // Loads the scene with the overrides, turning input errors into UsageError.
 SceneFile load_scene_or_usage_error(const std::string& path, const std::vector<Override>& o);

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "cli/mpi_job.h"
 #include "cli/python_tool.h"
 #include "cli/run_options.h"
 #include "cli/usage_error.h"
@@ -88,21 +89,24 @@ Override parse_param(const std::string& text, std::vector<std::string>& values) 
 }
 
 int sweep(const SweepArgs& a) {
+  Team& team = job_team();
   std::vector<std::string> values;
-  const Override param = parse_param(a.param, values);
-  const std::vector<Override> base = a.options.overrides();
+  Override param;
   const std::string out_dir =
       a.out.empty() ? (fs::path("results") / fs::path(a.scene).stem()).string() : a.out;
-  if (fs::exists(out_dir) && !fs::is_directory(out_dir))
-    throw UsageError(fmt::format("--out {}: exists and is not a folder", out_dir));
-
-  // Every value is checked before anything runs.
   std::vector<SceneFile> files;
-  for (const std::string& v : values) {
-    std::vector<Override> o = base;
-    o.push_back({param.key, v, "--param"});
-    files.push_back(load_scene_or_usage_error(a.scene, o));
-  }
+  // Every value is checked before anything runs (on every rank: cli/mpi_job.h).
+  agree_on([&] {
+    param = parse_param(a.param, values);
+    const std::vector<Override> base = a.options.overrides();
+    if (team.root() && fs::exists(out_dir) && !fs::is_directory(out_dir))
+      throw UsageError(fmt::format("--out {}: exists and is not a folder", out_dir));
+    for (const std::string& v : values) {
+      std::vector<Override> o = base;
+      o.push_back({param.key, v, "--param"});
+      files.push_back(load_scene_or_usage_error(a.scene, o));
+    }
+  });
 
   Sweep result{a.scene, param.key, {}};
   // A signal stops the value running at its next chunk; the values done so far (that one
@@ -111,6 +115,7 @@ int sweep(const SweepArgs& a) {
   for (std::size_t i = 0; i < files.size(); ++i) {
     RunSettings settings = a.options.run_settings(files[i].settings);
     settings.interrupt = interrupt.flag();
+    settings.team = &team;
     ProgressReporter progress(
         fmt::format("[{} = {}, {}/{}] ", param.key, values[i], i + 1, values.size()));
     settings.progress = [&](const Progress& p) { progress(p); };
@@ -123,6 +128,8 @@ int sweep(const SweepArgs& a) {
     progress.finish();
     if (result.points.back().result.stop_reason == StopReason::interrupted) break;
   }
+  // The root alone writes.
+  if (!team.root()) return interrupt.signal() != 0 ? interrupt.exit_status() : 0;
   if (interrupt.signal() != 0 && result.points.empty()) {
     fmt::print(stderr, "stokeslux: interrupted before any history was done: nothing written\n");
     return interrupt.exit_status();

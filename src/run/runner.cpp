@@ -156,6 +156,10 @@ TallyLayout run_layout(const SimulationSettings& sim) {
                      local == LocalPart::separate, sim.transport.reweighted);
 }
 
+std::size_t run_bins(const Scene& scene) {
+  return scene.detectors.size() + scene.grids.size() + history_scores_for(scene).by_light.size();
+}
+
 TraceEnd trace_histories(const Estimator& estimator, std::uint64_t seed, LocalPart local,
                          std::uint64_t first, std::uint64_t count, HistoryScores& scratch,
                          TallyArray& tallies, PathCounters& counters,
@@ -283,7 +287,7 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   // Grid averages after the points, then the breakdown by light.
   const HistoryScores blank = history_scores_for(scene);
   const std::size_t n_light_bins = blank.by_light.size();
-  const std::size_t n_tally = n_det + scene.grids.size() + n_light_bins;
+  const std::size_t n_tally = run_bins(scene);
   const LocalPart local = local_part(sim.estimator);
   const TallyLayout layout = run_layout(sim);
   const Channel target = target_channel(sim, layout);

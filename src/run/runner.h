@@ -129,7 +129,9 @@ TraceEnd trace_histories(const Estimator& estimator, std::uint64_t seed, LocalPa
                          TallyArray& tallies, PathCounters& counters,
                          const std::vector<DetectorGrid>& grids = {}, TraceLimits limits = {});
 
-// The layout of a run's tallies.
+// The layout of a run's tallies, and their bins: the detectors, a grid average per grid,
+// then the breakdown by light.
 TallyLayout run_layout(const SimulationSettings& sim);
+std::size_t run_bins(const Scene& scene);
 
 }  // namespace stokeslux
