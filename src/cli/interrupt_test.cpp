@@ -8,7 +8,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -106,6 +108,68 @@ TEST(Interrupt, ASecondSigintQuitsWithoutWriting) {
   EXPECT_NE(e.output.find("interrupted again"), std::string::npos) << e.output;
   EXPECT_FALSE(fs::exists(out)) << e.output;
   fs::remove(out);
+}
+
+// The values of two results files that are not clocks or the machine's layout, where
+// they differ ("" where none does).
+std::string differences(const nlohmann::json& a, const nlohmann::json& b, const std::string& at) {
+  static const std::vector<std::string> machine = {
+      "seconds", "threads",   "ranks",        "histories_per_second",
+      "FOM",     "FOM_trend", "FOM_trend_ok", "passed"};
+  if (a.is_object() && b.is_object()) {
+    for (const auto& [key, value] : a.items()) {
+      if (std::find(machine.begin(), machine.end(), key) != machine.end()) continue;
+      if (!b.contains(key)) return at + "." + key + " missing";
+      const std::string d = differences(value, b[key], at + "." + key);
+      if (!d.empty()) return d;
+    }
+    return a.size() == b.size() ? "" : at + ": other keys";
+  }
+  if (a.is_array() && b.is_array()) {
+    if (a.size() != b.size()) return at + ": other lengths";
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const std::string d = differences(a[i], b[i], at + "[" + std::to_string(i) + "]");
+      if (!d.empty()) return d;
+    }
+    return "";
+  }
+  return a == b ? "" : at + ": " + a.dump() + " vs " + b.dump();
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+// SIGINT with --checkpoint, then --resume: the numbers of a run never interrupted; and a
+// checkpoint is refused by another scene.
+TEST(Interrupt, ARunResumedFromItsCheckpointEndsAsOneNeverInterrupted) {
+  const fs::path dir = fs::temp_directory_path() / ("stokeslux_resume_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const std::string run = "run " + kRoom + " --histories 60000 --threads 2 -q ";
+  ASSERT_EQ(std::system((std::string(STOKESLUX_EXE) + " " + run + "--out " +
+                         (dir / "full.json").string() + " 2>/dev/null")
+                            .c_str()),
+            0);
+  const std::string ck = (dir / "run.ckpt").string();
+  const Ended e = run_and_signal(
+      run + "--out " + (dir / "part.json").string() + " --checkpoint " + ck, {{1.5, SIGINT}});
+  EXPECT_EQ(e.status, 130) << e.output;
+  expect_interrupted_results(dir / "part.json", e);
+  EXPECT_NE(e.output.find("go on with --resume " + ck), std::string::npos) << e.output;
+  const Ended resumed =
+      run_and_signal(run + "--out " + (dir / "resumed.json").string() + " --resume " + ck, {});
+  EXPECT_EQ(resumed.status, 0) << resumed.output;
+  EXPECT_EQ(differences(read_json(dir / "full.json"), read_json(dir / "resumed.json"), ""), "");
+  EXPECT_LT(read_json(dir / "part.json")["histories"].get<double>(), 60000);
+
+  const std::string paint = std::string(STOKESLUX_SOURCE_DIR) + "/examples/paper_room_paint.yaml";
+  const Ended other = run_and_signal(
+      "run " + paint + " -q --out " + (dir / "other.json").string() + " --resume " + ck, {});
+  EXPECT_EQ(other.status, 2) << other.output;
+  EXPECT_NE(other.output.find("a checkpoint of another scene"), std::string::npos) << other.output;
+  EXPECT_FALSE(fs::exists(dir / "other.json"));
+  fs::remove_all(dir);
 }
 
 }  // namespace

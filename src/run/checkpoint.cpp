@@ -106,6 +106,10 @@ void read_checkpoint(const std::string& path, const CheckpointIdentity& id, RunS
   const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in),
                                         std::istreambuf_iterator<char>()};
   try {
+    // The magic text after its length.
+    const std::size_t magic = sizeof(kMagic) - 1;
+    if (bytes.size() < 8 + magic || std::memcmp(bytes.data() + 8, kMagic, magic) != 0)
+      throw refuse("not a stokeslux checkpoint");
     ByteReader r(bytes);
     if (r.get_string(kMostHeaderText) != kMagic) throw refuse("not a stokeslux checkpoint");
     if (r.get<std::uint32_t>() != kFormat || r.get<std::uint32_t>() != kByteOrder)

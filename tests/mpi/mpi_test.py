@@ -1,0 +1,162 @@
+#!/usr/bin/env python3
+"""Runs stokeslux under mpirun and checks what the issue of MPI promises:
+
+  ranks    1 process, 2 ranks x 1 thread, 1 rank x 2 threads and 3 ranks give the same JSON
+           numbers (complete estimator with its balance, a grid with glare, a camera);
+  sweep    a sweep under mpirun writes the same sweep.json as one process;
+  sigterm  SIGTERM to every rank (as a batch scheduler sends it) ends every rank with 143,
+           rank 0 writes the partial results and a checkpoint, and the run resumed from it
+           under mpirun ends bit-identical to one never stopped;
+  errors   an input error under mpirun: one message, exit 2, nothing written.
+
+Usage: mpi_test.py STOKESLUX SOURCE_DIR CASE"""
+import json
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+from compare_json import walk  # noqa: E402
+
+EXE, SOURCE, CASE = sys.argv[1], sys.argv[2], sys.argv[3]
+ROOM = os.path.join(SOURCE, "examples", "paper_room.yaml")
+CLASSROOM = os.path.join(SOURCE, "examples", "classroom", "classroom.yaml")
+CAMERA = os.path.join(SOURCE, "examples", "office", "office_camera.yaml")
+
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+           OMPI_MCA_rmaps_base_oversubscribe="1")
+# --bind-to none: a rank's threads may use more than one core.
+MPIRUN = ["mpirun", "--oversubscribe", "--bind-to", "none"]
+failures = []
+
+
+def check(ok, what):
+    if not ok:
+        failures.append(what)
+        print("FAILED:", what)
+
+
+def run(args, ranks=None, timeout=600):
+    cmd = ([*MPIRUN, "-n", str(ranks)] if ranks else []) + [EXE, *args]
+    p = subprocess.run(cmd, env=ENV, capture_output=True, text=True, timeout=timeout)
+    return p.returncode, p.stdout + p.stderr
+
+
+def same_json(a, b, what):
+    with open(a) as f:
+        ja = json.load(f)
+    with open(b) as f:
+        jb = json.load(f)
+    out = []
+    walk(ja, jb, "", out)
+    check(not out, f"{what}: {out[:5]}")
+
+
+def case_ranks(tmp):
+    scenes = [
+        ("room", [ROOM, "--histories", "40000"]),
+        ("classroom", [CLASSROOM, "--histories", "3000"]),
+        ("camera", [CAMERA, "--set", "detectors.0.width=24", "--set", "detectors.0.height=18",
+                    "--set", "detectors.0.samples=2"]),
+    ]
+    for name, args in scenes:
+        layouts = [("1 process x 2 threads", None, 2), ("2 ranks x 1 thread", 2, 1),
+                   ("1 rank x 2 threads", 1, 2), ("3 ranks x 1 thread", 3, 1)]
+        first = None
+        for label, ranks, threads in layouts:
+            out = os.path.join(tmp, f"{name}_{ranks}_{threads}.json")
+            rc, text = run([*args_of(args), "-q", "--threads", str(threads),
+                            "--out", out], ranks)
+            check(rc == 0, f"{name}, {label}: exit {rc}\n{text}")
+            if rc != 0:
+                continue
+            with open(out) as f:
+                check(json.load(f)["ranks"] == (ranks or 1), f"{name}, {label}: ranks")
+            if first is None:
+                first = out
+            else:
+                same_json(first, out, f"{name}: {label} vs 1 process")
+
+
+def args_of(args):
+    return ["run", *args]
+
+
+def case_sweep(tmp):
+    base = ["sweep", ROOM, "--param", "materials.wall.specular_fraction=0,1",
+            "--histories", "6000", "--threads", "1"]
+    a, b = os.path.join(tmp, "one"), os.path.join(tmp, "two")
+    rc1, t1 = run([*base, "--out", a])
+    rc2, t2 = run([*base, "--out", b], 2)
+    check(rc1 == 0 and rc2 == 0, f"sweep exits {rc1}, {rc2}\n{t1}\n{t2}")
+    if rc1 == 0 and rc2 == 0:
+        same_json(os.path.join(a, "sweep.json"), os.path.join(b, "sweep.json"), "sweep")
+
+
+def case_sigterm(tmp):
+    n = "150000"
+    full = os.path.join(tmp, "full.json")
+    rc, text = run(["run", ROOM, "--histories", n, "--threads", "2", "-q", "--out", full])
+    check(rc == 0, f"uninterrupted run: exit {rc}\n{text}")
+    part, ck = os.path.join(tmp, "part.json"), os.path.join(tmp, "run.ckpt")
+    cmd = [*MPIRUN, "-n", "2", EXE, "run", ROOM, "--histories", n, "--threads", "1", "-q",
+           "--out", part, "--checkpoint", ck]
+    p = subprocess.Popen(cmd, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                         text=True)
+    # The ranks are mpirun's children (one machine): a scheduler signals each.
+    deadline = time.time() + 60
+    ranks = []
+    while time.time() < deadline and len(ranks) < 2:
+        time.sleep(0.2)
+        r = subprocess.run(["pgrep", "-P", str(p.pid)], capture_output=True, text=True)
+        ranks = [int(x) for x in r.stdout.split()]
+    time.sleep(1.0)
+    for pid in ranks:
+        os.kill(pid, signal.SIGTERM)
+    try:
+        text, _ = p.communicate(timeout=120)
+    except subprocess.TimeoutExpired:
+        p.kill()
+        check(False, "mpirun did not end after SIGTERM")
+        return
+    check(len(ranks) == 2, f"found the ranks: {ranks}")
+    check(p.returncode == 143, f"mpirun exits {p.returncode}, not 143\n{text}")
+    check(os.path.exists(part) and os.path.exists(ck), f"partial results and checkpoint\n{text}")
+    if not os.path.exists(part):
+        return
+    with open(part) as f:
+        j = json.load(f)
+    check(j["stop_reason"] == "interrupted", f"stop_reason {j['stop_reason']}")
+    check(0 < j["histories"] < int(n), f"histories {j['histories']}")
+    check(text.count("interrupted after") == 1, f"one message\n{text}")
+    resumed = os.path.join(tmp, "resumed.json")
+    rc, text = run(["run", ROOM, "--histories", n, "--threads", "1", "-q", "--out", resumed,
+                    "--resume", ck], 2)
+    check(rc == 0, f"resumed run: exit {rc}\n{text}")
+    if rc == 0:
+        same_json(full, resumed, "resumed under mpirun vs never stopped")
+
+
+def case_errors(tmp):
+    out = os.path.join(tmp, "bad.json")
+    rc, text = run(["run", ROOM, "--set", "materials.wall.diffuse_reflectance=2", "--out", out], 2)
+    check(rc == 2, f"input error: exit {rc}\n{text}")
+    check(text.count("error:") == 1, f"one message:\n{text}")
+    check(not os.path.exists(out), "nothing written")
+    # A checkpoint of another scene: refused on every rank alike.
+    ck = os.path.join(tmp, "room.ckpt")
+    rc, text = run(["run", ROOM, "--histories", "2000", "-q", "--checkpoint", ck])
+    check(rc == 0, f"checkpointed run: exit {rc}\n{text}")
+    rc, text = run(["run", CLASSROOM, "--histories", "2000", "--resume", ck], 2)
+    check(rc == 2 and text.count("another scene") == 1, f"other scene: exit {rc}\n{text}")
+
+
+with tempfile.TemporaryDirectory(prefix="stokeslux_mpi_") as tmp:
+    {"ranks": case_ranks, "sweep": case_sweep, "sigterm": case_sigterm,
+     "errors": case_errors}[CASE](tmp)
+print("FAILED" if failures else "passed", CASE)
+sys.exit(1 if failures else 0)
