@@ -12,27 +12,64 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 ChunkMerger::ChunkMerger(const TallyLayout& layout, std::size_t bins, std::size_t limit,
                          TallyArray& total, PathCounters& counters, ErrorHistory& history,
-                         std::chrono::steady_clock::time_point start, Team& team, bool keep_prefix)
+                         std::chrono::steady_clock::time_point start, Team& team, bool keep_prefix,
+                         std::size_t remote_limit)
     : layout_(layout),
       bins_(bins),
       limit_(limit),
+      remote_limit_(remote_limit),
       total_(total),
       counters_(counters),
       history_(history),
       start_(start),
       team_(team),
-      keep_prefix_(keep_prefix) {
-  if (team_.size() > 1 && team_.root())
-    remote_ = std::make_unique<ChunkBuffer>(ChunkBuffer{TallyArray(layout_, bins_), {}});
+      keep_prefix_(keep_prefix) {}
+
+ChunkMerger::~ChunkMerger() {
+  if (receiver_.joinable()) receiver_.join();
 }
 
 void ChunkMerger::start_round(std::uint64_t first, std::size_t chunks, std::size_t merged) {
-  std::lock_guard lock(m_);
-  first_chunk_ = first;
-  ready_.assign(chunks, nullptr);
-  next_ = round_merged_ = merged;
-  const std::size_t n = step(), me = static_cast<std::size_t>(team_.rank());
-  first_local_ = merged + (me + n - merged % n) % n;
+  {
+    std::lock_guard lock(m_);
+    first_chunk_ = first;
+    ready_.assign(chunks, nullptr);
+    next_ = round_merged_ = merged;
+    round_over_ = false;
+    const std::size_t n = step(), me = static_cast<std::size_t>(team_.rank());
+    first_local_ = merged + (me + n - merged % n) % n;
+  }
+  // The root's receiver: the other ranks' chunks, in order, while its threads trace.
+  if (team_.root() && team_.size() > 1 && chunks > merged)
+    receiver_ = std::thread([this] { receive_round(); });
+}
+
+void ChunkMerger::receive_round() {
+  for (std::size_t c = next_; c < ready_.size(); ++c) {
+    const int o = owner(c);
+    if (o == team_.rank()) continue;
+    // Ahead of the merge, into buffers of its own (a received chunk waits there for the
+    // chunks before it): the lowest chunk not merged, when it is another rank's, is always
+    // received or the next to be, so the receiver never waits for a buffer it holds.
+    ChunkBuffer* b = nullptr;
+    {
+      std::unique_lock lock(m_);
+      cv_.wait(lock, [&] { return !remote_free_.empty() || remote_owned_.size() < remote_limit_; });
+      if (remote_free_.empty()) {
+        remote_owned_.push_back(
+            std::make_unique<ChunkBuffer>(ChunkBuffer{TallyArray(layout_, bins_), {}}));
+        b = remote_owned_.back().get();
+      } else {
+        b = remote_free_.back();
+        remote_free_.pop_back();
+      }
+    }
+    receive(o, *b);  // without the lock: the threads go on tracing and merging
+    std::lock_guard lock(m_);
+    ready_[c] = b;
+    advance(false);
+    cv_.notify_all();
+  }
 }
 
 ChunkBuffer* ChunkMerger::acquire() {
@@ -62,8 +99,13 @@ void ChunkMerger::hand_in(std::size_t c, ChunkBuffer* b) {
 }
 
 void ChunkMerger::finish_round() {
-  std::lock_guard lock(m_);
-  advance(true);
+  {
+    std::lock_guard lock(m_);
+    round_over_ = true;
+    advance(true);
+    cv_.notify_all();
+  }
+  if (receiver_.joinable()) receiver_.join();
 }
 
 void ChunkMerger::stop() {
@@ -73,32 +115,30 @@ void ChunkMerger::stop() {
 }
 
 void ChunkMerger::advance(bool round_over) {
+  round_over = round_over || round_over_;
   const int me = team_.rank();
   for (; next_ < ready_.size(); ++next_) {
-    const int o = owner(next_);
-    if (o == me) {
-      ChunkBuffer* b = ready_[next_];
-      if (!b && !round_over) return;  // still being traced
-      if (!b) {
-        // Not taken: the round's threads have ended.
-        ChunkBuffer marker;
-        marker.end = ChunkBuffer::End::not_traced;
-        if (team_.root())
-          absorb(marker);
-        else
-          send(marker);
-        continue;
-      }
+    const bool mine = owner(next_) == me;
+    if (!mine && !team_.root()) continue;
+    ChunkBuffer* b = ready_[next_];
+    if (!b && !mine) return;        // not received yet
+    if (!b && !round_over) return;  // still being traced
+    if (!b) {
+      // Not taken: the round's threads have ended.
+      ChunkBuffer marker;
+      marker.end = ChunkBuffer::End::not_traced;
       if (team_.root())
-        absorb(*b);
+        absorb(marker);
       else
-        send(*b);
-      ready_[next_] = nullptr;
-      free_.push_back(b);
-    } else if (team_.root()) {
-      receive(o);
-      absorb(*remote_);
+        send(marker);
+      continue;
     }
+    if (team_.root())
+      absorb(*b);
+    else
+      send(*b);
+    ready_[next_] = nullptr;
+    (mine ? free_ : remote_free_).push_back(b);
   }
 }
 
@@ -130,10 +170,9 @@ void ChunkMerger::send(const ChunkBuffer& b) {
   team_.send_to_root(out.bytes());
 }
 
-void ChunkMerger::receive(int from) {
+void ChunkMerger::receive(int from, ChunkBuffer& b) {
   team_.receive_from(from, message_);
   ByteReader in(message_);
-  ChunkBuffer& b = *remote_;
   b.end = in.get<ChunkBuffer::End>();
   b.histories = in.get<std::uint64_t>();
   b.bad_history = in.get<std::uint64_t>();

@@ -6,7 +6,9 @@
 // A round's chunks are dealt to the ranks by index (chunk c to rank c mod ranks); within
 // a rank, threads take its chunks in order and finish every chunk they take. A rank other
 // than the root sends each chunk it finishes, in its order, to the root (and a marker for
-// each it did not trace); the root merges its own and the received ones in chunk order.
+// each it did not trace); the root merges its own and the received ones in chunk order,
+// a thread of its own receiving the others' while its threads trace (the only thread of
+// the root that calls MPI during a round).
 // A chunk cut short (the time limit), not traced (a stop) or holding a non-finite score is
 // the last the root looks at: the histories merged stay a prefix of the run's.
 //
@@ -22,6 +24,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <thread>
 #include <vector>
 
 #include "results/checks.h"
@@ -51,10 +54,15 @@ struct MergedPrefix {
 
 class ChunkMerger {
  public:
-  // keep_prefix: keep a MergedPrefix when a chunk cut short is merged.
+  // keep_prefix: keep a MergedPrefix when a chunk cut short is merged. remote_limit: the
+  // root's buffers for chunks received ahead of the merge.
   ChunkMerger(const TallyLayout& layout, std::size_t bins, std::size_t limit, TallyArray& total,
               PathCounters& counters, ErrorHistory& history,
-              std::chrono::steady_clock::time_point start, Team& team, bool keep_prefix);
+              std::chrono::steady_clock::time_point start, Team& team, bool keep_prefix,
+              std::size_t remote_limit = 2);
+  ~ChunkMerger();
+  ChunkMerger(const ChunkMerger&) = delete;
+  ChunkMerger& operator=(const ChunkMerger&) = delete;
 
   // A round of `chunks` chunks beginning at chunk `first` of the run, of which the first
   // `merged` are merged already (a resumed run).
@@ -89,12 +97,13 @@ class ChunkMerger {
  private:
   int owner(std::size_t c) const { return static_cast<int>(c % step()); }
   void advance(bool round_over);  // with m_ held
+  void receive_round();           // the root's receiver thread
   void absorb(const ChunkBuffer& b);
   void send(const ChunkBuffer& b);
-  void receive(int from);
+  void receive(int from, ChunkBuffer& into);
 
   const TallyLayout& layout_;
-  std::size_t bins_, limit_;
+  std::size_t bins_, limit_, remote_limit_;
   TallyArray& total_;
   PathCounters& counters_;
   ErrorHistory& history_;
@@ -105,13 +114,16 @@ class ChunkMerger {
   std::condition_variable cv_;
   std::vector<std::unique_ptr<ChunkBuffer>> owned_;
   std::vector<ChunkBuffer*> free_, ready_;
-  std::unique_ptr<ChunkBuffer> remote_;  // the root's buffer for received chunks
+  // The root's buffers for received chunks.
+  std::vector<std::unique_ptr<ChunkBuffer>> remote_owned_;
+  std::vector<ChunkBuffer*> remote_free_;
   std::vector<std::uint8_t> message_;
   std::vector<double> floors_;
   std::uint64_t first_chunk_ = 0, merged_ = 0;
   std::uint64_t bad_ = std::numeric_limits<std::uint64_t>::max();
   std::size_t next_ = 0, round_merged_ = 0, first_local_ = 0;
-  bool stopping_ = false, cut_ = false;
+  bool stopping_ = false, cut_ = false, round_over_ = false;
+  std::thread receiver_;
   std::optional<MergedPrefix> prefix_;
 };
 

@@ -3,8 +3,10 @@
 // runner calls from its merge lock or between rounds, hence MPI_THREAD_SERIALIZED.
 #include <mpi.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <stdexcept>
+#include <thread>
 
 #include "run/team.h"
 
@@ -14,6 +16,18 @@ namespace {
 
 constexpr int kSizeTag = 1, kDataTag = 2;
 constexpr std::size_t kPiece = std::size_t(1) << 30;
+
+// MPI's blocking calls spin on a core while they wait; a rank's sends and the root's
+// receives wait for chunks that take tens of milliseconds or more to trace, on threads
+// beside the tracing ones: they test now and then instead, leaving the core to them.
+void wait_gently(MPI_Request& request) {
+  int done = 0;
+  for (int tries = 0;; ++tries) {
+    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+    if (done) return;
+    std::this_thread::sleep_for(std::chrono::microseconds(tries < 50 ? 20 : 200));
+  }
+}
 
 // The launcher's variables: set for every rank mpirun (or srun with PMI/PMIx) starts.
 bool started_by_launcher() {
@@ -63,19 +77,27 @@ class MpiTeam : public Team {
                   MPI_MAX, MPI_COMM_WORLD);
   }
   void send_to_root(const std::vector<std::uint8_t>& bytes) override {
-    const std::uint64_t n = bytes.size();
-    MPI_Send(&n, 1, MPI_UINT64_T, 0, kSizeTag, MPI_COMM_WORLD);
-    for (std::size_t at = 0; at < n; at += kPiece)
-      MPI_Send(bytes.data() + at, static_cast<int>(std::min(kPiece, n - at)), MPI_BYTE, 0, kDataTag,
-               MPI_COMM_WORLD);
+    std::uint64_t n = bytes.size();
+    MPI_Request r;
+    MPI_Isend(&n, 1, MPI_UINT64_T, 0, kSizeTag, MPI_COMM_WORLD, &r);
+    wait_gently(r);
+    for (std::size_t at = 0; at < n; at += kPiece) {
+      MPI_Isend(bytes.data() + at, static_cast<int>(std::min(kPiece, n - at)), MPI_BYTE, 0,
+                kDataTag, MPI_COMM_WORLD, &r);
+      wait_gently(r);
+    }
   }
   void receive_from(int from, std::vector<std::uint8_t>& bytes) override {
     std::uint64_t n = 0;
-    MPI_Recv(&n, 1, MPI_UINT64_T, from, kSizeTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    MPI_Request r;
+    MPI_Irecv(&n, 1, MPI_UINT64_T, from, kSizeTag, MPI_COMM_WORLD, &r);
+    wait_gently(r);
     bytes.resize(n);
-    for (std::size_t at = 0; at < n; at += kPiece)
-      MPI_Recv(bytes.data() + at, static_cast<int>(std::min(kPiece, n - at)), MPI_BYTE, from,
-               kDataTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    for (std::size_t at = 0; at < n; at += kPiece) {
+      MPI_Irecv(bytes.data() + at, static_cast<int>(std::min(kPiece, n - at)), MPI_BYTE, from,
+                kDataTag, MPI_COMM_WORLD, &r);
+      wait_gently(r);
+    }
   }
   [[noreturn]] void abort(int status) override {
     MPI_Abort(MPI_COMM_WORLD, status);

@@ -30,19 +30,25 @@ constexpr std::uint64_t kPilotChunks = 8;      // the first round: estimators ba
 // to this many times the histories they needed before it gives up on it.
 constexpr std::uint64_t kUnscoredPatience = 16;
 
-// The chunks of the next round. The first is a short pilot. Without a target, then fixed
-// rounds (a progress report each). With one, each later round aims at the histories the
-// errors so far predict (error ~ 1 / sqrt(n)) plus 10 %, at least 1/16 of those done (so
-// the stopping rule is checked a bounded number of times) and at most as many as done
-// (a wrong prediction costs at most a doubling, and progress keeps coming).
 // What a target needs, predicted from n done at relative error rel (error ~ 1 / sqrt(n)).
 double predicted_for_target(double n, double rel_error, double target) {
   return rel_error > 0 ? n * (rel_error / target) * (rel_error / target) : 0;
 }
 
-std::uint64_t next_round_chunks(std::uint64_t done_chunks, double rel_error, double target) {
+// The chunks of the next round. The first is a short pilot. Without a target, then fixed
+// rounds (a progress report each). With one, each later round aims at the histories the
+// errors so far predict (error ~ 1 / sqrt(n)) plus 10 %, at least 1/16 of those done (so
+// the stopping rule is checked a bounded number of times) and at most as many as done
+// (a wrong prediction costs at most a doubling, and progress keeps coming).
+//
+// Without a target the rounds' ends decide nothing the numbers depend on (the chunks merge
+// in their order whatever the rounds), so they grow with the MPI ranks: every rank has
+// chunks in each. With a target they do: where the run stops must not depend on the ranks.
+std::uint64_t next_round_chunks(std::uint64_t done_chunks, double rel_error, double target,
+                                int ranks) {
   if (done_chunks == 0) return kPilotChunks;
-  if (target <= 0) return kChunksPerRound;
+  if (target <= 0)
+    return std::max<std::uint64_t>(kChunksPerRound, 4 * static_cast<std::uint64_t>(ranks));
   if (!std::isfinite(rel_error)) return done_chunks;  // an unscored detector: double
   const double predicted =
       predicted_for_target(static_cast<double>(done_chunks), rel_error, target);
@@ -317,7 +323,8 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
                                std::chrono::duration<double>(state.traced_seconds));
   const double earlier_seconds = state.seconds;  // the sittings before this one
   ChunkMerger merger(layout, n_tally, pool_limit(threads, layout, n_tally), total, counters,
-                     history, trace_start, team, static_cast<bool>(settings.checkpoint));
+                     history, trace_start, team, static_cast<bool>(settings.checkpoint),
+                     pool_limit(2 * (team.size() - 1), layout, n_tally));
   merger.set_merged(state.done);
   merger.start_round(state.round_start, 0, static_cast<std::size_t>(state.round_merged));
   std::vector<HistoryScores> scratch(threads, blank);
@@ -505,7 +512,7 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   }
   for (; !stopped && round_start < n_chunks; round_start += round_size) {
     if (resumed_in_round == 0)
-      round_size = next_round_chunks(round_start, error.worst, sim.target_rel_error);
+      round_size = next_round_chunks(round_start, error.worst, sim.target_rel_error, team.size());
     const auto in_round = std::min(round_size, n_chunks - round_start);
     merger.start_round(round_start, static_cast<std::size_t>(in_round),
                        static_cast<std::size_t>(std::min(resumed_in_round, in_round)));
