@@ -45,6 +45,11 @@ int main(int argc, char** argv) {
       if (!known)
         throw UsageError(fmt::format("unknown command '{}' (the commands: {})", argv[1], names));
     }
+    // Only run and sweep share their work between MPI ranks: the others would do it N
+    // times over (and write the same files at once).
+    if (job_team().size() > 1 && argc > 1 && std::string(argv[1]) != "run" &&
+        std::string(argv[1]) != "sweep")
+      throw UsageError(fmt::format("'{}' does not run under mpirun (run and sweep do)", argv[1]));
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     // --help and --version are "errors" with status 0 in CLI11.

@@ -107,6 +107,9 @@ void TallyArray::read(ByteReader& in) {
     throw BadBytes("the tallies are of another layout");
   in.get_exact(sums_.data(), sums_.size());
   in.get_exact(powers_.data(), powers_.size());
+  // Sums of finite scores are finite (a checkpoint is user input).
+  for (const SampleSum& x : sums_)
+    if (!std::isfinite(x.sum) || !std::isfinite(x.sum2)) throw BadBytes("a sum is not finite");
   for (int c = 0; c < kCheckedCount; ++c) {
     in.get_exact(tail_count_[c].data(), tail_count_[c].size());
     std::size_t total = 0;

@@ -12,6 +12,7 @@
 #include <iterator>
 
 #include "io/scene_file.h"
+#include "core/rng.h"
 #include "run/runner.h"
 
 namespace stokeslux {
@@ -231,6 +232,32 @@ TEST(Checkpoint, EveryTruncationOfACheckpointIsRefusedCleanly) {
     s.rewrite(std::vector<char>(good.begin(), good.begin() + static_cast<std::ptrdiff_t>(n)));
     EXPECT_NE(s.refusal(s.id), "") << n;
   }
+}
+
+// What survives the checksum is parsed with every length and value checked: a state's
+// bytes with any byte changed are read back or refused, never read past or trusted into
+// a crash (the sanitizer build runs this too).
+TEST(Checkpoint, ChangedBytesOfAStateAreReadOrRefusedCleanly) {
+  const Saved s;
+  ByteWriter good;
+  s.run.saved->write(good);
+  std::vector<std::uint8_t> bytes = good.bytes();
+  Rng rng(7, 0);
+  int refused = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::vector<std::uint8_t> b = bytes;
+    const auto at = static_cast<std::size_t>(rng.uniform() * static_cast<double>(b.size()));
+    b[at] = static_cast<std::uint8_t>(rng.uniform() * 256);
+    if (trial % 3 == 0) b.resize(static_cast<std::size_t>(rng.uniform() * b.size()));
+    RunState back = s.blank();
+    ByteReader in(b);
+    try {
+      back.read(in);
+    } catch (const BadBytes&) {
+      ++refused;
+    }
+  }
+  EXPECT_GT(refused, 1000);
 }
 
 }  // namespace

@@ -150,12 +150,12 @@ void ChunkMerger::absorb(const ChunkBuffer& b) {
     return;
   }
   if (b.end == ChunkBuffer::End::cut && keep_prefix_)
-    prefix_ = MergedPrefix{total_, counters_, history_, merged_, round_merged_};
+    prefix_ = MergedPrefix{total_, counters_, history_, merged_.load(), round_merged_};
   total_.merge(b.tallies);
   counters_.merge(b.counters);
   merged_ += b.histories;
   ++round_merged_;
-  history_.chunk_merged(first_chunk_ + next_ + 1, merged_, seconds_since(start_), total_);
+  history_.chunk_merged(first_chunk_ + next_ + 1, merged_.load(), seconds_since(start_), total_);
   if (b.end == ChunkBuffer::End::cut) cut_ = stopping_ = true;
 }
 

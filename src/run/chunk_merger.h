@@ -17,6 +17,7 @@
 // and the lowest chunk not yet merged is always being traced by a thread that holds one,
 // so the pool never deadlocks.
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
@@ -119,7 +120,8 @@ class ChunkMerger {
   std::vector<ChunkBuffer*> remote_free_;
   std::vector<std::uint8_t> message_;
   std::vector<double> floors_;
-  std::uint64_t first_chunk_ = 0, merged_ = 0;
+  std::uint64_t first_chunk_ = 0;
+  std::atomic<std::uint64_t> merged_{0};  // read by the progress line's thread
   std::uint64_t bad_ = std::numeric_limits<std::uint64_t>::max();
   std::size_t next_ = 0, round_merged_ = 0, first_local_ = 0;
   bool stopping_ = false, cut_ = false, round_over_ = false;

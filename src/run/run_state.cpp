@@ -42,7 +42,9 @@ void RunState::read(ByteReader& in) {
   balance = in.get_vector<double>(total.bins());
   seconds = in.get<double>();
   traced_seconds = in.get<double>();
-  if ((round_chunks > 0 ? round_merged >= round_chunks : round_merged != 0) || !(seconds >= 0) ||
+  if ((round_chunks > 0 ? round_merged >= round_chunks : round_merged != 0) ||
+      merged_chunks() < round_start || merged_chunks() > (std::uint64_t(1) << 53) ||
+      done > merged_chunks() * kHistoriesPerChunk || converged_at > done || !(seconds >= 0) ||
       !(traced_seconds >= 0) || !std::isfinite(seconds + traced_seconds) || in.left() != 0)
     throw BadBytes("the run's position does not fit together");
 }

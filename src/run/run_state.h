@@ -14,6 +14,9 @@
 
 namespace stokeslux {
 
+// Histories per chunk: the unit of the merge order, and of a state's position.
+inline constexpr std::uint64_t kHistoriesPerChunk = 1024;
+
 struct RunState {
   RunState() = default;
   // An empty state of the run's layout and bins.

@@ -23,7 +23,7 @@ namespace stokeslux {
 
 namespace {
 
-constexpr std::uint64_t kChunk = 1024;         // histories per chunk
+constexpr std::uint64_t kChunk = kHistoriesPerChunk;
 constexpr std::uint64_t kChunksPerRound = 64;  // chunks between progress reports and checks
 constexpr std::uint64_t kPilotChunks = 8;      // the first round: estimators balance from it
 // A target detector still unscored when the others have met the target: the run goes on
