@@ -11,8 +11,8 @@
 #include <fstream>
 #include <iterator>
 
-#include "io/scene_file.h"
 #include "core/rng.h"
+#include "io/scene_file.h"
 #include "run/runner.h"
 
 namespace stokeslux {

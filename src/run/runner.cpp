@@ -419,6 +419,18 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
     last_checkpoint = std::chrono::steady_clock::now();
   };
 
+  // Collective: the root's tallies (total, counters, error history) to every rank.
+  const auto share_tallies = [&] {
+    if (!many) return;
+    ByteWriter out;
+    if (root) state.write_tallies(out);
+    team.broadcast(out.bytes());
+    if (!root) {
+      ByteReader in(out.bytes());
+      state.read_tallies(in);
+    }
+  };
+
   // The end of a round on every rank: the root decides from the merged tallies whether
   // the run goes on, and tells the others (with the round's error, from which every rank
   // sizes the next round alike). `any_interrupted`, `any_out_of_time`: on some rank.
@@ -484,15 +496,7 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
     // the tallies so far (a deterministic function of them: reproducibility holds; every
     // rank gets the root's to balance alike).
     if (!state.balanced && done > 0) {
-      if (many) {
-        ByteWriter out;
-        if (root) state.write_tallies(out);
-        team.broadcast(out.bytes());
-        if (!root) {
-          ByteReader in(out.bytes());
-          state.read_tallies(in);
-        }
-      }
+      share_tallies();
       estimator->balance(total, done, counters);
       state.balanced = true;
     }
@@ -565,17 +569,9 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
 
   join.stop();  // the histories' progress line ends here (cameras report their own)
   if (reason == StopReason::interrupted && done == 0 && max_n > 0) throw RunInterrupted();
-  if (many && max_n > 0) {
-    // Every rank reports the root's tallies: whatever it computes from them (an error
-    // too) is the same on every rank.
-    ByteWriter out;
-    if (root) state.write_tallies(out);
-    team.broadcast(out.bytes());
-    if (!root) {
-      ByteReader in(out.bytes());
-      state.read_tallies(in);
-    }
-  }
+  // Every rank reports the root's tallies: whatever it computes from them (an error too)
+  // is the same on every rank.
+  if (max_n > 0) share_tallies();
   RunResult r;
   r.histories = done;
   r.seconds = earlier_seconds + seconds_since(start);
