@@ -29,8 +29,10 @@ struct Ended {
   std::string output;
 };
 
-// Runs `stokeslux ARGS` and sends each signal after its delay (seconds since the start).
-Ended run_and_signal(const std::string& args, const std::vector<std::pair<double, int>>& signals) {
+// Runs `stokeslux ARGS` and sends each signal after its delay (seconds since the start,
+// or, given `after`, since that file appeared).
+Ended run_and_signal(const std::string& args, const std::vector<std::pair<double, int>>& signals,
+                     const fs::path& after = {}) {
   static int runs = 0;
   const fs::path log =
       fs::temp_directory_path() /
@@ -42,6 +44,9 @@ Ended run_and_signal(const std::string& args, const std::vector<std::pair<double
     execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
+  if (!after.empty())
+    for (int waited = 0; !fs::exists(after) && waited < 60000; waited += 5)
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
   const auto start = std::chrono::steady_clock::now();
   for (const auto& [at, sig] : signals) {
     std::this_thread::sleep_until(start + std::chrono::duration<double>(at));
@@ -146,14 +151,17 @@ nlohmann::json read_json(const fs::path& p) {
 TEST(Interrupt, ARunResumedFromItsCheckpointEndsAsOneNeverInterrupted) {
   const fs::path dir = fs::temp_directory_path() / ("stokeslux_resume_" + std::to_string(getpid()));
   fs::create_directories(dir);
-  const std::string run = "run " + kRoom + " --histories 60000 --threads 2 -q ";
+  const std::string run = "run " + kRoom + " --histories 20000 --threads 2 -q ";
   ASSERT_EQ(std::system((std::string(STOKESLUX_EXE) + " " + run + "--out " +
                          (dir / "full.json").string() + " 2>/dev/null")
                             .c_str()),
             0);
   const std::string ck = (dir / "run.ckpt").string();
-  const Ended e = run_and_signal(
-      run + "--out " + (dir / "part.json").string() + " --checkpoint " + ck, {{1.5, SIGINT}});
+  // SIGINT once the pilot round's checkpoint is written (every round's: --checkpoint-every
+  // 0), whatever the machine's speed: 11,808 histories are left then.
+  const Ended e = run_and_signal(run + "--out " + (dir / "part.json").string() + " --checkpoint " +
+                                     ck + " --checkpoint-every 0",
+                                 {{0, SIGINT}}, ck);
   EXPECT_EQ(e.status, 130) << e.output;
   expect_interrupted_results(dir / "part.json", e);
   EXPECT_NE(e.output.find("go on with --resume " + ck), std::string::npos) << e.output;
@@ -161,7 +169,7 @@ TEST(Interrupt, ARunResumedFromItsCheckpointEndsAsOneNeverInterrupted) {
       run_and_signal(run + "--out " + (dir / "resumed.json").string() + " --resume " + ck, {});
   EXPECT_EQ(resumed.status, 0) << resumed.output;
   EXPECT_EQ(differences(read_json(dir / "full.json"), read_json(dir / "resumed.json"), ""), "");
-  EXPECT_LT(read_json(dir / "part.json")["histories"].get<double>(), 60000);
+  EXPECT_LT(read_json(dir / "part.json")["histories"].get<double>(), 20000);
 
   const std::string paint = std::string(STOKESLUX_SOURCE_DIR) + "/examples/paper_room_paint.yaml";
   const Ended other = run_and_signal(

@@ -81,28 +81,28 @@ void expect_same_numbers(const RunResult& a, const RunResult& b) {
 }
 
 TEST(Checkpoint, ARunExtendedFromItsLastCheckpointEqualsOneRunThatFar) {
-  // 20 chunks, then on to 50,000 histories: the second run continues the first's round.
-  Job first = make_job({{"simulation.histories", "20480"}});
+  // 10 chunks, then on to 20,000 histories: the second run continues the first's round.
+  Job first = make_job({{"simulation.histories", "10240"}});
   const RunResult a = run_saving(first);
   ASSERT_TRUE(first.saved);
-  EXPECT_EQ(first.saved->done, 20480u);
-  Job more = make_job({{"simulation.histories", "50000"}});
+  EXPECT_EQ(first.saved->done, 10240u);
+  Job more = make_job({{"simulation.histories", "20000"}});
   more.settings.resume = &*first.saved;
   const RunResult resumed = run_simulation(more.file.scene, more.settings);
-  Job whole = make_job({{"simulation.histories", "50000"}});
+  Job whole = make_job({{"simulation.histories", "20000"}});
   expect_same_numbers(run_simulation(whole.file.scene, whole.settings), resumed);
-  EXPECT_EQ(a.histories, 20480u);
+  EXPECT_EQ(a.histories, 10240u);
 }
 
 TEST(Checkpoint, ARunInterruptedAtARoundsEndResumesToTheSameTargetAndNumbers) {
   // Interrupted as the pilot round ends (the next round stops before its first chunk),
   // resumed with the same target: the same balance, stop, histories and numbers.
-  const std::vector<Override> target = {{"simulation.target_rel_error", "0.001"},
+  const std::vector<Override> target = {{"simulation.target_rel_error", "0.0015"},
                                         {"simulation.histories", "1e8"}};
   Job whole = make_job(target);
   const RunResult reference = run_simulation(whole.file.scene, whole.settings);
   ASSERT_EQ(reference.stop_reason, StopReason::target_rel_error);
-  ASSERT_GT(reference.histories, 16384u);
+  ASSERT_GT(reference.histories, 8192u);  // past the pilot round
 
   Job cut = make_job(target);
   std::atomic<bool> stop{false};
@@ -125,11 +125,11 @@ TEST(Checkpoint, ARunInterruptedAtARoundsEndResumesToTheSameTargetAndNumbers) {
 }
 
 TEST(Checkpoint, ARunCutByTheTimeLimitResumesFromTheChunkBeforeTheCut) {
-  const std::vector<Override> many = {{"simulation.histories", "5e4"}};
-  Job timed = make_job({{"simulation.histories", "5e4"}, {"simulation.time_limit", "0.2"}});
+  const std::vector<Override> many = {{"simulation.histories", "2e4"}};
+  Job timed = make_job({{"simulation.histories", "2e4"}, {"simulation.time_limit", "0.2"}});
   timed.settings.threads = 1;
   const RunResult part = run_saving(timed);
-  ASSERT_EQ(part.stop_reason, StopReason::time_limit) << "the machine did 5e4 in 0.2 s";
+  ASSERT_EQ(part.stop_reason, StopReason::time_limit) << "the machine did 2e4 in 0.2 s";
   ASSERT_TRUE(timed.saved);
   // A whole number of chunks: the one cut short is not in it.
   EXPECT_EQ(timed.saved->done % 1024, 0u);

@@ -106,13 +106,23 @@ TargetError target_error(const TallyArray& total, const std::vector<std::size_t>
 
 // Buffers beyond one per thread (and one to spare) while they stay small: finished
 // chunks then rarely wait for a free one.
+std::size_t buffer_bytes(const TallyLayout& layout, std::size_t bins) {
+  return bins * (layout.size() * sizeof(SampleSum) + sizeof(PowerSums)) +
+         std::min(bins, TallyArray::kTailBins) * (TallyArray::kTailSize * sizeof(double) + 2);
+}
+
 std::size_t pool_limit(int threads, const TallyLayout& layout, std::size_t bins) {
-  const std::size_t bytes =
-      bins * (layout.size() * sizeof(SampleSum) + sizeof(PowerSums)) +
-      std::min(bins, TallyArray::kTailBins) * (TallyArray::kTailSize * sizeof(double) + 2);
   const std::size_t spare = std::min<std::size_t>(
-      threads + 1, (std::size_t(256) << 20) / std::max<std::size_t>(bytes, 1));
+      threads + 1, (std::size_t(256) << 20) / std::max<std::size_t>(buffer_bytes(layout, bins), 1));
   return static_cast<std::size_t>(threads) + 1 + spare;
+}
+
+// The root's buffers for chunks received ahead of the merge: two per other rank, in at
+// most 256 MB (and at least two).
+std::size_t remote_pool_limit(int ranks, const TallyLayout& layout, std::size_t bins) {
+  const std::size_t fit =
+      (std::size_t(256) << 20) / std::max<std::size_t>(buffer_bytes(layout, bins), 1);
+  return std::max<std::size_t>(2, std::min<std::size_t>(2 * (ranks - 1), fit));
 }
 
 std::vector<std::size_t> target_bins(const Scene& scene, const SimulationSettings& sim) {
@@ -324,7 +334,7 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   const double earlier_seconds = state.seconds;  // the sittings before this one
   ChunkMerger merger(layout, n_tally, pool_limit(threads, layout, n_tally), total, counters,
                      history, trace_start, team, static_cast<bool>(settings.checkpoint),
-                     pool_limit(2 * (team.size() - 1), layout, n_tally));
+                     remote_pool_limit(team.size(), layout, n_tally));
   merger.set_merged(state.done);
   merger.start_round(state.round_start, 0, static_cast<std::size_t>(state.round_merged));
   std::vector<HistoryScores> scratch(threads, blank);
