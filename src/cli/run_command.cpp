@@ -203,7 +203,9 @@ int run(const RunArgs& a) {
       check_output_folder(checkpoint_path, inputs);
     }
     settings = a.options.run_settings(loaded->settings);
-    identity = checkpoint_identity(*loaded, a.options.overrides(), settings.simulation);
+    // It reads every input file again: only for a run that checkpoints.
+    if (!checkpoint_path.empty())
+      identity = checkpoint_identity(*loaded, a.options.overrides(), settings.simulation);
     if (team.root() && !a.resume.empty()) {
       resumed.emplace(run_layout(settings.simulation), run_bins(loaded->scene));
       try {
