@@ -53,7 +53,7 @@ inline RunResult run(const SceneFile& f, EstimatorKind k, std::uint64_t historie
   RunSettings s;
   s.simulation = f.settings;
   s.simulation.estimator = k;
-  s.simulation.histories = histories;
+  s.simulation.histories = statistical_histories(histories);
   return run_simulation(f.scene, s);
 }
 

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <numbers>
 #include <vector>
@@ -49,9 +51,23 @@ struct Traced {
   }
 };
 
-// Traces histories 0 .. n-1 of `seed` through estimator `kind` and tallies them.
+// The histories a statistical test traces when it asks for n. A sanitizer build runs 4-5
+// times slower and is there to find memory errors and undefined behaviour, which do not need
+// fine errors bars: it traces a quarter (at least 1024). The tests' tolerances are the runs'
+// own standard errors, so they stay 4-sigma tests, only wider ones.
+inline std::uint64_t statistical_histories(std::uint64_t n) {
+#ifdef STOKESLUX_SANITIZED_TESTS
+  return std::max<std::uint64_t>(std::min<std::uint64_t>(n, 1024), n / 4);
+#else
+  return n;
+#endif
+}
+
+// Traces histories 0 .. statistical_histories(n) - 1 of `seed` through estimator `kind`
+// and tallies them.
 inline Traced trace(const Scene& scene, EstimatorKind kind, const TransportOptions& options,
                     std::uint64_t n, std::uint64_t seed) {
+  n = statistical_histories(n);
   const LocalPart local = kind == EstimatorKind::local      ? LocalPart::whole
                           : kind == EstimatorKind::complete ? LocalPart::separate
                                                             : LocalPart::none;

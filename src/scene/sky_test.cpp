@@ -1,0 +1,131 @@
+// The sky's luminance, polarization and sampling (scene/sky.h) against formulas evaluated
+// here, independently of the sky's own quadrature and tables.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "core/rng.h"
+#include "scene/sky.h"
+
+namespace stokeslux {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+const Vec3 kUp{0, 0, 1};
+
+// Towards azimuth az (degrees from north = +y through east = +x) at altitude alt.
+Vec3 towards(double az, double alt) {
+  const double a = az * kPi / 180, h = alt * kPi / 180;
+  return {std::cos(h) * std::sin(a), std::cos(h) * std::cos(a), std::sin(h)};
+}
+
+// Horizontal illuminance / L_z of a CIE general sky by a fine midpoint rule in zenith angle
+// and azimuth, from the standard's formulas written out again.
+double general_sky_ratio(int type, double sun_altitude) {
+  const CieSkyParameters p = cie_sky_parameters(type);
+  const Vec3 sun = towards(180, sun_altitude);
+  const double zs = (90 - sun_altitude) * kPi / 180;
+  const auto f = [&](double chi) {
+    return 1 + p.c * (std::exp(p.d * chi) - std::exp(p.d * kPi / 2)) +
+           p.e * std::cos(chi) * std::cos(chi);
+  };
+  const auto phi = [&](double z) { return 1 + p.a * std::exp(p.b / std::cos(z)); };
+  const int nz = 300, na = 600;
+  double sum = 0;
+  for (int i = 0; i < nz; ++i) {
+    const double z = (i + 0.5) / nz * kPi / 2;
+    for (int j = 0; j < na; ++j) {
+      const double az = (j + 0.5) / na * 360;
+      const double chi = std::acos(std::clamp(dot(towards(az, 90 - z * 180 / kPi), sun), -1.0, 1.0));
+      sum += f(chi) * phi(z) * std::cos(z) * std::sin(z);
+    }
+  }
+  return sum * (kPi / 2 / nz) * (2 * kPi / na) / (f(zs) * phi(0));
+}
+
+TEST(Sky, HorizontalIlluminanceOverZenithLuminance) {
+  SkySettings s;
+  s.zenith_luminance = 1000;
+  s.model = SkyModel::uniform;
+  EXPECT_NEAR(Sky(s).horizontal_illuminance(), kPi * 1000, 0.01);
+  s.model = SkyModel::cie_overcast;  // Moon and Spencer: 7 pi / 9
+  EXPECT_NEAR(Sky(s).horizontal_illuminance(), 7 * kPi / 9 * 1000, 0.01);
+  s.model = SkyModel::cie_general;
+  for (double altitude : {15.0, 45.0})
+    for (int type = 1; type <= 15; ++type) {
+      s.cie_type = type;
+      s.sun = towards(180, altitude);
+      const double expected = general_sky_ratio(type, altitude);
+      EXPECT_NEAR(Sky(s).relative_horizontal_illuminance(), expected, 2e-4 * expected)
+          << "type " << type << ", sun at " << altitude;
+    }
+  // Type 5 has neither gradation nor indicatrix: a uniform sky.
+  s.cie_type = 5;
+  EXPECT_NEAR(Sky(s).relative_horizontal_illuminance(), kPi, 1e-4);
+}
+
+TEST(Sky, RayleighPolarizationInTheFrameOfTheVertical) {
+  SkySettings s;
+  s.zenith_luminance = 1;
+  s.sun = towards(180, 30);  // south, 30 degrees up
+  s.dop_max = 0.75;
+  const Sky sky(s);
+  struct Case {
+    double az, alt;
+    double degree;   // dop_max sin^2 g / (1 + cos^2 g)
+    double angle;    // of the field from the projected vertical, towards y = d x vertical
+  };
+  // At the zenith (g = 60 degrees) the field lies east-west; due east on the horizon
+  // (g = 90) it is tilted 30 degrees from the vertical; due north near the horizon
+  // (g = 150) it is horizontal.
+  const double g60 = 0.75 * 0.75 / 1.25, g150 = 0.75 * 0.25 / 1.75;
+  const Case cases[] = {{90, 1e-9, 0.75, 30}, {0, 1e-9, g150, 90}, {180, 30, 0, 0}};
+  for (const Case& c : cases) {
+    const Vec3 w = towards(c.az, c.alt);
+    const Stokes st = sky.stokes(w, 2.0).in_frame(perpendicular_to(-w, kUp));
+    EXPECT_NEAR(st.L[0], 2.0, 1e-12);
+    EXPECT_NEAR(std::hypot(st.L[1], st.L[2]) / st.L[0], c.degree, 1e-9) << c.az;
+    EXPECT_NEAR(st.L[3], 0, 1e-12);
+    if (c.degree > 0) {
+      const double angle = 0.5 * std::atan2(st.L[2], st.L[1]) * 180 / kPi;
+      EXPECT_NEAR(std::remainder(angle - c.angle, 180.0), 0, 1e-6) << c.az;
+    }
+  }
+  // The zenith, in the frame of east: the field along east, S1 = +P L.
+  const Stokes z = sky.stokes(kUp, 1.0).in_frame({1, 0, 0});
+  EXPECT_NEAR(z.L[1], g60, 1e-9);
+  EXPECT_NEAR(z.L[2], 0, 1e-9);
+  // Below the horizon: nothing.
+  EXPECT_EQ(sky.radiance(towards(0, -5)), 0);
+}
+
+TEST(Sky, SampledDirectionsFollowTheirDensity) {
+  SkySettings s;
+  s.model = SkyModel::cie_general;
+  s.cie_type = 12;
+  s.sun = towards(200, 35);
+  s.zenith_luminance = 5000;
+  const Sky sky(s);
+  Rng rng(3, 0);
+  const int n = 200000;
+  double sum = 0, sum2 = 0;
+  for (int i = 0; i < n; ++i) {
+    double pdf;
+    const double u1 = rng.uniform(), u2 = rng.uniform();
+    const Vec3 w = sky.sample(u1, u2, pdf);
+    ASSERT_GT(pdf, 0);
+    ASSERT_GT(dot(w, kUp), 0);
+    EXPECT_NEAR(sky.pdf(w), pdf, 1e-9 * pdf);
+    const double x = sky.radiance(w) * dot(w, kUp) / pdf;
+    sum += x;
+    sum2 += x * x;
+  }
+  const double mean = sum / n, err = std::sqrt((sum2 / n - mean * mean) / n);
+  EXPECT_NEAR(mean, sky.horizontal_illuminance(), 4 * err);
+  EXPECT_LT(err, 0.01 * mean);  // the table follows the luminance closely
+}
+
+}  // namespace
+}  // namespace stokeslux
