@@ -22,6 +22,19 @@ std::string light_table(const Scene& scene) {
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     const LightReport r = describe_light(scene.lights[i]);
     s += fmt::format("light {} {}", i, r.kind);
+    if (r.daylight) {
+      if (!r.model.empty())
+        s += fmt::format(" ({}, zenith {:.6g} cd/m^2, dop_max {:.3g})", r.model, r.zenith_luminance,
+                         r.dop_max);
+      else
+        s += fmt::format(" (direct normal {:.6g} lx)", r.normal_illuminance);
+      if (r.sun_known)
+        s += fmt::format(", sun at azimuth {:.2f} altitude {:.2f} deg", r.sun_azimuth,
+                         r.sun_altitude);
+      s += fmt::format(", unobstructed horizontal illuminance {:.6g} lx\n",
+                       r.horizontal_illuminance);
+      continue;
+    }
     if (r.file) {
       const PhotometricInfo& f = *r.file;
       s += fmt::format(" {} ({})", std::filesystem::path(f.file).filename().string(), f.format);

@@ -163,6 +163,8 @@ const char* seen_name(GlareSource::Seen s) {
       return "hidden";
     case GlareSource::Seen::dark:
       return "dark";
+    case GlareSource::Seen::daylight:
+      return "daylight (not rated)";
   }
   return "";
 }

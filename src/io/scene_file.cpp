@@ -17,6 +17,7 @@
 #include "io/input_file.h"
 #include "io/mtl_material.h"
 #include "io/obj_file.h"
+#include "io/daylight_input.h"
 #include "io/photometric_file.h"
 #include "scene/light_report.h"
 #include "scene/mirror_model.h"
@@ -64,7 +65,7 @@ class SceneBuilder {
                           "height}} or {{diameter, height}} in m",
                           out.scene.observers.front().name));
     const bool point_like = std::any_of(out.scene.lights.begin(), out.scene.lights.end(),
-                                        [](const Light& l) { return !l.has_area(); });
+                                        [](const Light& l) { return l.point_like(); });
     const EstimatorKind est = out.settings.estimator;
     if (luminance_node_ && (est == EstimatorKind::local || est == EstimatorKind::direct))
       r_.fail(*luminance_node_, "detectors",
@@ -93,7 +94,7 @@ class SceneBuilder {
     // Maintained values (EN 12464-1): every light's flux times the maintenance factor, so
     // every illuminance, luminance and intensity reported is the maintained one.
     for (Light& l : out.scene.lights)
-      l.flux *= out.settings.maintenance_factor;
+      if (!l.at_infinity()) l.flux *= out.settings.maintenance_factor;
     out.scene.build();
     // A light whose flux cannot leave it: mounted above the ceiling, inside a wall, or
     // facing a surface right in front of it.
@@ -495,7 +496,7 @@ class SceneBuilder {
       const std::string path = join("lights", i);
       if (!l.IsMap()) r_.fail(l, path, "expected a map with a 'type'");
       const int type = r_.choice(r_.require(l, path, "type"), join(path, "type"),
-                                 {"disc", "rect", "point", "luminaire"});
+                                 {"disc", "rect", "point", "luminaire", "sky", "sun"});
       // Flux: up to 10^12 lm (a stadium's lighting is 10^8).
       auto flux = [&] {
         const YAML::Node f = r_.require(l, path, "flux");
@@ -535,6 +536,12 @@ class SceneBuilder {
           r_.check_map(l, path, {"type", "position", "flux", "polarization", "opening"});
           light = Light::point(point(l, path, "position"), flux());
           break;
+        case 4:
+          scene.lights.push_back(read_sky_light(r_, l, path));
+          continue;
+        case 5:
+          scene.lights.push_back(read_sun_light(r_, l, path));
+          continue;
         default: {
           r_.check_map(l, path,
                        {"type", "file", "position", "rotate", "flux", "polarization", "opening"});
@@ -565,7 +572,7 @@ class SceneBuilder {
       }
       if (l["polarization"]) polarization(l["polarization"], join(path, "polarization"), light);
       if (l["opening"]) light.opening = opening(l["opening"], join(path, "opening"));
-      if (!light.has_area() && light.opening.empty() && !dark_light_) dark_light_ = {l, path};
+      if (light.point_like() && light.opening.empty() && !dark_light_) dark_light_ = {l, path};
       scene.lights.push_back(light);
     }
   }

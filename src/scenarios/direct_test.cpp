@@ -39,7 +39,7 @@ std::vector<Override> with_radius(double r, std::vector<Override> o) {
 TEST(Direct, FirstFlightsMatchTheDiscAveragedDirectIlluminance) {
   // A large receiving disc makes the bias (about -1 %) larger than the error bars.
   const SceneFile f = paper_room(with_radius(0.1, {{"materials.wall.specular_fraction", "0"}}));
-  const RunResult r = run(f, EstimatorKind::direct, 1000000);
+  const RunResult r = testing::run_unscaled(f, EstimatorKind::direct, 1000000);
   int biased = 0;
   for (std::size_t i = 0; i < r.detectors.size(); ++i) {
     const Vec3 p = f.scene.detectors[i].position;

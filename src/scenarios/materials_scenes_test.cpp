@@ -203,7 +203,7 @@ simulation: {seed: 5}
 )";
   const SceneFile f = load_scene_text(text, "slab");
   for (EstimatorKind k : {EstimatorKind::complete, EstimatorKind::backward}) {
-    const RunResult r = run(f, k, 200000);
+    const RunResult r = run_unscaled(f, k, 200000);
     for (int i = 0; i < 2; ++i) {
       const double x = i == 0 ? 0.3 : 0.8;
       const double pol = slab_reference(x, 0.15, 1000, true);

@@ -119,7 +119,7 @@ simulation: {{seed: 12}}
   const double pol = two_plate_reference(g, true, L), scalar = two_plate_reference(g, false, L);
   EXPECT_NEAR(pol / scalar, expected_ratio, 0.05 * expected_ratio) << name;
   for (EstimatorKind k : {EstimatorKind::complete, EstimatorKind::backward}) {
-    const RunResult r = run(f, k, 1500000);
+    const RunResult r = testing::run_unscaled(f, k, 1500000);
     const DetectorResult& d = r.detectors[0];
     const std::string what = name + " " + estimator_name(k);
     // The reflected part: the detector may also see the light directly.

@@ -49,11 +49,20 @@ inline RunResult run(const SceneFile& f, int threads = 2) {
   return run_simulation(f.scene, s);
 }
 
+// n histories (statistical_histories(n) in a sanitizer build).
 inline RunResult run(const SceneFile& f, EstimatorKind k, std::uint64_t histories) {
   RunSettings s;
   s.simulation = f.settings;
   s.simulation.estimator = k;
   s.simulation.histories = statistical_histories(histories);
+  return run_simulation(f.scene, s);
+}
+// Exactly n histories, in every build: for tests that demand a precision.
+inline RunResult run_unscaled(const SceneFile& f, EstimatorKind k, std::uint64_t histories) {
+  RunSettings s;
+  s.simulation = f.settings;
+  s.simulation.estimator = k;
+  s.simulation.histories = histories;
   return run_simulation(f.scene, s);
 }
 

@@ -32,6 +32,11 @@ GlareView glare_view(const Scene& scene, const GlareObserver& o) {
     const Light& light = scene.lights[i];
     GlareSource g;
     g.light = static_cast<int>(i);
+    if (light.at_infinity()) {
+      g.seen = GlareSource::Seen::daylight;
+      out.sources.push_back(g);
+      continue;
+    }
     const Vec3 to_eye = eye.position - light.center;
     g.distance = length(to_eye);
     const Vec3 w = to_eye / g.distance;  // leaving the light towards the eye

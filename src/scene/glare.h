@@ -30,7 +30,8 @@ void view_angles(const Vec3& to_source, const Vec3& view, const Vec3& up, double
 struct GlareSource {
   int light = 0;
   // counted: in front of the eye, visible, emitting towards it; the others add nothing.
-  enum class Seen { counted, behind_eye, hidden, dark } seen = Seen::counted;
+  // daylight: a light at infinity (sky, sun), which the rating (of luminaires) leaves out.
+  enum class Seen { counted, behind_eye, hidden, dark, daylight } seen = Seen::counted;
   double distance = 0;        // m, eye to the light's centre
   double sigma = 0, tau = 0;  // degrees (view_angles)
   double luminance = 0;       // cd/m^2 towards the eye, through any thin sheets

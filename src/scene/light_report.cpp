@@ -1,7 +1,11 @@
 #include "scene/light_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
+
+#include <fmt/format.h>
 
 #include "core/rng.h"
 
@@ -49,12 +53,55 @@ const char* light_kind_name(LightKind kind) {
       return "rect";
     case LightKind::point:
       return "point";
+    case LightKind::sky:
+      return "sky";
+    case LightKind::sun:
+      return "sun";
     default:
       return "luminaire";
   }
 }
 
+void azimuth_altitude(const Vec3& d, const Vec3& north, const Vec3& up, double& azimuth,
+                      double& altitude) {
+  const Vec3 east = cross(north, up);
+  altitude = std::asin(std::clamp(dot(d, up), -1.0, 1.0)) / kDeg;
+  azimuth = std::atan2(dot(d, east), dot(d, north)) / kDeg;
+  if (azimuth < 0) azimuth += 360;
+}
+
+namespace {
+
+LightReport describe_daylight(const Light& light) {
+  LightReport r;
+  r.kind = light_kind_name(light.kind);
+  r.flux = light.flux;
+  r.daylight = true;
+  r.horizontal_illuminance = light.horizontal_illuminance();
+  std::optional<Vec3> sun;
+  if (light.kind == LightKind::sky) {
+    const SkySettings& s = light.sky->settings();
+    r.model = s.model == SkyModel::uniform        ? "uniform"
+              : s.model == SkyModel::cie_overcast ? "cie_overcast"
+                                                  : fmt::format("cie_general {}", s.cie_type);
+    r.zenith_luminance = s.zenith_luminance;
+    r.dop_max = s.dop_max;
+    sun = s.sun;
+  } else {
+    r.normal_illuminance = light.normal_illuminance;
+    sun = light.sun_direction;
+  }
+  if (sun) {
+    r.sun_known = true;
+    azimuth_altitude(*sun, light.north, light.up, r.sun_azimuth, r.sun_altitude);
+  }
+  return r;
+}
+
+}  // namespace
+
 LightReport describe_light(const Light& light) {
+  if (light.at_infinity()) return describe_daylight(light);
   LightReport r;
   r.kind = light_kind_name(light.kind);
   r.flux = light.flux;
@@ -86,6 +133,9 @@ LightReport describe_light(const Light& light) {
       r.i_max = light.flux / (4 * std::numbers::pi);
       r.i_max_direction = axis;
       break;
+    case LightKind::sky:
+    case LightKind::sun:
+      break;  // describe_daylight
     case LightKind::luminaire: {
       const Photometry& p = *light.photometry;
       r.file = p.info;
@@ -116,6 +166,8 @@ LightReport describe_light(const Light& light) {
 
 double blocked_fraction(const Scene& scene, int index, int samples) {
   const Light& light = scene.lights[index];
+  // Daylight falling on a building's outside is no mistake.
+  if (light.at_infinity()) return 0;
   int body = -1;
   for (std::size_t p = 0; p < scene.primitives.size(); ++p)
     if (scene.primitives[p].light == index) body = static_cast<int>(p);

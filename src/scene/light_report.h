@@ -33,7 +33,19 @@ struct LightReport {
   double i_max_c = 0, i_max_gamma = 0;  // degrees, the peak's direction in the file's angles
   // Area lights: emitting area (m^2), luminance (cd/m^2), extents (m; disc: the diameter).
   double area = 0, luminance = 0, size_u = 0, size_v = 0;
+  // Lights at infinity (sky, sun): no beam. The unobstructed horizontal illuminance (lx),
+  // the sky's model, zenith luminance and dop_max, the sun's direct normal illuminance, and
+  // the sun's position (degrees; azimuth from north through east) where it is known.
+  bool daylight = false;
+  std::string model;
+  double horizontal_illuminance = 0, zenith_luminance = 0, dop_max = 0, normal_illuminance = 0;
+  bool sun_known = false;
+  double sun_azimuth = 0, sun_altitude = 0;
 };
+
+// Azimuth (from north through east) and altitude in degrees of unit direction d.
+void azimuth_altitude(const Vec3& d, const Vec3& north, const Vec3& up, double& azimuth,
+                      double& altitude);
 
 LightReport describe_light(const Light& light);
 // "disc", "rect", "point" or "luminaire" (the scene file's type), without the report's work.

@@ -52,6 +52,74 @@ Light Light::luminaire(const Vec3& position, const Vec3& local_x, const Vec3& lo
   return l;
 }
 
+Light Light::sky_light(std::shared_ptr<const Sky> sky) {
+  Light l;
+  l.kind = LightKind::sky;
+  l.up = sky->settings().up;
+  l.sky = std::move(sky);
+  return l;
+}
+
+Light Light::sun_light(const Vec3& direction, double direct_normal_illuminance, const Vec3& up) {
+  Light l;
+  l.kind = LightKind::sun;
+  l.sun_direction = normalize(direction);
+  l.up = normalize(up);
+  const double radius = kSunHalfAngleDegrees * std::numbers::pi / 180;
+  l.sun_cos_radius = std::cos(radius);
+  l.normal_illuminance = direct_normal_illuminance;
+  // E_n = L times the disc's projected solid angle seen face on, pi sin^2(radius).
+  l.sun_radiance = direct_normal_illuminance / (std::numbers::pi * std::sin(radius) * std::sin(radius));
+  orthonormal_basis(l.sun_direction, l.u_axis, l.v_axis);
+  return l;
+}
+
+double Light::radiance_from(const Vec3& w) const {
+  if (!(dot(w, up) > 0)) return 0;  // below the horizon: the earth
+  if (kind == LightKind::sky) return sky->radiance(w);
+  return dot(w, sun_direction) >= sun_cos_radius ? sun_radiance : 0;
+}
+
+Vec3 Light::sample_incoming(double u1, double u2, double& pdf) const {
+  if (kind == LightKind::sky) return sky->sample(u1, u2, pdf);
+  // Uniform over the sun's cone of solid angle 2 pi (1 - cos radius).
+  const double z = 1 - u1 * (1 - sun_cos_radius), r = std::sqrt(std::max(0.0, 1 - z * z));
+  const double phi = 2 * std::numbers::pi * u2;
+  pdf = 1 / (2 * std::numbers::pi * (1 - sun_cos_radius));
+  return r * std::cos(phi) * u_axis + r * std::sin(phi) * v_axis + z * sun_direction;
+}
+
+double Light::pdf_incoming(const Vec3& w) const {
+  if (kind == LightKind::sky) return sky->pdf(w);
+  return dot(w, sun_direction) >= sun_cos_radius
+             ? 1 / (2 * std::numbers::pi * (1 - sun_cos_radius))
+             : 0;
+}
+
+double Light::radiance_integral() const {
+  if (kind == LightKind::sky) return sky->settings().zenith_luminance * sky->relative_integral();
+  return sun_radiance * 2 * std::numbers::pi * (1 - sun_cos_radius);
+}
+
+double Light::horizontal_illuminance() const {
+  if (kind == LightKind::sky) return sky->horizontal_illuminance();
+  // The disc's projected solid angle on the horizontal is pi sin^2(radius) sin(altitude)
+  // while all of it is above the horizon; a sun partly set is integrated numerically.
+  const double s = dot(sun_direction, up);
+  const double sin_r = std::sqrt(1 - sun_cos_radius * sun_cos_radius);
+  if (s >= sin_r) return normal_illuminance * s;
+  if (s <= -sin_r) return 0;
+  double sum = 0;
+  const int n = 400;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      double pdf;
+      const Vec3 w = sample_incoming((i + 0.5) / n, (j + 0.5) / n, pdf);
+      sum += radiance_from(w) * std::max(0.0, dot(w, up)) / pdf;
+    }
+  return sum / (n * n);
+}
+
 double LuminousOpening::projected_area(const Vec3& d) const {
   const double side = std::sqrt(d.x * d.x + d.y * d.y);
   if (round) return std::numbers::pi / 4 * width * width * std::fabs(d.z) + width * height * side;
@@ -100,6 +168,16 @@ Vec3 Light::sample_direction(double u1, double u2, double& weight) const {
       const Vec3 d = photometry->sample(u1, u2, weight);
       return d.x * u_axis + d.y * v_axis + d.z * normal;
     }
+    case LightKind::sky:
+    case LightKind::sun: {
+      // Lights at infinity: the direction of travel, weighted by radiance / (pdf x integral)
+      // (1 where the sampling follows the radiance exactly).
+      double pdf;
+      const Vec3 w = sample_incoming(u1, u2, pdf);
+      const double total = radiance_integral();
+      weight = pdf > 0 && total > 0 ? radiance_from(w) / (pdf * total) : 0;
+      return -w;
+    }
   }
   return normal;
 }
@@ -117,6 +195,9 @@ double Light::emission_kernel(const Vec3& w) const {
       const Vec3 local{dot(w, u_axis), dot(w, v_axis), dot(w, normal)};
       return photometry->intensity(local) / photometry->flux();
     }
+    case LightKind::sky:
+    case LightKind::sun:
+      return 0;  // no point emits towards a detector: a light at infinity is a direction
   }
   return 0;
 }

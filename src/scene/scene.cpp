@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+
+#include "core/sampling.h"
 
 namespace stokeslux {
 
@@ -28,10 +31,27 @@ LightPoint Scene::sample_light_point(double u_light, double u1, double u2) const
   LightPoint p;
   p.light = pick_light(u_light);
   const Light& l = lights[p.light];
+  if (l.at_infinity()) {
+    double pdf;
+    p.infinite = true;
+    p.dir = l.sample_incoming(u1, u2, pdf);
+    p.pdf_dir = light_choice(p.light) * pdf;
+    return p;
+  }
   p.point = l.sample_point(u1, u2);
-  p.delta = !l.has_area();
+  p.delta = l.point_like();
   p.pdf_area = p.delta ? light_choice(p.light) : light_pdf_area(p.light);
   return p;
+}
+
+Vec3 Scene::infinite_emission_point(const Vec3& d, double u1, double u2) const {
+  Vec3 a, b;
+  orthonormal_basis(d, a, b);
+  double x, y;
+  sample_unit_disc(u1, u2, x, y);
+  // The disc touches the sphere on the light's side: every ray from it along d that meets
+  // the sphere starts outside it.
+  return bound_center - bound_radius * d + bound_radius * (x * a + y * b);
 }
 
 double Scene::area_flux() const {
@@ -148,7 +168,7 @@ void Scene::build() {
   std::vector<Vec3> fixed;
   mirror_point_slot.assign(lights.size(), -1);
   for (std::size_t i = 0; i < lights.size(); ++i)
-    if (!lights[i].has_area()) {
+    if (lights[i].point_like()) {
       mirror_point_slot[i] = static_cast<int>(fixed.size());
       fixed.push_back(lights[i].center);
     }
@@ -171,6 +191,47 @@ void Scene::build() {
   }
   if (!mirror_tree.prepare_points(fixed, 1000000, bounded ? &lo : nullptr, bounded ? &hi : nullptr))
     mirror_point_slot.assign(lights.size(), -1);
+  bound_lights_at_infinity();
+}
+
+void Scene::bound_lights_at_infinity() {
+  infinite_lights.clear();
+  for (std::size_t i = 0; i < lights.size(); ++i)
+    if (lights[i].at_infinity()) infinite_lights.push_back(static_cast<int>(i));
+  if (infinite_lights.empty()) return;
+  // The bounding sphere: the centre of the box of everything, the farthest point's distance.
+  Vec3 lo{kInfinity, kInfinity, kInfinity}, hi = -lo;
+  const auto extend = [&](const Vec3& p, double r) {
+    lo = {std::min(lo.x, p.x - r), std::min(lo.y, p.y - r), std::min(lo.z, p.z - r)};
+    hi = {std::max(hi.x, p.x + r), std::max(hi.y, p.y + r), std::max(hi.z, p.z + r)};
+  };
+  for (const Primitive& p : primitives)
+    extend(p.center, p.kind == ShapeKind::rect ? std::hypot(p.half_u, p.half_v) : p.radius);
+  for (const TriangleMesh& m : meshes)
+    for (const Vec3& v : m.vertices)
+      extend(v, 0);
+  for (const PointDetector& d : detectors)
+    extend(d.position, 0);
+  for (const Light& l : lights)
+    if (l.point_like()) extend(l.center, 0);
+  if (!(lo.x <= hi.x)) lo = hi = {0, 0, 0};
+  bound_center = 0.5 * (lo + hi);
+  double r = 0;
+  for (const Primitive& p : primitives)
+    r = std::max(r, length(p.center - bound_center) +
+                        (p.kind == ShapeKind::rect ? std::hypot(p.half_u, p.half_v) : p.radius));
+  for (const TriangleMesh& m : meshes)
+    for (const Vec3& v : m.vertices)
+      r = std::max(r, length(v - bound_center));
+  // A detector counts with its disc (the direct estimator's paths cross it).
+  for (const PointDetector& d : detectors)
+    r = std::max(r, length(d.position - bound_center) + d.radius);
+  for (const Light& l : lights)
+    if (l.point_like()) r = std::max(r, length(l.center - bound_center));
+  // A margin, and at least a millimetre (a scene of one detector).
+  bound_radius = std::max(1e-3, r * (1 + 1e-6) + 1e-6);
+  for (int i : infinite_lights)
+    lights[i].flux = std::numbers::pi * bound_radius * bound_radius * lights[i].radiance_integral();
 }
 
 double Scene::mirror_distance(const MirrorPlane& f, const Ray& ray, double t_max,

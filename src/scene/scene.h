@@ -30,6 +30,11 @@ struct LightPoint {
   double pdf_area = 0;  // per square metre, including the choice of the light; for a
                         // point-like light (delta) the probability of choosing it
   bool delta = false;   // a point-like light: no area, nothing to hit
+  // A light at infinity: `dir` is the unit direction towards it and pdf_dir its density
+  // per steradian (the choice included); `point` is unset (Scene::far_point).
+  bool infinite = false;
+  Vec3 dir;
+  double pdf_dir = 0;
 };
 
 // An axis-aligned box whose six faces are the primitives first to first + 5. No segment
@@ -65,6 +70,11 @@ struct Scene {
   // Per light, its point's index in the tree's prepared points (-1: area light, or none).
   std::vector<int> mirror_point_slot;
   bool has_sheets = false;  // some material has a null (direction-preserving) lobe
+  // A sphere holding every surface, light body and detector (build()): lights at infinity
+  // start their histories on its disc, and their shadow rays end beyond it.
+  Vec3 bound_center;
+  double bound_radius = 1;
+  std::vector<int> infinite_lights;  // the indices of the lights at infinity (build())
 
   // Distance along `ray` to mirror plane f within (0, t_max) where the plane's surface is
   // (inside its rect or disc, or in one of its triangles), kInfinity if none; `primitive`
@@ -73,6 +83,8 @@ struct Scene {
 
   // Prepares the ray queries: call once the geometry is complete.
   void build();
+  // The bounding sphere and the lights at infinity's fluxes across its disc (in build()).
+  void bound_lights_at_infinity();
   std::vector<Light> lights;
   std::vector<PointDetector> detectors;  // grid points included
   std::vector<DetectorGrid> grids;
@@ -88,6 +100,18 @@ struct Scene {
   // The area density sample_light_point() has at a point of light `i`.
   double light_pdf_area(int i) const { return light_choice(i) / lights[i].area(); }
   double light_choice(int i) const { return lights[i].flux / total_flux(); }
+  // Light i at infinity: the density per steradian with which sample_light_point() picks
+  // it and then direction w (towards it).
+  double infinite_pdf(int i, const Vec3& w) const {
+    return light_choice(i) * lights[i].pdf_incoming(w);
+  }
+  // A point far along unit direction w from x, beyond every surface (a shadow ray's end).
+  Vec3 far_point(const Vec3& x, const Vec3& w) const {
+    return x + (2 * bound_radius + length(x - bound_center) + 1) * w;
+  }
+  // Where a history from a light at infinity starts, travelling along unit d: a uniform
+  // point of the bounding sphere's disc facing the light (area pi R^2), outside the sphere.
+  Vec3 infinite_emission_point(const Vec3& d, double u1, double u2) const;
   // The flux of the area lights alone, and a point on one of them chosen in proportion to
   // it (pdf_area per square metre, the choice included): the mirror-image connections'
   // own light sampling.

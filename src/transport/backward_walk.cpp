@@ -21,6 +21,8 @@ void BackwardWalker::walk(WalkStateT<I> s, Rng& rng, WalkScore& score,
     if (!hit.found()) {
       ++counters.leaked;
       log_path_event("left the scene (detector walk)", s.origin + s.dir);
+      // Towards the lights at infinity (no mirror images of them: an escape always counts).
+      if (!scene_.infinite_lights.empty()) add_escape(s, score, counters);
       return;
     }
     // A short chain of planar specular reflections since the last connecting point belongs

@@ -88,7 +88,7 @@ class BackwardWalker {
     if (scene.mirrors.empty()) return false;
     if (options.specular_chain_depth >= 1) return true;
     for (const Light& l : scene.lights)
-      if (!l.has_area()) return true;
+      if (l.point_like()) return true;
     return false;
   }
 
@@ -134,6 +134,17 @@ class BackwardWalker {
   void connect_via_mirrors(const Vec3& x, int primitive, const Vec3& n, Response&& response,
                            Rng& rng, WalkScore& score, double reweight, PathCounters& counters,
                            Images which = Images::all) const;
+
+  // Next-event estimation's connection to a light at infinity along lp.dir (a shadow ray
+  // beyond the bounding sphere, through thin sheets), MIS against the walk's own direction.
+  template <class I, class Response, class Pdf>
+  void connect_to_infinite_light(const Vec3& x, int primitive, const Vec3& n, Response&& response,
+                                 Pdf&& pdf_of, const LightPoint& lp, WalkScore& score,
+                                 double reweight, PathCounters& counters) const;
+  // A walk that left the scene along s.dir: the lights at infinity it sees there, each by
+  // MIS against next-event estimation's choice of it (full weight after a delta lobe).
+  template <class I>
+  void add_escape(const WalkStateT<I>& s, WalkScore& score, PathCounters& counters) const;
 
   static constexpr int kMaxChain = 4;
 
@@ -192,6 +203,10 @@ void BackwardWalker::connect_to_sampled_light(const Vec3& x, int primitive, cons
   const LightPoint lp = scene_.sample_light_point(u_light, u1, u2);
   if (area_only && lp.delta) return;
   const Light& light = scene_.lights[lp.light];
+  if (lp.infinite) {
+    connect_to_infinite_light<I>(x, primitive, n, response, pdf_of, lp, score, reweight, counters);
+    return;
+  }
   Vec3 w = x - lp.point;  // the light's direction of travel
   const double d2 = length_squared(w);
   if (d2 == 0) return;
@@ -220,6 +235,55 @@ void BackwardWalker::connect_to_sampled_light(const Vec3& x, int primitive, cons
   score.scalar += scalar;
   score.reweighted += scalar * reweight;
   score.credit(lp.light, options_.polarized ? pol : scalar);
+}
+
+template <class I, class Response, class Pdf>
+void BackwardWalker::connect_to_infinite_light(const Vec3& x, int primitive, const Vec3& n,
+                                               Response&& response, Pdf&& pdf_of,
+                                               const LightPoint& lp, WalkScore& score,
+                                               double reweight, PathCounters& counters) const {
+  const Light& light = scene_.lights[lp.light];
+  const double radiance = light.radiance_from(lp.dir);
+  if (!(radiance > 0) || !(lp.pdf_dir > 0)) return;
+  const Vec3 w = -lp.dir;  // the light's direction of travel
+  I imp;
+  double imp_scalar = 0;
+  response(w, imp, imp_scalar);
+  if (imp.first() == 0 && imp_scalar == 0) return;
+  ++counters.shadow_rays;
+  const SegmentTransmission t =
+      scene_.transmission(x, scene_.far_point(x, lp.dir), primitive, true);
+  if (t.blocked) return;
+  ++counters.contributions;
+  // Radiance times the cosine at x over the direction's density (solid angle, the choice
+  // of the light included).
+  const double g = std::fabs(dot(w, n)) / lp.pdf_dir * mis_weight(lp.pdf_dir, pdf_of(w));
+  const double pol =
+      options_.polarized ? score.add_reading(imp, t.apply(light.emitted(w, radiance)), g) : 0;
+  const double scalar = imp_scalar * radiance * g * t.scalar;
+  score.scalar += scalar;
+  score.reweighted += scalar * reweight;
+  score.credit(lp.light, options_.polarized ? pol : scalar);
+}
+
+template <class I>
+void BackwardWalker::add_escape(const WalkStateT<I>& s, WalkScore& score,
+                                PathCounters& counters) const {
+  for (int j : scene_.infinite_lights) {
+    const Light& light = scene_.lights[j];
+    const double radiance = light.radiance_from(s.dir);
+    if (!(radiance > 0)) continue;
+    const double w = s.delta ? 1.0 : mis_weight(s.pdf, scene_.infinite_pdf(j, s.dir));
+    const double pol = options_.polarized
+                           ? score.add_reading(s.pol, light.emitted(-s.dir, radiance), w)
+                           : 0;
+    const double scalar = options_.scalar ? s.scalar * radiance * w : 0;
+    score.scalar += scalar;
+    score.reweighted += scalar * s.reweight;
+    score.credit(j, options_.polarized ? pol : scalar);
+    ++counters.contributions;
+    if (s.from_detector) score.direct += options_.polarized ? pol : scalar;
+  }
 }
 
 template <class I, class Response>
@@ -252,7 +316,7 @@ void BackwardWalker::connect_via_mirrors(const Vec3& x, int primitive, const Vec
   // through specular facets, always at least one deep.
   for (std::size_t li = 0; li < scene_.lights.size() && which != Images::area_lights; ++li) {
     const Light& light = scene_.lights[li];
-    if (light.has_area()) continue;
+    if (!light.point_like()) continue;
     target = {light.center, static_cast<int>(li), 0};
     one_reflection(target,
                    li < scene_.mirror_point_slot.size() ? scene_.mirror_point_slot[li] : -1);

@@ -15,7 +15,7 @@ ExactDirect exact_direct_light(const Scene& scene, const TransportOptions& optio
   PathCounters unused;
   for (std::size_t j = 0; j < scene.lights.size(); ++j) {
     const Light& light = scene.lights[j];
-    if (light.has_area()) continue;
+    if (!light.point_like()) continue;
     e.any = true;
     // The same scores as the local estimate's emission from this light with the whole
     // flux, each light on its own.

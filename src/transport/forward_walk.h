@@ -1,7 +1,9 @@
 #pragma once
 // The forward photon path shared by the local estimate and analog (direct) simulation:
 // a history starts on a light (chosen in proportion to flux, uniform point, cosine-weighted
-// direction, unpolarized weight Q_0 = total flux) and follows the material's sampling from
+// direction, unpolarized weight Q_0 = total flux; a light at infinity: a direction from its
+// radiance, a uniform point of the disc of the scene's bounding sphere facing it, and its
+// polarization there) and follows the material's sampling from
 // collision to collision, the Stokes weight through the interaction step and the scalar
 // weight on the same path, with Russian roulette. The estimators differ only in what they
 // score, given to the walk as callbacks (templates: no indirect call per collision):
@@ -37,10 +39,12 @@ void forward_walk_from(const Scene& scene, const TransportOptions& options,
                        OnSegment&& on_segment, OnCollision&& on_collision) {
   const Light& light = scene.lights[light_index];
   const auto [u1, u2] = draw2(rng);
-  const Vec3 p0 = light.sample_point(u1, u2);
+  Vec3 p0 = light.sample_point(u1, u2);
   double emission_weight;
   const auto [u3, u4] = draw2(rng);
   const Vec3 d0 = light.sample_direction(u3, u4, emission_weight);
+  // A light at infinity: a point of the disc facing it across the scene's bounding sphere.
+  if (light.at_infinity()) p0 = scene.infinite_emission_point(d0, u1, u2);
   int prim = light_primitive[light_index];
   on_emission(p0, prim, light);
   log_path_event("emitted", p0, prim, -1, -1, flux * emission_weight, flux * emission_weight);

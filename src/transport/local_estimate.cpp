@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/rng.h"
 #include "optics/interaction.h"
 #include "transport/detector_scoring.h"
 #include "transport/forward_walk.h"
@@ -102,6 +103,40 @@ void LocalEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& counte
             [&](const Vec3&) { return out; }, pol_on, ratio, scores, counters);
       });
   scores.current_light = -1;
+  if (!scene_.infinite_lights.empty()) score_direct_from_infinity(rng, scores, counters);
+}
+
+void LocalEstimator::score_direct_from_infinity(Rng& rng, HistoryScores& scores,
+                                                PathCounters& counters) const {
+  const bool pol_on = options_.polarized, scalar_on = options_.scalar;
+  const double ratio = options_.reweighted ? 1.0 : 0.0;
+  for (std::size_t k = 0; k < scene_.detectors.size(); ++k) {
+    const PointDetector& det = scene_.detectors[k];
+    if (det.luminance()) continue;  // a pinhole: found by backward walks only
+    for (int j : scene_.infinite_lights) {
+      const Light& light = scene_.lights[j];
+      const auto [u1, u2] = draw2(rng);
+      double pdf;
+      const Vec3 w = light.sample_incoming(u1, u2, pdf);
+      const double cos_det = dot(w, det.normal);
+      if (!(cos_det > 0) || !(pdf > 0)) continue;
+      const double radiance = light.radiance_from(w);
+      if (!(radiance > 0)) continue;
+      ++counters.shadow_rays;
+      const SegmentTransmission t =
+          scene_.transmission(det.position, scene_.far_point(det.position, w), -1, true);
+      if (t.blocked) continue;
+      ++counters.contributions;
+      const double g = cos_det / pdf;
+      const double pol = pol_on ? t.apply(light.emitted(-w, radiance)).L[0] * g : 0;
+      const double scalar = scalar_on ? radiance * g * t.scalar : 0;
+      scores.pol[k] += pol;
+      scores.scalar[k] += scalar;
+      scores.reweighted[k] += scalar * ratio;
+      scores.direct[k] += pol_on ? pol : scalar;
+      scores.add_by_light(k, j, pol_on ? pol : scalar);
+    }
+  }
 }
 
 }  // namespace stokeslux

@@ -15,6 +15,11 @@ class LocalEstimator : public Estimator {
   const ExactDirect* exact_part() const override { return exact_.any ? &exact_ : nullptr; }
 
  private:
+  // The lights at infinity's direct light at every detector: per detector and light, a
+  // direction drawn from the light and a shadow ray (a light at infinity has no point
+  // that could score the detectors as an area light's emission point does).
+  void score_direct_from_infinity(Rng& rng, HistoryScores& scores, PathCounters& counters) const;
+
   const Scene& scene_;
   TransportOptions options_;
   ExactDirect exact_;                 // the point-like lights' direct light, not scored per history

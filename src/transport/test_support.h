@@ -53,11 +53,14 @@ struct Traced {
 
 // The histories a statistical test traces when it asks for n. A sanitizer build runs 4-5
 // times slower and is there to find memory errors and undefined behaviour, which do not need
-// fine errors bars: it traces a quarter (at least 1024). The tests' tolerances are the runs'
-// own standard errors, so they stay 4-sigma tests, only wider ones.
+// fine error bars: beyond 8192 it traces a quarter, at least 8192 (fewer would leave rare
+// paths' errors badly estimated). The tests' tolerances are the runs' own standard errors,
+// so they stay 4-sigma tests, only wider ones; a test that also demands a precision asks
+// for its histories unscaled (run_unscaled).
 inline std::uint64_t statistical_histories(std::uint64_t n) {
 #ifdef STOKESLUX_SANITIZED_TESTS
-  return std::max<std::uint64_t>(std::min<std::uint64_t>(n, 1024), n / 4);
+  constexpr std::uint64_t kLeast = 8192;
+  return n <= kLeast ? n : std::max(kLeast, n / 4);
 #else
   return n;
 #endif
