@@ -211,13 +211,23 @@ std::string results_table(const Scene& scene, const RunResult& r,
   for (std::size_t g = 0; g < r.grids.size(); ++g) {
     const GridResult& m = r.grids[g];
     auto line = [&](const char* what, const GridMetrics& x) {
-      return fmt::format(
-          "  {}: E_avg {} lx, E_min {} lx, E_max {} lx, U0 {}\n", what,
+      std::string l = fmt::format(
+          "  {}: E_avg {} lx, E_min {} lx, E_max {} lx, U0 {}", what,
           format_with_error(x.avg.mean, x.avg.err), format_with_error(x.min.mean, x.min.err),
           format_with_error(x.max.mean, x.max.err), format_with_error(x.u0.mean, x.u0.err));
+      if (x.has_df)
+        l += fmt::format(", DF_avg {} %, DF_median {} %, DF_95 {} %",
+                         format_with_error(x.df_avg.mean, x.df_avg.err),
+                         format_with_error(x.df_median.mean, x.df_median.err),
+                         format_with_error(x.df_95.mean, x.df_95.err));
+      return l + "\n";
     };
-    s += fmt::format("grid {} ({} x {} points):\n", scene.grids[g].name, scene.grids[g].nx,
-                     scene.grids[g].ny);
+    s += fmt::format("grid {} ({} x {} points){}:\n", scene.grids[g].name, scene.grids[g].nx,
+                     scene.grids[g].ny,
+                     r.daylight_reference > 0
+                         ? fmt::format(", daylight factors of {:.6g} lx outside",
+                                       r.daylight_reference)
+                         : std::string());
     if (t.polarized) s += line("with polarization   ", m.pol);
     if (t.scalar) s += line("without polarization", m.scalar);
   }

@@ -24,11 +24,22 @@ std::string grid_csv(const Scene& scene, const RunResult& r, std::size_t g) {
     };
     if (t.polarized) metrics(r.grids[g].pol, "pol");
     if (t.scalar) metrics(r.grids[g].scalar, "scalar");
+    const auto df = [&](const GridMetrics& m, const char* suffix) {
+      if (!m.has_df) return;
+      s += fmt::format(
+          "# DF_avg_{0} DF_avg_{0}_err DF_median_{0} DF_95_{0} (%): {1:.6g} {2:.3g} {3:.6g} "
+          "{4:.6g}\n",
+          suffix, m.df_avg.mean, m.df_avg.err, m.df_median.mean, m.df_95.mean);
+    };
+    if (r.daylight_reference > 0)
+      s += fmt::format("# outside_horizontal_illuminance: {:.9g}\n", r.daylight_reference);
+    if (t.polarized) df(r.grids[g].pol, "pol");
+    if (t.scalar) df(r.grids[g].scalar, "scalar");
   }
   Vec3 lo, hi;
   if (surface_bounds(scene, lo, hi)) s += fmt::format("# scene_box: {} {}\n", v3(lo), v3(hi));
   for (const Light& l : scene.lights)
-    s += fmt::format("# light: {}\n", v3(l.center));
+    if (!l.at_infinity()) s += fmt::format("# light: {}\n", v3(l.center));
   s += "i,j,x,y,z";
   const std::vector<Quantity>& quantities = reported_quantities();
   for (const Quantity& q : quantities)

@@ -52,6 +52,7 @@ nlohmann::ordered_json results_head(const RunResult& r, const std::string& scene
   j["seconds"] = r.seconds;
   j["threads"] = r.threads;
   j["ranks"] = r.ranks;
+  if (r.daylight_reference > 0) j["outside_horizontal_illuminance"] = r.daylight_reference;
   j["seed"] = r.settings.seed;
   j["estimator"] = estimator_name(r.settings.estimator);
   j["polarization"] = polarization_name(r.settings.polarization);
@@ -144,6 +145,11 @@ nlohmann::ordered_json grids_json(const Scene& scene, const RunResult& r) {
       put(o, "E_min_" + suffix, m.min);
       put(o, "E_max_" + suffix, m.max);
       put(o, "U0_" + suffix, m.u0);
+      if (m.has_df) {
+        put(o, "DF_avg_" + suffix, m.df_avg);
+        put(o, "DF_median_" + suffix, m.df_median);
+        put(o, "DF_95_" + suffix, m.df_95);
+      }
     };
     if (t.polarized) metrics(r.grids[g].pol, "pol");
     if (t.scalar) metrics(r.grids[g].scalar, "scalar");
@@ -242,6 +248,20 @@ nlohmann::ordered_json cameras_json(const Scene& scene, const RunResult& r) {
 nlohmann::ordered_json light_json(const LightReport& l) {
   nlohmann::ordered_json o;
   o["type"] = l.kind;
+  if (l.daylight) {
+    // A light at infinity: its flux is what crosses the scene's bounding disc.
+    o["flux_across_scene"] = l.flux;
+    o["horizontal_illuminance"] = l.horizontal_illuminance;
+    if (!l.model.empty()) {
+      o["model"] = l.model;
+      o["zenith_luminance"] = l.zenith_luminance;
+      o["dop_max"] = l.dop_max;
+    } else {
+      o["direct_normal_illuminance"] = l.normal_illuminance;
+    }
+    if (l.sun_known) o["sun"] = {{"azimuth", l.sun_azimuth}, {"altitude", l.sun_altitude}};
+    return o;
+  }
   o["position"] = vec(l.position);
   o["flux"] = l.flux;
   o["I_max"] = l.i_max;

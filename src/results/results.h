@@ -93,8 +93,14 @@ struct PathCounters {
 // accounts for the correlation between points); E_min and E_max are the points with the
 // smallest and largest mean, with those points' errors (the minimum of noisy estimates is
 // biased low by a fraction of them); U0's error is propagated from both.
+// Under a sky alone (no sun, no other light), the daylight factors of EN 17037 too, in %:
+// DF = 100 E / E_out, E_out the sky's unobstructed horizontal illuminance (exact): the
+// average, the median (the DF reached on half the points) and the DF reached on 95 % of
+// them (the 5th percentile), each a point's own value with its error.
 struct GridMetrics {
   Estimate avg, min, max, u0;
+  bool has_df = false;
+  Estimate df_avg, df_median, df_95;
 };
 
 struct GridResult {
@@ -167,6 +173,9 @@ struct RunResult {
   // backward): [light][detector] E (E_pol, or E_scalar without polarized transport), an
   // empty row for an area light; empty where nothing was computed exactly.
   std::vector<std::vector<double>> direct_by_light;
+  // Under a sky alone: its unobstructed horizontal illuminance (lx), the daylight factor's
+  // denominator; 0 otherwise (no daylight factor is reported).
+  double daylight_reference = 0;
 };
 
 }  // namespace stokeslux

@@ -221,7 +221,7 @@ GlareResult rate_glare(const Scene& scene, const GlareObserver& o, const Detecto
 }
 
 GridMetrics grid_metrics(const DetectorGrid& g, const std::vector<DetectorResult>& points,
-                         const Estimate& average, bool polarized) {
+                         const Estimate& average, bool polarized, double outside) {
   GridMetrics m;
   m.avg = average;
   const std::size_t n = static_cast<std::size_t>(g.nx) * g.ny;
@@ -234,6 +234,20 @@ GridMetrics grid_metrics(const DetectorGrid& g, const std::vector<DetectorResult
     const double u0 = m.min.mean / m.avg.mean;
     const double rel_min = m.min.mean > 0 ? m.min.err / m.min.mean : 0;
     m.u0 = {u0, u0 * std::hypot(rel_min, m.avg.err / m.avg.mean)};
+  }
+  if (outside > 0 && n > 0) {
+    // The points in increasing order of their means: the median and the 5th percentile
+    // (the value 95 % of the points reach) are points of the grid, with their errors.
+    std::vector<Estimate> e;
+    e.reserve(n);
+    for (std::size_t k = g.first; k < g.first + n; ++k)
+      e.push_back(polarized ? points[k].pol : points[k].scalar);
+    std::sort(e.begin(), e.end(), [](const Estimate& a, const Estimate& b) { return a.mean < b.mean; });
+    const auto df = [&](const Estimate& x) { return Estimate{100 * x.mean / outside, 100 * x.err / outside}; };
+    m.has_df = true;
+    m.df_avg = df(m.avg);
+    m.df_median = df(e[(n - 1) / 2]);
+    m.df_95 = df(e[static_cast<std::size_t>(std::floor(0.05 * static_cast<double>(n - 1)))]);
   }
   return m;
 }
@@ -625,6 +639,7 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
           check_tally(total, k, done, r.seconds, seconds_since(trace_start), history, Checked::dE);
     r.detectors.push_back(d);
   }
+  r.daylight_reference = daylight_reference(scene);
   for (std::size_t g = 0; g < scene.grids.size(); ++g) {
     const auto avg = [&](Channel c) {
       Estimate x = estimate(total.sum(n_det + g, c), done);
@@ -632,8 +647,9 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
       return x;
     };
     r.grids.push_back(
-        {grid_metrics(scene.grids[g], r.detectors, avg(Channel::pol), true),
-         grid_metrics(scene.grids[g], r.detectors, avg(Channel::scalar), false),
+        {grid_metrics(scene.grids[g], r.detectors, avg(Channel::pol), true, r.daylight_reference),
+         grid_metrics(scene.grids[g], r.detectors, avg(Channel::scalar), false,
+                      r.daylight_reference),
          check_tally(total, n_det + g, done, r.seconds, seconds_since(trace_start), history)});
   }
   for (const GlareObserver& o : scene.observers)

@@ -100,9 +100,10 @@ HistoryScores replay_history(const Scene& scene, const SimulationSettings& sim,
                              std::uint64_t history, PathCounters& counters,
                              const EstimatorMaker& estimator = {});
 
-// A grid's metrics from its points' results and its per-history average.
+// A grid's metrics from its points' results and its per-history average; with the
+// daylight factor's denominator `outside` (lx, 0: none) the daylight factors too.
 GridMetrics grid_metrics(const DetectorGrid& g, const std::vector<DetectorResult>& points,
-                         const Estimate& average, bool polarized);
+                         const Estimate& average, bool polarized, double outside = 0);
 
 // Observer o's UGR from what it sees and its detector's result (its indirect part).
 GlareResult rate_glare(const Scene& scene, const GlareObserver& o, const DetectorResult& eye);

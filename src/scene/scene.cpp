@@ -100,6 +100,11 @@ std::vector<int> light_breakdown_rows(const Scene& scene) {
   return rows;
 }
 
+double daylight_reference(const Scene& scene) {
+  if (scene.lights.size() != 1 || scene.lights[0].kind != LightKind::sky) return 0;
+  return scene.lights[0].horizontal_illuminance();
+}
+
 bool surface_bounds(const Scene& scene, Vec3& lo, Vec3& hi) {
   lo = {kInfinity, kInfinity, kInfinity};
   hi = -lo;

@@ -161,6 +161,10 @@ std::vector<int> grid_of_detectors(const Scene& scene);
 constexpr std::size_t kMaxLightBreakdown = 1 << 16;
 std::vector<int> light_breakdown_rows(const Scene& scene);
 
+// The daylight factor's denominator: with one sky as the scene's only light, its
+// unobstructed horizontal illuminance (lx); 0 for any other lighting.
+double daylight_reference(const Scene& scene);
+
 // The smallest axis-aligned box holding every surface (lights' bodies left out); false if
 // the scene has none.
 bool surface_bounds(const Scene& scene, Vec3& lo, Vec3& hi);
