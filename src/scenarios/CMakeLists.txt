@@ -3,6 +3,7 @@
 # tests sit above all three layers; the transport layer's own tests build their scenes in
 # code (transport/test_support.h) and pull in neither io nor run.
 stokeslux_layer_tests(scenario_tests SOURCES local_estimate_test.cpp cross_validation_test.cpp
+                      daylight_test.cpp
                       specular_paths_test.cpp direct_test.cpp lights_test.cpp mesh_test.cpp
                       mirror_model_test.cpp materials_scenes_test.cpp
                       examples_test.cpp glare_test.cpp camera_test.cpp

@@ -8,6 +8,7 @@
 
 #include "core/rng.h"
 #include "scene/sky.h"
+#include "scene/sky_reference.h"
 
 namespace stokeslux {
 namespace {
@@ -15,35 +16,8 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 const Vec3 kUp{0, 0, 1};
 
-// Towards azimuth az (degrees from north = +y through east = +x) at altitude alt.
-Vec3 towards(double az, double alt) {
-  const double a = az * kPi / 180, h = alt * kPi / 180;
-  return {std::cos(h) * std::sin(a), std::cos(h) * std::cos(a), std::sin(h)};
-}
-
-// Horizontal illuminance / L_z of a CIE general sky by a fine midpoint rule in zenith angle
-// and azimuth, from the standard's formulas written out again.
-double general_sky_ratio(int type, double sun_altitude) {
-  const CieSkyParameters p = cie_sky_parameters(type);
-  const Vec3 sun = towards(180, sun_altitude);
-  const double zs = (90 - sun_altitude) * kPi / 180;
-  const auto f = [&](double chi) {
-    return 1 + p.c * (std::exp(p.d * chi) - std::exp(p.d * kPi / 2)) +
-           p.e * std::cos(chi) * std::cos(chi);
-  };
-  const auto phi = [&](double z) { return 1 + p.a * std::exp(p.b / std::cos(z)); };
-  const int nz = 300, na = 600;
-  double sum = 0;
-  for (int i = 0; i < nz; ++i) {
-    const double z = (i + 0.5) / nz * kPi / 2;
-    for (int j = 0; j < na; ++j) {
-      const double az = (j + 0.5) / na * 360;
-      const double chi = std::acos(std::clamp(dot(towards(az, 90 - z * 180 / kPi), sun), -1.0, 1.0));
-      sum += f(chi) * phi(z) * std::cos(z) * std::sin(z);
-    }
-  }
-  return sum * (kPi / 2 / nz) * (2 * kPi / na) / (f(zs) * phi(0));
-}
+using testing::general_sky_ratio;
+using testing::towards;
 
 TEST(Sky, HorizontalIlluminanceOverZenithLuminance) {
   SkySettings s;

@@ -1,0 +1,209 @@
+// Daylight (issue: the sun and a polarized sky through windows): skies and the sun against
+// analytic references, through every estimator that sees them.
+//  - Unobstructed horizontal illuminance: a uniform sky of luminance L gives pi L, the
+//    CIE overcast sky 7 pi / 9 L_z, each CIE general sky its ratio E / L_z (the standard's
+//    formulas integrated here), the sun E_n sin(altitude).
+//  - Luminance detectors looking at the sky read its luminance.
+//  - A point under a rectangular opening in the roof of a closed black box, under a uniform
+//    sky: E = L pi F, F the configuration factor of the opening; with a thin pane in the
+//    opening, L times the integral of its angular transmittance over the opening
+//    (polarized: the mean of the s and p transmittances of the pane; scalar: the pane's
+//    series of unpolarized reflectances).
+//  - A clear, polarized sky and the sun through a pane: every estimator agrees.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "scene/sky_reference.h"
+#include "scenarios/test_scenes.h"
+
+namespace stokeslux {
+namespace {
+
+using namespace testing;
+constexpr double kPi = std::numbers::pi;
+
+const EstimatorKind kEstimators[] = {EstimatorKind::local, EstimatorKind::complete,
+                                     EstimatorKind::backward};
+
+SceneFile open_sky(const std::string& lights) {
+  return load_scene_text("lights:\n" + lights +
+                             "\ndetectors:\n"
+                             "  - {name: up, position: [0, 0, 0], normal: [0, 0, 1]}\n"
+                             "simulation: {histories: 4000, seed: 5, polarization: both}\n",
+                         "open_sky");
+}
+
+void expect_horizontal(const std::string& lights, double expected, const std::string& what) {
+  const SceneFile f = open_sky(lights);
+  for (EstimatorKind k : kEstimators) {
+    const Estimate e = run(f, k, 6000).detectors[0].pol;
+    EXPECT_NEAR(e.mean, expected, 4 * e.err) << what << ", " << estimator_name(k);
+    EXPECT_NEAR(e.mean, expected, 0.03 * expected) << what << ", " << estimator_name(k);
+    EXPECT_GT(e.err, 0) << what;
+  }
+}
+
+TEST(Daylight, UnobstructedHorizontalIlluminanceOfEverySkyAndTheSun) {
+  expect_horizontal("  - {type: sky, model: uniform, zenith_luminance: 1000}", kPi * 1000,
+                    "uniform");
+  expect_horizontal("  - {type: sky, model: cie_overcast, zenith_luminance: 1000}",
+                    7 * kPi / 9 * 1000, "cie_overcast");
+  for (int type = 1; type <= 15; ++type)
+    expect_horizontal(
+        "  - {type: sky, model: cie_general, cie_type: " + std::to_string(type) +
+            ", sun: {azimuth: 180, altitude: 40}, zenith_luminance: 1000}",
+        1000 * general_sky_ratio(type, 40), "cie_general " + std::to_string(type));
+  expect_horizontal(
+      "  - {type: sun, position: {azimuth: 120, altitude: 35}, direct_normal_illuminance: 80000}",
+      80000 * std::sin(35 * kPi / 180), "sun");
+  // The direct estimator's disc detector under a uniform sky (no gradient to bias it).
+  const Estimate d =
+      run(open_sky("  - {type: sky, model: uniform, zenith_luminance: 1000}"),
+          EstimatorKind::direct, 20000)
+          .detectors[0]
+          .pol;
+  EXPECT_NEAR(d.mean, kPi * 1000, 4 * d.err);
+}
+
+TEST(Daylight, LuminanceDetectorsReadTheSkysLuminance) {
+  // A clear sky; pinholes looking up at several directions (backward: one walk each, which
+  // leaves the scene at once and reads the sky there).
+  const Vec3 sun = towards(180, 30);
+  std::string dets;
+  const double dirs[][2] = {{0, 90}, {180, 35}, {90, 10}, {300, 60}};
+  for (const auto& d : dirs) {
+    const Vec3 w = towards(d[0], d[1]);
+    dets += fmt::format("  - {{type: luminance, name: l{}, position: [0, 0, 0], direction: "
+                        "[{:.17g}, {:.17g}, {:.17g}]}}\n",
+                        dets.size(), w.x, w.y, w.z);
+  }
+  const SceneFile f = load_scene_text(
+      "lights:\n  - {type: sky, model: cie_general, cie_type: 12, sun: {azimuth: 180, altitude: "
+      "30}, zenith_luminance: 4000}\ndetectors:\n" +
+          dets + "simulation: {histories: 1024, seed: 2, polarization: both, estimator: backward}\n",
+      "pinholes");
+  const RunResult r = run(f, EstimatorKind::backward, 1024);
+  for (std::size_t i = 0; i < std::size(dirs); ++i) {
+    const double expected =
+        4000 * general_sky_relative(12, towards(dirs[i][0], dirs[i][1]), sun);
+    EXPECT_NEAR(r.detectors[i].pol.mean, expected, 1e-9 * expected) << i;
+    EXPECT_NEAR(r.detectors[i].scalar.mean, expected, 1e-9 * expected) << i;
+  }
+}
+
+// A closed black box 2 x 2 x 1 m with an a x b opening centred in its roof, a detector at
+// the floor's centre; `pane`: the opening holds a thin pane of n = 1.52.
+std::string box_with_opening(double a, double b, bool pane) {
+  const double x0 = 1 - a / 2, x1 = 1 + a / 2, y0 = 1 - b / 2, y1 = 1 + b / 2;
+  std::string s =
+      "materials:\n  black: {type: lambert, reflectance: 0}\n"
+      "  pane: {type: thin_dielectric, ior: 1.52}\n"
+      "surfaces:\n"
+      "  - {type: rect, center: [1, 1, 0], u: [1, 0, 0], v: [0, 1, 0], material: black}\n"
+      "  - {type: rect, center: [0, 1, 0.5], u: [0, 1, 0], v: [0, 0, 0.5], material: black}\n"
+      "  - {type: rect, center: [2, 1, 0.5], u: [0, 0, 0.5], v: [0, 1, 0], material: black}\n"
+      "  - {type: rect, center: [1, 0, 0.5], u: [0, 0, 0.5], v: [1, 0, 0], material: black}\n"
+      "  - {type: rect, center: [1, 2, 0.5], u: [1, 0, 0], v: [0, 0, 0.5], material: black}\n";
+  // The roof around the opening: four strips, facing down.
+  const auto roof = [&](double xa, double xb, double ya, double yb, const char* m) {
+    return fmt::format(
+        "  - {{type: rect, center: [{}, {}, 1], u: [0, {}, 0], v: [{}, 0, 0], material: {}}}\n",
+        (xa + xb) / 2, (ya + yb) / 2, (yb - ya) / 2, (xb - xa) / 2, m);
+  };
+  s += roof(0, 2, 0, y0, "black") + roof(0, 2, y1, 2, "black") + roof(0, x0, y0, y1, "black") +
+       roof(x1, 2, y0, y1, "black");
+  if (pane) s += roof(x0, x1, y0, y1, "pane");
+  s += "lights:\n  - {type: sky, model: uniform, zenith_luminance: 1000}\n"
+       "detectors:\n  - {name: below, position: [1, 1, 0], normal: [0, 0, 1]}\n"
+       "simulation: {seed: 3, polarization: both}\n";
+  return s;
+}
+
+// The configuration factor from a point to a parallel rectangle of sides a, b at height h
+// whose corner lies above the point.
+double corner_factor(double a, double b, double h) {
+  const double x = a / h, y = b / h;
+  const double sx = std::sqrt(1 + x * x), sy = std::sqrt(1 + y * y);
+  return (x / sx * std::atan(y / sx) + y / sy * std::atan(x / sy)) / (2 * kPi);
+}
+
+TEST(Daylight, AnOpeningInABlackBoxGivesItsConfigurationFactor) {
+  const double a = 0.8, b = 0.5;
+  const double expected = 1000 * kPi * 4 * corner_factor(a / 2, b / 2, 1);
+  const SceneFile f = load_scene_text(box_with_opening(a, b, false), "opening");
+  for (EstimatorKind k : kEstimators) {
+    const DetectorResult d = run(f, k, 20000).detectors[0];
+    EXPECT_NEAR(d.pol.mean, expected, 4 * d.pol.err) << estimator_name(k);
+    EXPECT_NEAR(d.pol.mean, expected, 0.05 * expected) << estimator_name(k);
+    EXPECT_EQ(d.diff.mean, 0) << estimator_name(k);  // unpolarized sky, nothing in the way
+  }
+}
+
+TEST(Daylight, APaneInTheOpeningPassesItsAngularTransmittance) {
+  const double a = 0.8, b = 0.5, n = 1.52;
+  // Fresnel at the air-glass interface, the pane's incoherent series (no absorption).
+  const auto pane = [&](double cos_i, bool polarized) {
+    const double sin_t = std::sqrt(1 - cos_i * cos_i) / n, cos_t = std::sqrt(1 - sin_t * sin_t);
+    const double rs = std::pow((cos_i - n * cos_t) / (cos_i + n * cos_t), 2);
+    const double rp = std::pow((n * cos_i - cos_t) / (n * cos_i + cos_t), 2);
+    const auto series = [](double r) { return (1 - r) / (1 + r); };
+    return polarized ? (series(rs) + series(rp)) / 2 : series((rs + rp) / 2);
+  };
+  // E = L integral of T cos^2 / r^2 over the opening (h = 1: cos = 1 / r).
+  double pol = 0, scalar = 0;
+  const int m = 400;
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < m; ++j) {
+      const double x = ((i + 0.5) / m - 0.5) * a, y = ((j + 0.5) / m - 0.5) * b;
+      const double r2 = x * x + y * y + 1, c = 1 / std::sqrt(r2);
+      const double g = c * c / r2 * (a / m) * (b / m);
+      pol += pane(c, true) * g;
+      scalar += pane(c, false) * g;
+    }
+  pol *= 1000;
+  scalar *= 1000;
+  ASSERT_GT(pol, scalar);  // a pane passes more of unpolarized light than its scalar twin says
+  const SceneFile f = load_scene_text(box_with_opening(a, b, true), "pane");
+  for (EstimatorKind k : kEstimators) {
+    const DetectorResult d = run(f, k, 20000).detectors[0];
+    EXPECT_NEAR(d.pol.mean, pol, 4 * d.pol.err) << estimator_name(k);
+    EXPECT_NEAR(d.scalar.mean, scalar, 4 * d.scalar.err) << estimator_name(k);
+    EXPECT_NEAR(d.diff.mean, pol - scalar, 4 * d.diff.err) << estimator_name(k);
+    EXPECT_NEAR(d.pol.mean, pol, 0.05 * pol) << estimator_name(k);
+  }
+}
+
+TEST(Daylight, APolarizedSkyAndTheSunThroughAPaneAgreeAcrossEstimators) {
+  // The box's opening glazed, a clear sky (polarized) and the sun high in the south-east:
+  // the forward paths from the sky's disc, the local estimate's and the walks' connections,
+  // and the walks leaving through the pane must all count the same light.
+  std::string text = box_with_opening(1.2, 1.0, true);
+  text = replaced(text, "reflectance: 0}", "reflectance: 0.5}");
+  text = replaced(text, "  - {type: sky, model: uniform, zenith_luminance: 1000}",
+                  "  - {type: sky, model: cie_general, cie_type: 12, sun: {azimuth: 150, "
+                  "altitude: 55}, zenith_luminance: 4000}\n"
+                  "  - {type: sun, position: {azimuth: 150, altitude: 55}, "
+                  "direct_normal_illuminance: 60000}");
+  text = replaced(text, "  - {name: below, position: [1, 1, 0], normal: [0, 0, 1]}",
+                  "  - {name: below, position: [1, 1, 0], normal: [0, 0, 1]}\n"
+                  "  - {name: wall, position: [0, 1, 0.5], normal: [1, 0, 0]}\n"
+                  "  - {name: corner, position: [1.8, 1.8, 0], normal: [0, 0, 1]}");
+  const SceneFile f = load_scene_text(text, "glazed");
+  const RunResult local = run(f, EstimatorKind::local, 40000);
+  const RunResult complete = run(f, EstimatorKind::complete, 40000);
+  const RunResult backward = run(f, EstimatorKind::backward, 40000);
+  expect_agreement(local, backward, "local and backward");
+  expect_agreement(complete, backward, "complete and backward");
+  // The sky's polarization shows: dE is resolved at the detector under the opening.
+  const Estimate& diff = backward.detectors[0].diff;
+  EXPECT_GT(std::fabs(diff.mean), 4 * diff.err);
+}
+
+}  // namespace
+}  // namespace stokeslux
