@@ -10,6 +10,7 @@ STOKESLUX_PACKAGES=(
   python3-matplotlib clang-format
   libembree-dev libtinyobjloader-dev libopenexr-dev
   openmpi-bin libopenmpi-dev
+  tzdata
 )
 
 install_missing_packages() {

@@ -222,12 +222,11 @@ std::string results_table(const Scene& scene, const RunResult& r,
                          format_with_error(x.df_95.mean, x.df_95.err));
       return l + "\n";
     };
-    s += fmt::format("grid {} ({} x {} points){}:\n", scene.grids[g].name, scene.grids[g].nx,
-                     scene.grids[g].ny,
-                     r.daylight_reference > 0
-                         ? fmt::format(", daylight factors of {:.6g} lx outside",
-                                       r.daylight_reference)
-                         : std::string());
+    s += fmt::format(
+        "grid {} ({} x {} points){}:\n", scene.grids[g].name, scene.grids[g].nx, scene.grids[g].ny,
+        r.daylight_reference > 0
+            ? fmt::format(", daylight factors of {:.6g} lx outside", r.daylight_reference)
+            : std::string());
     if (t.polarized) s += line("with polarization   ", m.pol);
     if (t.scalar) s += line("without polarization", m.scalar);
   }

@@ -16,7 +16,9 @@ namespace stokeslux {
 
 namespace {
 
-bool leap(int y) { return (y % 4 == 0 && y % 100 != 0) || y % 400 == 0; }
+bool leap(int y) {
+  return (y % 4 == 0 && y % 100 != 0) || y % 400 == 0;
+}
 
 int days_in_month(int y, int m) {
   static const int days[12] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
@@ -118,11 +120,11 @@ double julian_day_in_zone(const CivilTime& t, const std::string& zone) {
   // A local time the clocks skip comes back normalized to another hour.
   std::tm back{};
   if (utc == static_cast<std::time_t>(-1) || !localtime_r(&utc, &back) ||
-      back.tm_hour != asked.tm_hour || back.tm_min != asked.tm_min ||
-      back.tm_mday != asked.tm_mday)
-    throw CivilTimeError(fmt::format("{:04}-{:02}-{:02} {:02}:{:02} does not exist in {} (the "
-                                     "clocks skip it)",
-                                     t.year, t.month, t.day, t.hour, t.minute, zone));
+      back.tm_hour != asked.tm_hour || back.tm_min != asked.tm_min || back.tm_mday != asked.tm_mday)
+    throw CivilTimeError(
+        fmt::format("{:04}-{:02}-{:02} {:02}:{:02} does not exist in {} (the "
+                    "clocks skip it)",
+                    t.year, t.month, t.day, t.hour, t.minute, zone));
   // Unix time 0 is Julian day 2440587.5.
   return 2440587.5 + (static_cast<double>(utc) + t.second) / 86400;
 }

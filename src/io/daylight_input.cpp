@@ -42,7 +42,9 @@ Orientation orientation(const YamlReader& r, const YAML::Node& node, const std::
 // The sun's direction (unit, towards it) from {azimuth, altitude} or a place and a moment.
 Vec3 sun_direction(const YamlReader& r, const YAML::Node& node, const std::string& path,
                    const Orientation& o) {
-  if (!node.IsMap()) r.fail(node, path, "expected {azimuth, altitude} or {latitude, longitude, date, time, timezone}");
+  if (!node.IsMap())
+    r.fail(node, path,
+           "expected {azimuth, altitude} or {latitude, longitude, date, time, timezone}");
   double azimuth, altitude;
   if (node["azimuth"] || node["altitude"]) {
     r.check_map(node, path, {"azimuth", "altitude"});
@@ -85,8 +87,7 @@ Vec3 sun_direction(const YamlReader& r, const YAML::Node& node, const std::strin
   }
   const Vec3 east = cross(o.north, o.up);
   const double a = azimuth * kDeg, h = altitude * kDeg;
-  return normalize(std::cos(h) * (std::cos(a) * o.north + std::sin(a) * east) +
-                   std::sin(h) * o.up);
+  return normalize(std::cos(h) * (std::cos(a) * o.north + std::sin(a) * east) + std::sin(h) * o.up);
 }
 
 }  // namespace
@@ -101,20 +102,21 @@ Light read_sky_light(const YamlReader& r, const YAML::Node& l, const std::string
   s.model = static_cast<SkyModel>(r.choice(r.require(l, path, "model"), join(path, "model"),
                                            {"uniform", "cie_overcast", "cie_general"}));
   if (s.model == SkyModel::cie_general) {
-    s.cie_type = static_cast<int>(
-        r.integer(r.require(l, path, "cie_type"), join(path, "cie_type"), 1, 15));
+    s.cie_type =
+        static_cast<int>(r.integer(r.require(l, path, "cie_type"), join(path, "cie_type"), 1, 15));
   } else if (l["cie_type"]) {
     r.fail(l["cie_type"], join(path, "cie_type"), "cie_type belongs to model cie_general");
   }
   if (l["sun"]) s.sun = sun_direction(r, l["sun"], join(path, "sun"), o);
   if (s.model == SkyModel::cie_general && !s.sun)
-    r.fail(l, path, "a cie_general sky needs the sun's position: sun: {azimuth, altitude} or "
-                    "{latitude, longitude, date, time, timezone}");
+    r.fail(l, path,
+           "a cie_general sky needs the sun's position: sun: {azimuth, altitude} or "
+           "{latitude, longitude, date, time, timezone}");
   // Clear skies (types 11 to 15) are polarized as a clear atmosphere scatters; overcast and
   // intermediate skies are taken as unpolarized unless dop_max says otherwise.
   const bool clear = s.model == SkyModel::cie_general && s.cie_type >= 11;
-  s.dop_max = l["dop_max"] ? r.in_range(l["dop_max"], join(path, "dop_max"), 0, 1)
-                           : (clear ? 0.75 : 0.0);
+  s.dop_max =
+      l["dop_max"] ? r.in_range(l["dop_max"], join(path, "dop_max"), 0, 1) : (clear ? 0.75 : 0.0);
   if (s.dop_max > 0 && !s.sun)
     r.fail(l["dop_max"], join(path, "dop_max"),
            "a polarized sky needs the sun's position (sun: ...): the pattern is arranged "
@@ -126,14 +128,16 @@ Light read_sky_light(const YamlReader& r, const YAML::Node& l, const std::string
   if (lz) {
     s.zenith_luminance = r.positive(lz, join(path, "zenith_luminance"));
     if (s.zenith_luminance > kMaxLuminance)
-      r.fail(lz, join(path, "zenith_luminance"), fmt::format("must be at most {:g} cd/m^2", kMaxLuminance));
+      r.fail(lz, join(path, "zenith_luminance"),
+             fmt::format("must be at most {:g} cd/m^2", kMaxLuminance));
     Light light = Light::sky_light(std::make_shared<const Sky>(s));
     light.north = o.north;
     return light;
   }
   const double e = r.positive(dh, join(path, "diffuse_horizontal_illuminance"));
   if (e > kMaxIlluminance)
-    r.fail(dh, join(path, "diffuse_horizontal_illuminance"), fmt::format("must be at most {:g} lx", kMaxIlluminance));
+    r.fail(dh, join(path, "diffuse_horizontal_illuminance"),
+           fmt::format("must be at most {:g} lx", kMaxIlluminance));
   // The zenith luminance that gives this unobstructed horizontal illuminance.
   const Sky unit(s);
   if (!(unit.relative_horizontal_illuminance() > 0))
@@ -152,7 +156,8 @@ Light read_sun_light(const YamlReader& r, const YAML::Node& l, const std::string
   const YAML::Node e = r.require(l, path, "direct_normal_illuminance");
   const double en = r.positive(e, join(path, "direct_normal_illuminance"));
   if (en > kMaxIlluminance)
-    r.fail(e, join(path, "direct_normal_illuminance"), fmt::format("must be at most {:g} lx", kMaxIlluminance));
+    r.fail(e, join(path, "direct_normal_illuminance"),
+           fmt::format("must be at most {:g} lx", kMaxIlluminance));
   Light light = Light::sun_light(d, en, o.up);
   light.north = o.north;
   return light;

@@ -14,10 +14,10 @@
 #include <fmt/format.h>
 
 #include "core/rotation.h"
+#include "io/daylight_input.h"
 #include "io/input_file.h"
 #include "io/mtl_material.h"
 #include "io/obj_file.h"
-#include "io/daylight_input.h"
 #include "io/photometric_file.h"
 #include "scene/light_report.h"
 #include "scene/mirror_model.h"

@@ -242,8 +242,11 @@ GridMetrics grid_metrics(const DetectorGrid& g, const std::vector<DetectorResult
     e.reserve(n);
     for (std::size_t k = g.first; k < g.first + n; ++k)
       e.push_back(polarized ? points[k].pol : points[k].scalar);
-    std::sort(e.begin(), e.end(), [](const Estimate& a, const Estimate& b) { return a.mean < b.mean; });
-    const auto df = [&](const Estimate& x) { return Estimate{100 * x.mean / outside, 100 * x.err / outside}; };
+    std::sort(e.begin(), e.end(),
+              [](const Estimate& a, const Estimate& b) { return a.mean < b.mean; });
+    const auto df = [&](const Estimate& x) {
+      return Estimate{100 * x.mean / outside, 100 * x.err / outside};
+    };
     m.has_df = true;
     m.df_avg = df(m.avg);
     m.df_median = df(e[(n - 1) / 2]);

@@ -19,8 +19,8 @@
 
 #include <fmt/format.h>
 
-#include "scene/sky_reference.h"
 #include "scenarios/test_scenes.h"
+#include "scene/sky_reference.h"
 
 namespace stokeslux {
 namespace {
@@ -55,19 +55,17 @@ TEST(Daylight, UnobstructedHorizontalIlluminanceOfEverySkyAndTheSun) {
   expect_horizontal("  - {type: sky, model: cie_overcast, zenith_luminance: 1000}",
                     7 * kPi / 9 * 1000, "cie_overcast");
   for (int type = 1; type <= 15; ++type)
-    expect_horizontal(
-        "  - {type: sky, model: cie_general, cie_type: " + std::to_string(type) +
-            ", sun: {azimuth: 180, altitude: 40}, zenith_luminance: 1000}",
-        1000 * general_sky_ratio(type, 40), "cie_general " + std::to_string(type));
+    expect_horizontal("  - {type: sky, model: cie_general, cie_type: " + std::to_string(type) +
+                          ", sun: {azimuth: 180, altitude: 40}, zenith_luminance: 1000}",
+                      1000 * general_sky_ratio(type, 40), "cie_general " + std::to_string(type));
   expect_horizontal(
       "  - {type: sun, position: {azimuth: 120, altitude: 35}, direct_normal_illuminance: 80000}",
       80000 * std::sin(35 * kPi / 180), "sun");
   // The direct estimator's disc detector under a uniform sky (no gradient to bias it).
-  const Estimate d =
-      run(open_sky("  - {type: sky, model: uniform, zenith_luminance: 1000}"),
-          EstimatorKind::direct, 20000)
-          .detectors[0]
-          .pol;
+  const Estimate d = run(open_sky("  - {type: sky, model: uniform, zenith_luminance: 1000}"),
+                         EstimatorKind::direct, 20000)
+                         .detectors[0]
+                         .pol;
   EXPECT_NEAR(d.mean, kPi * 1000, 4 * d.err);
 }
 
@@ -79,19 +77,20 @@ TEST(Daylight, LuminanceDetectorsReadTheSkysLuminance) {
   const double dirs[][2] = {{0, 90}, {180, 35}, {90, 10}, {300, 60}};
   for (const auto& d : dirs) {
     const Vec3 w = towards(d[0], d[1]);
-    dets += fmt::format("  - {{type: luminance, name: l{}, position: [0, 0, 0], direction: "
-                        "[{:.17g}, {:.17g}, {:.17g}]}}\n",
-                        dets.size(), w.x, w.y, w.z);
+    dets += fmt::format(
+        "  - {{type: luminance, name: l{}, position: [0, 0, 0], direction: "
+        "[{:.17g}, {:.17g}, {:.17g}]}}\n",
+        dets.size(), w.x, w.y, w.z);
   }
   const SceneFile f = load_scene_text(
       "lights:\n  - {type: sky, model: cie_general, cie_type: 12, sun: {azimuth: 180, altitude: "
       "30}, zenith_luminance: 4000}\ndetectors:\n" +
-          dets + "simulation: {histories: 1024, seed: 2, polarization: both, estimator: backward}\n",
+          dets +
+          "simulation: {histories: 1024, seed: 2, polarization: both, estimator: backward}\n",
       "pinholes");
   const RunResult r = run(f, EstimatorKind::backward, 1024);
   for (std::size_t i = 0; i < std::size(dirs); ++i) {
-    const double expected =
-        4000 * general_sky_relative(12, towards(dirs[i][0], dirs[i][1]), sun);
+    const double expected = 4000 * general_sky_relative(12, towards(dirs[i][0], dirs[i][1]), sun);
     EXPECT_NEAR(r.detectors[i].pol.mean, expected, 1e-9 * expected) << i;
     EXPECT_NEAR(r.detectors[i].scalar.mean, expected, 1e-9 * expected) << i;
   }

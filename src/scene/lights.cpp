@@ -69,7 +69,8 @@ Light Light::sun_light(const Vec3& direction, double direct_normal_illuminance, 
   l.sun_cos_radius = std::cos(radius);
   l.normal_illuminance = direct_normal_illuminance;
   // E_n = L times the disc's projected solid angle seen face on, pi sin^2(radius).
-  l.sun_radiance = direct_normal_illuminance / (std::numbers::pi * std::sin(radius) * std::sin(radius));
+  l.sun_radiance =
+      direct_normal_illuminance / (std::numbers::pi * std::sin(radius) * std::sin(radius));
   orthonormal_basis(l.sun_direction, l.u_axis, l.v_axis);
   return l;
 }
@@ -91,9 +92,8 @@ Vec3 Light::sample_incoming(double u1, double u2, double& pdf) const {
 
 double Light::pdf_incoming(const Vec3& w) const {
   if (kind == LightKind::sky) return sky->pdf(w);
-  return dot(w, sun_direction) >= sun_cos_radius
-             ? 1 / (2 * std::numbers::pi * (1 - sun_cos_radius))
-             : 0;
+  return dot(w, sun_direction) >= sun_cos_radius ? 1 / (2 * std::numbers::pi * (1 - sun_cos_radius))
+                                                 : 0;
 }
 
 double Light::radiance_integral() const {

@@ -63,7 +63,7 @@ struct Light {
   // (E_n / (pi sin^2 of the angular radius): E_n on a surface facing it), and E_n itself.
   Vec3 sun_direction{0, 0, 1};
   double sun_cos_radius = 1, sun_radiance = 0, normal_illuminance = 0;
-  Vec3 up{0, 0, 1};  // lights at infinity: the zenith (nothing comes from below the horizon)
+  Vec3 up{0, 0, 1};     // lights at infinity: the zenith (nothing comes from below the horizon)
   Vec3 north{0, 1, 0};  // and north (for reports: azimuths count from it through east)
 
   static Light disc(const Vec3& center, const Vec3& normal, double radius, double flux);

@@ -21,7 +21,7 @@ constexpr int kAzimuths = 256, kHeights = 128, kSub = 3;
 CieSkyParameters cie_sky_parameters(int type) {
   // ISO 15469:2004 / CIE S 011/E:2003, table 1: six gradation groups (a, b) and six
   // indicatrix groups (c, d, e) combined into the 15 types.
-  static const double gradation[6][2] = {{4.0, -0.70}, {1.1, -0.8},  {0.0, -1.0},
+  static const double gradation[6][2] = {{4.0, -0.70},  {1.1, -0.8},   {0.0, -1.0},
                                          {-1.0, -0.55}, {-1.0, -0.32}, {-1.0, -0.15}};
   static const double indicatrix[6][3] = {{0, -1.0, 0.00},  {2, -1.5, 0.15},  {5, -2.5, 0.30},
                                           {10, -3.0, 0.45}, {16, -3.0, 0.30}, {24, -2.8, 0.15}};

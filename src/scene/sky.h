@@ -30,10 +30,10 @@ enum class SkyModel { uniform, cie_overcast, cie_general };
 
 struct SkySettings {
   SkyModel model = SkyModel::uniform;
-  int cie_type = 0;                    // 1 .. 15 for cie_general
-  std::optional<Vec3> sun;             // unit direction towards the sun
-  double zenith_luminance = 0;         // cd/m^2
-  double dop_max = 0;                  // Rayleigh's degree at 90 degrees from the sun
+  int cie_type = 0;             // 1 .. 15 for cie_general
+  std::optional<Vec3> sun;      // unit direction towards the sun
+  double zenith_luminance = 0;  // cd/m^2
+  double dop_max = 0;           // Rayleigh's degree at 90 degrees from the sun
   Vec3 up{0, 0, 1};
 };
 

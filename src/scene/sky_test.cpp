@@ -48,8 +48,8 @@ TEST(Sky, RayleighPolarizationInTheFrameOfTheVertical) {
   const Sky sky(s);
   struct Case {
     double az, alt;
-    double degree;   // dop_max sin^2 g / (1 + cos^2 g)
-    double angle;    // of the field from the projected vertical, towards y = d x vertical
+    double degree;  // dop_max sin^2 g / (1 + cos^2 g)
+    double angle;   // of the field from the projected vertical, towards y = d x vertical
   };
   // At the zenith (g = 60 degrees) the field lies east-west; due east on the horizon
   // (g = 90) it is tilted 30 degrees from the vertical; due north near the horizon

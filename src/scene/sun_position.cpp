@@ -28,8 +28,8 @@ double julian_day(int year, int month, int day, double hours) {
   }
   const int a = year / 100;
   const int b = 2 - a + a / 4;
-  return std::floor(365.25 * (year + 4716)) + std::floor(30.6001 * (month + 1)) + day + b -
-         1524.5 + hours / 24;
+  return std::floor(365.25 * (year + 4716)) + std::floor(30.6001 * (month + 1)) + day + b - 1524.5 +
+         hours / 24;
 }
 
 SunAngles sun_position(double jd_ut, double latitude, double longitude) {
@@ -47,7 +47,8 @@ SunAngles sun_position(double jd_ut, double latitude, double longitude) {
   const double nutation = -0.00478 * std::sin(omega * kDeg);
   const double lambda = L0 + C - 0.00569 + nutation;
   // The true obliquity (eq. 22.2, corrected as in eq. 25.8).
-  const double eps0 = 23.0 + (26.0 + (21.448 - T * (46.8150 + T * (0.00059 - T * 0.001813))) / 60) / 60;
+  const double eps0 =
+      23.0 + (26.0 + (21.448 - T * (46.8150 + T * (0.00059 - T * 0.001813))) / 60) / 60;
   const double eps = eps0 + 0.00256 * std::cos(omega * kDeg);
   const double sl = std::sin(lambda * kDeg);
   const double ra = std::atan2(std::cos(eps * kDeg) * sl, std::cos(lambda * kDeg)) / kDeg;
@@ -59,13 +60,14 @@ SunAngles sun_position(double jd_ut, double latitude, double longitude) {
   const double gast = gmst + nutation * std::cos(eps * kDeg);
   const double H = wrap360(gast + longitude - ra) * kDeg;  // local hour angle
   const double phi = latitude * kDeg;
-  const double sin_alt = std::sin(phi) * std::sin(dec) + std::cos(phi) * std::cos(dec) * std::cos(H);
+  const double sin_alt =
+      std::sin(phi) * std::sin(dec) + std::cos(phi) * std::cos(dec) * std::cos(H);
   double alt = std::asin(std::clamp(sin_alt, -1.0, 1.0)) / kDeg;
   // Azimuth from north through east (Meeus eq. 13.5 counts from the south).
-  const double az = std::atan2(-std::cos(dec) * std::sin(H),
-                               std::sin(dec) * std::cos(phi) -
-                                   std::cos(dec) * std::cos(H) * std::sin(phi)) /
-                    kDeg;
+  const double az =
+      std::atan2(-std::cos(dec) * std::sin(H),
+                 std::sin(dec) * std::cos(phi) - std::cos(dec) * std::cos(H) * std::sin(phi)) /
+      kDeg;
   alt -= 8.794 / 3600 * std::cos(alt * kDeg);  // the parallax of the sun
   // Refraction (SPA eq. 42), while the sun's upper limb is above the horizon.
   constexpr double kPressure = 1010, kTemperature = 10, kHalfSun = 0.26667, kHorizon = 0.5667;

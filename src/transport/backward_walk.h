@@ -274,9 +274,8 @@ void BackwardWalker::add_escape(const WalkStateT<I>& s, WalkScore& score,
     const double radiance = light.radiance_from(s.dir);
     if (!(radiance > 0)) continue;
     const double w = s.delta ? 1.0 : mis_weight(s.pdf, scene_.infinite_pdf(j, s.dir));
-    const double pol = options_.polarized
-                           ? score.add_reading(s.pol, light.emitted(-s.dir, radiance), w)
-                           : 0;
+    const double pol =
+        options_.polarized ? score.add_reading(s.pol, light.emitted(-s.dir, radiance), w) : 0;
     const double scalar = options_.scalar ? s.scalar * radiance * w : 0;
     score.scalar += scalar;
     score.reweighted += scalar * s.reweight;
