@@ -229,6 +229,17 @@ std::string results_table(const Scene& scene, const RunResult& r,
             : std::string());
     if (t.polarized) s += line("with polarization   ", m.pol);
     if (t.scalar) s += line("without polarization", m.scalar);
+    if (m.has_diff && m.scalar.avg.mean > 0) {
+      s += fmt::format("  polarization changes E_avg by {} lx ({} %)",
+                       format_with_error(m.diff.mean, m.diff.err),
+                       format_with_error(100 * m.diff.mean / m.scalar.avg.mean,
+                                         100 * m.diff.err / m.scalar.avg.mean));
+      if (r.daylight_reference > 0)
+        s += fmt::format(", DF_avg by {} points",
+                         format_with_error(100 * m.diff.mean / r.daylight_reference,
+                                           100 * m.diff.err / r.daylight_reference));
+      s += "\n";
+    }
   }
   for (std::size_t c = 0; c < r.cameras.size(); ++c)
     s += camera_line(scene.cameras[c], r.cameras[c]);

@@ -153,6 +153,7 @@ nlohmann::ordered_json grids_json(const Scene& scene, const RunResult& r) {
     };
     if (t.polarized) metrics(r.grids[g].pol, "pol");
     if (t.scalar) metrics(r.grids[g].scalar, "scalar");
+    if (r.grids[g].has_diff) put(o, "dE_avg", r.grids[g].diff);
     o["checks"] = checks_to_json(r.grids[g].checks);  // of E_avg
     grids.push_back(o);
   }

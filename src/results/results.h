@@ -106,6 +106,9 @@ struct GridMetrics {
 struct GridResult {
   GridMetrics pol, scalar;
   TallyChecks checks;  // of the per-history grid average of E
+  // With polarization both: E_avg_pol - E_avg_scalar on the same paths, its own error.
+  bool has_diff = false;
+  Estimate diff;
 };
 
 // A glare observer's rating (scene/glare.h). The background luminance is the eye's

@@ -217,6 +217,8 @@ bool add_history(const HistoryScores& h, LocalPart local, const std::vector<Dete
     column.fill(0);
     column[layout.column(Channel::pol)] = pol / n;
     column[layout.column(Channel::scalar)] = scalar / n;
+    // The paired difference of the averages, with its own (small) error.
+    if (layout.has(Channel::diff)) column[layout.column(Channel::diff)] = (pol - scalar) / n;
     tallies.add(n_det + g, column.data());
   }
   // The breakdown by light, after the grids: each entry a bin of its own whose primary

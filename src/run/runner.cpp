@@ -649,11 +649,17 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
       x.mean += total.offset(n_det + g, c);
       return x;
     };
-    r.grids.push_back(
-        {grid_metrics(scene.grids[g], r.detectors, avg(Channel::pol), true, r.daylight_reference),
-         grid_metrics(scene.grids[g], r.detectors, avg(Channel::scalar), false,
-                      r.daylight_reference),
-         check_tally(total, n_det + g, done, r.seconds, seconds_since(trace_start), history)});
+    GridResult gr;
+    gr.pol =
+        grid_metrics(scene.grids[g], r.detectors, avg(Channel::pol), true, r.daylight_reference);
+    gr.scalar = grid_metrics(scene.grids[g], r.detectors, avg(Channel::scalar), false,
+                             r.daylight_reference);
+    gr.checks = check_tally(total, n_det + g, done, r.seconds, seconds_since(trace_start), history);
+    if (layout.paired) {
+      gr.has_diff = true;
+      gr.diff = avg(Channel::diff);
+    }
+    r.grids.push_back(gr);
   }
   for (const GlareObserver& o : scene.observers)
     r.glare.push_back(rate_glare(scene, o, r.detectors[o.detector]));

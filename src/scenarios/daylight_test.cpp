@@ -96,6 +96,43 @@ TEST(Daylight, LuminanceDetectorsReadTheSkysLuminance) {
   }
 }
 
+TEST(Daylight, ACameraSeesTheSkysRayleighPolarization) {
+  // A clear sky (the sun due south, 30 degrees up, dop_max 0.75); a one-pixel camera with a
+  // field of 0.2 degrees looks at one sky direction after another. Its pixel reads the
+  // Stokes vector in the camera's frame (x: the image's right, the light travelling
+  // towards the camera): the degree dop_max sin^2 g / (1 + cos^2 g) and the field along
+  // sun x w, projected into that frame (the formula, not the sky's code).
+  const Vec3 sun = towards(180, 30);
+  const double dirs[][2] = {{90, 20}, {0, 45}, {250, 10}, {135, 60}};
+  for (const auto& d : dirs) {
+    const Vec3 w = towards(d[0], d[1]);
+    const SceneFile f = load_scene_text(
+        fmt::format("lights:\n  - {{type: sky, model: cie_general, cie_type: 12, sun: {{azimuth: "
+                    "180, altitude: 30}}, zenith_luminance: 4000}}\ndetectors:\n"
+                    "  - {{type: camera, name: c, position: [0, 0, 0], look_at: [{:.17g}, "
+                    "{:.17g}, {:.17g}], fov: 0.2, width: 1, height: 1, samples: 16}}\n"
+                    "simulation: {{seed: 4, polarization: both, estimator: backward}}\n",
+                    w.x, w.y, w.z),
+        "camera_sky");
+    const RunResult r = run(f, EstimatorKind::backward, 1);
+    ASSERT_EQ(r.cameras.size(), 1u);
+    const CameraResult& c = r.cameras[0];
+    const double L = 4000 * general_sky_relative(12, w, sun);
+    const double g = std::acos(dot(w, sun));
+    const double p = 0.75 * std::sin(g) * std::sin(g) / (1 + std::cos(g) * std::cos(g));
+    const Frame frame = f.scene.cameras[0].pixel_frame(w);
+    const Vec3 e = normalize(cross(sun, w));
+    const double psi = std::atan2(dot(e, frame.y()), dot(e, frame.ref));
+    const std::string what = fmt::format("azimuth {} altitude {}", d[0], d[1]);
+    // The pixel spans 0.2 degrees of sky: its values are averages over that.
+    EXPECT_NEAR(c.stokes[0][0].mean, L, 2e-3 * L) << what;
+    EXPECT_NEAR(c.stokes[1][0].mean, p * L * std::cos(2 * psi), 3e-3 * L) << what;
+    EXPECT_NEAR(c.stokes[2][0].mean, p * L * std::sin(2 * psi), 3e-3 * L) << what;
+    EXPECT_NEAR(c.stokes[3][0].mean, 0, 1e-9 * L) << what;
+    EXPECT_NEAR(c.scalar[0].mean, L, 2e-3 * L) << what;
+  }
+}
+
 // A closed black box 2 x 2 x 1 m with an a x b opening centred in its roof, a detector at
 // the floor's centre; `pane`: the opening holds a thin pane of n = 1.52.
 std::string box_with_opening(double a, double b, bool pane) {
