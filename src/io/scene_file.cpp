@@ -96,6 +96,11 @@ class SceneBuilder {
     for (Light& l : out.scene.lights)
       if (!l.at_infinity()) l.flux *= out.settings.maintenance_factor;
     out.scene.build();
+    // Only a set sun can leave a scene without light (every other light has a flux > 0).
+    if (!(out.scene.total_flux() > 0))
+      r_.fail(root["lights"], "lights",
+              "no light reaches the scene: the sun is below the horizon (give a sky, or "
+              "another time)");
     // A light whose flux cannot leave it: mounted above the ceiling, inside a wall, or
     // facing a surface right in front of it.
     for (std::size_t i = 0; i < out.scene.lights.size(); ++i) {

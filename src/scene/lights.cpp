@@ -98,6 +98,9 @@ double Light::pdf_incoming(const Vec3& w) const {
 
 double Light::radiance_integral() const {
   if (kind == LightKind::sky) return sky->settings().zenith_luminance * sky->relative_integral();
+  // A sun wholly below the horizon sends nothing (and is never chosen); one partly set is
+  // sampled whole, its directions below the horizon weighing nothing.
+  if (dot(sun_direction, up) <= -std::sqrt(1 - sun_cos_radius * sun_cos_radius)) return 0;
   return sun_radiance * 2 * std::numbers::pi * (1 - sun_cos_radius);
 }
 
