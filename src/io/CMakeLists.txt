@@ -10,6 +10,7 @@ target_link_libraries(stokeslux_io PUBLIC stokeslux_results fmt::fmt yaml-cpp nl
                       PRIVATE tinyobjloader::tinyobjloader OpenEXR::OpenEXR)
 
 stokeslux_layer_tests(io_tests SOURCES ior_text_test.cpp yaml_reader_test.cpp scene_file_test.cpp
+                      civil_time_test.cpp
                       photometric_file_test.cpp results_json_test.cpp light_report_test.cpp
                       output_file_test.cpp
                       LIBS stokeslux_io)

@@ -69,6 +69,24 @@ TEST(Daylight, UnobstructedHorizontalIlluminanceOfEverySkyAndTheSun) {
   EXPECT_NEAR(d.mean, kPi * 1000, 4 * d.err);
 }
 
+TEST(Daylight, TheSunIsPlacedFromTheDateTheTimeAndTheZone) {
+  // Longyearbyen, 15 June 2010, 11:30 in Europe/Oslo (CEST, 09:30 UTC): NREL's SPA gives
+  // azimuth 155.483089 and zenith angle 55.833654 degrees. A scene whose north is -x and
+  // whose up is +y sees the sun in its own axes.
+  const SceneFile f = load_scene_text(
+      "lights:\n  - {type: sun, north: [-1, 0, 0], up: [0, 1, 0], direct_normal_illuminance: "
+      "1000, position: {latitude: 78.22, longitude: 15.65, date: 2010-06-15, time: \"11:30\", "
+      "timezone: Europe/Oslo}}\n"
+      "detectors:\n  - {name: d, position: [0, 0, 0], normal: [0, 1, 0]}\n",
+      "longyearbyen");
+  const Vec3 d = f.scene.lights[0].sun_direction;
+  const Vec3 north{-1, 0, 0}, up{0, 1, 0}, east = cross(north, up);
+  const double alt = std::asin(dot(d, up)) * 180 / kPi;
+  const double az = std::atan2(dot(d, east), dot(d, north)) * 180 / kPi;
+  EXPECT_NEAR(alt, 90 - 55.833654, 0.05);
+  EXPECT_NEAR(std::remainder(az - 155.483089, 360.0), 0, 0.05);
+}
+
 TEST(Daylight, LuminanceDetectorsReadTheSkysLuminance) {
   // A clear sky; pinholes looking up at several directions (backward: one walk each, which
   // leaves the scene at once and reads the sky there).
