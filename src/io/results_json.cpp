@@ -251,7 +251,7 @@ nlohmann::ordered_json light_json(const LightReport& l) {
   o["type"] = l.kind;
   if (l.daylight) {
     // A light at infinity: its flux is what crosses the scene's bounding disc.
-    o["flux_across_scene"] = l.flux;
+    o["flux"] = l.flux;
     o["horizontal_illuminance"] = l.horizontal_illuminance;
     if (!l.model.empty()) {
       o["model"] = l.model;

@@ -102,12 +102,16 @@ TEST(CrossValidation, MirrorImageChainsOfEveryDepthAgree) {
                         {EstimatorKind::complete, "3", 3000},
                         {EstimatorKind::backward, "1", 20000}};
     std::vector<RunResult> results;
-    for (const Run& r : runs)
-      results.push_back(
-          testing::run(testing::paper_room({{"materials.wall.specular_fraction", a},
-                                            {"simulation.specular_chain_depth", r.depth},
-                                            {"simulation.seed", "21"}}),
-                       r.kind, r.histories));
+    for (const Run& r : runs) {
+      const SceneFile f = testing::paper_room({{"materials.wall.specular_fraction", a},
+                                               {"simulation.specular_chain_depth", r.depth},
+                                               {"simulation.seed", "21"}});
+      // The backward walks find dE on rare specular paths: below 20,000 histories (a
+      // sanitizer build's quarter) its error is not yet trustworthy, so it keeps them all.
+      results.push_back(r.kind == EstimatorKind::backward
+                            ? testing::run_unscaled(f, r.kind, r.histories)
+                            : testing::run(f, r.kind, r.histories));
+    }
     for (std::size_t x = 0; x < results.size(); ++x)
       for (std::size_t y = x + 1; y < results.size(); ++y)
         testing::expect_agreement(

@@ -135,6 +135,9 @@ class BackwardWalker {
                            Rng& rng, WalkScore& score, double reweight, PathCounters& counters,
                            Images which = Images::all) const;
 
+  static constexpr int kMaxChain = 4;
+
+ private:
   // Next-event estimation's connection to a light at infinity along lp.dir (a shadow ray
   // beyond the bounding sphere, through thin sheets), MIS against the walk's own direction.
   template <class I, class Response, class Pdf>
@@ -146,9 +149,6 @@ class BackwardWalker {
   template <class I>
   void add_escape(const WalkStateT<I>& s, WalkScore& score, PathCounters& counters) const;
 
-  static constexpr int kMaxChain = 4;
-
- private:
   struct ImageTarget {
     Vec3 point;
     int light = -1;
