@@ -10,6 +10,21 @@
 
 namespace stokeslux {
 
+namespace {
+
+// Every surface as balls that hold it: each primitive's centre with the radius of its
+// extent, and every mesh vertex.
+template <class Visit>
+void for_each_surface_ball(const Scene& s, Visit&& visit) {
+  for (const Primitive& p : s.primitives)
+    visit(p.center, p.kind == ShapeKind::rect ? std::hypot(p.half_u, p.half_v) : p.radius);
+  for (const TriangleMesh& m : s.meshes)
+    for (const Vec3& v : m.vertices)
+      visit(v, 0.0);
+}
+
+}  // namespace
+
 double Scene::total_flux() const {
   double sum = 0;
   for (const Light& l : lights)
@@ -183,11 +198,7 @@ void Scene::build() {
     lo = {std::min(lo.x, p.x - r), std::min(lo.y, p.y - r), std::min(lo.z, p.z - r)};
     hi = {std::max(hi.x, p.x + r), std::max(hi.y, p.y + r), std::max(hi.z, p.z + r)};
   };
-  for (const Primitive& p : primitives)
-    extend(p.center, p.kind == ShapeKind::rect ? std::hypot(p.half_u, p.half_v) : p.radius);
-  for (const TriangleMesh& m : meshes)
-    for (const Vec3& v : m.vertices)
-      extend(v, 0);
+  for_each_surface_ball(*this, extend);
   const bool bounded = lo.x <= hi.x && std::isfinite(lo.x + lo.y + lo.z + hi.x + hi.y + hi.z);
   if (bounded) {
     const double pad = 1e-6 * std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z, 1.0});
@@ -205,34 +216,25 @@ void Scene::bound_lights_at_infinity() {
     if (lights[i].at_infinity()) infinite_lights.push_back(static_cast<int>(i));
   if (infinite_lights.empty()) return;
   // The bounding sphere: the centre of the box of everything, the farthest point's distance.
+  // Everything: the surfaces, the detectors with their discs (the direct estimator's paths
+  // cross them) and the point-like lights.
+  const auto each_ball = [&](auto&& visit) {
+    for_each_surface_ball(*this, visit);
+    for (const PointDetector& d : detectors)
+      visit(d.position, d.radius);
+    for (const Light& l : lights)
+      if (l.point_like()) visit(l.center, 0.0);
+  };
   Vec3 lo{kInfinity, kInfinity, kInfinity}, hi = -lo;
-  const auto extend = [&](const Vec3& p, double r) {
+  each_ball([&](const Vec3& p, double r) {
     lo = {std::min(lo.x, p.x - r), std::min(lo.y, p.y - r), std::min(lo.z, p.z - r)};
     hi = {std::max(hi.x, p.x + r), std::max(hi.y, p.y + r), std::max(hi.z, p.z + r)};
-  };
-  for (const Primitive& p : primitives)
-    extend(p.center, p.kind == ShapeKind::rect ? std::hypot(p.half_u, p.half_v) : p.radius);
-  for (const TriangleMesh& m : meshes)
-    for (const Vec3& v : m.vertices)
-      extend(v, 0);
-  for (const PointDetector& d : detectors)
-    extend(d.position, 0);
-  for (const Light& l : lights)
-    if (l.point_like()) extend(l.center, 0);
+  });
   if (!(lo.x <= hi.x)) lo = hi = {0, 0, 0};
   bound_center = 0.5 * (lo + hi);
   double r = 0;
-  for (const Primitive& p : primitives)
-    r = std::max(r, length(p.center - bound_center) +
-                        (p.kind == ShapeKind::rect ? std::hypot(p.half_u, p.half_v) : p.radius));
-  for (const TriangleMesh& m : meshes)
-    for (const Vec3& v : m.vertices)
-      r = std::max(r, length(v - bound_center));
-  // A detector counts with its disc (the direct estimator's paths cross it).
-  for (const PointDetector& d : detectors)
-    r = std::max(r, length(d.position - bound_center) + d.radius);
-  for (const Light& l : lights)
-    if (l.point_like()) r = std::max(r, length(l.center - bound_center));
+  each_ball(
+      [&](const Vec3& p, double radius) { r = std::max(r, length(p - bound_center) + radius); });
   // A margin, and at least a millimetre (a scene of one detector).
   bound_radius = std::max(1e-3, r * (1 + 1e-6) + 1e-6);
   for (int i : infinite_lights)

@@ -149,6 +149,13 @@ class BackwardWalker {
   template <class I>
   void add_escape(const WalkStateT<I>& s, WalkScore& score, PathCounters& counters) const;
 
+  // What a connection to light `light` adds: its Stokes vector (emitted along w with
+  // `amount`, through the transmission t) read by the importance, times g, and the scalar
+  // twin; credited to the light.
+  template <class I>
+  void add_connection(const I& imp, double imp_scalar, const SegmentTransmission& t, int light,
+                      const Vec3& w, double amount, double g, double reweight,
+                      WalkScore& score) const;
   struct ImageTarget {
     Vec3 point;
     int light = -1;
@@ -229,12 +236,21 @@ void BackwardWalker::connect_to_sampled_light(const Vec3& x, int primitive, cons
   const double cos_x = std::fabs(dot(w, n));
   const double mis = lp.delta ? 1.0 : mis_weight(lp.pdf_area * d2 / cos_light, pdf_of(w));
   const double g = cos_x * cos_light / d2 / lp.pdf_area * mis;
+  add_connection(imp, imp_scalar, t, lp.light, w, emitted, g, reweight, score);
+}
+
+template <class I>
+void BackwardWalker::add_connection(const I& imp, double imp_scalar, const SegmentTransmission& t,
+                                    int light, const Vec3& w, double amount, double g,
+                                    double reweight, WalkScore& score) const {
   const double pol =
-      options_.polarized ? score.add_reading(imp, t.apply(light.emitted(w, emitted)), g) : 0;
-  const double scalar = imp_scalar * emitted * g * t.scalar;
+      options_.polarized
+          ? score.add_reading(imp, t.apply(scene_.lights[light].emitted(w, amount)), g)
+          : 0;
+  const double scalar = imp_scalar * amount * g * t.scalar;
   score.scalar += scalar;
   score.reweighted += scalar * reweight;
-  score.credit(lp.light, options_.polarized ? pol : scalar);
+  score.credit(light, options_.polarized ? pol : scalar);
 }
 
 template <class I, class Response, class Pdf>
@@ -258,12 +274,7 @@ void BackwardWalker::connect_to_infinite_light(const Vec3& x, int primitive, con
   // Radiance times the cosine at x over the direction's density (solid angle, the choice
   // of the light included).
   const double g = std::fabs(dot(w, n)) / lp.pdf_dir * mis_weight(lp.pdf_dir, pdf_of(w));
-  const double pol =
-      options_.polarized ? score.add_reading(imp, t.apply(light.emitted(w, radiance)), g) : 0;
-  const double scalar = imp_scalar * radiance * g * t.scalar;
-  score.scalar += scalar;
-  score.reweighted += scalar * reweight;
-  score.credit(lp.light, options_.polarized ? pol : scalar);
+  add_connection(imp, imp_scalar, t, lp.light, w, radiance, g, reweight, score);
 }
 
 template <class I>
