@@ -111,3 +111,41 @@ TEST(Grid, AverageErrorMatchesTheSpreadOverSeeds) {
 
 }  // namespace
 }  // namespace stokeslux
+
+namespace stokeslux {
+namespace {
+
+// The daylight factors of a grid (EN 17037): 100 E / E_out for the average, the median
+// point and the point 95 % of the points reach (the 5th percentile), each with its error.
+TEST(Grid, DaylightFactorsAreTheAverageMedianAndFifthPercentilePoints) {
+  DetectorGrid g;
+  g.nx = 4;
+  g.ny = 5;
+  g.first = 2;  // after two detectors of their own
+  std::vector<DetectorResult> points(22);
+  // Grid points with E = 20, 19, ..., 1 lx (errors a tenth), in no sorted order of index.
+  for (int i = 0; i < 20; ++i) {
+    const double e = 20 - ((i * 7) % 20);
+    points[2 + i].pol = {e, e / 10};
+    points[2 + i].scalar = {e / 2, e / 20};
+  }
+  points[0].pol = {1e6, 1};  // not grid points: left out
+  points[1].pol = {-5, 1};
+  const GridMetrics none = grid_metrics(g, points, {10.5, 0.1}, true);
+  EXPECT_FALSE(none.has_df);
+  const GridMetrics m = grid_metrics(g, points, {10.5, 0.1}, true, 200);
+  ASSERT_TRUE(m.has_df);
+  EXPECT_DOUBLE_EQ(m.df_avg.mean, 100 * 10.5 / 200);
+  EXPECT_DOUBLE_EQ(m.df_avg.err, 100 * 0.1 / 200);
+  // Sorted: 1, 2, ..., 20; the median of 20 is the 10th (index 9), the 5th percentile the
+  // first (index floor(0.05 x 19) = 0).
+  EXPECT_DOUBLE_EQ(m.df_median.mean, 100 * 10.0 / 200);
+  EXPECT_DOUBLE_EQ(m.df_median.err, 100 * 1.0 / 200);
+  EXPECT_DOUBLE_EQ(m.df_95.mean, 100 * 1.0 / 200);
+  EXPECT_DOUBLE_EQ(m.df_95.err, 100 * 0.1 / 200);
+  const GridMetrics s = grid_metrics(g, points, {5.25, 0.05}, false, 200);
+  EXPECT_DOUBLE_EQ(s.df_median.mean, 100 * 5.0 / 200);
+}
+
+}  // namespace
+}  // namespace stokeslux

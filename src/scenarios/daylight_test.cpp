@@ -19,6 +19,7 @@
 
 #include <fmt/format.h>
 
+#include "io/results_json.h"
 #include "scenarios/test_scenes.h"
 #include "scene/sky_reference.h"
 
@@ -231,6 +232,51 @@ TEST(Daylight, APaneInTheOpeningPassesItsAngularTransmittance) {
     EXPECT_NEAR(d.diff.mean, pol - scalar, 4 * d.diff.err) << estimator_name(k);
     EXPECT_NEAR(d.pol.mean, pol, 0.05 * pol) << estimator_name(k);
   }
+}
+
+TEST(Daylight, GridsUnderASkyAloneReportTheirDaylightFactors) {
+  // The glazed box with a 3 x 3 grid on its floor: DF = 100 E / (pi L) from the run's own
+  // E (the uniform sky's unobstructed horizontal illuminance is pi L), in the results, the
+  // JSON and with the paired difference of the grid average; with the sun as well there is
+  // no daylight factor.
+  std::string text = box_with_opening(0.8, 0.5, true);
+  text = replaced(text, "  - {name: below, position: [1, 1, 0], normal: [0, 0, 1]}",
+                  "  - {name: below, position: [1, 1, 0], normal: [0, 0, 1]}\n"
+                  "  - {type: grid, name: floor, corner: [0.5, 0.5, 0], u: [1, 0, 0], v: [0, 1, "
+                  "0], nx: 3, ny: 3}");
+  const SceneFile f = load_scene_text(text, "glazed_grid");
+  const RunResult r = run(f, EstimatorKind::backward, 20000);
+  EXPECT_NEAR(r.daylight_reference, kPi * 1000, 1e-6 * kPi * 1000);
+  ASSERT_EQ(r.grids.size(), 1u);
+  const GridResult& g = r.grids[0];
+  ASSERT_TRUE(g.pol.has_df);
+  ASSERT_TRUE(g.scalar.has_df);
+  EXPECT_NEAR(g.pol.df_avg.mean, 100 * g.pol.avg.mean / (kPi * 1000), 1e-9);
+  EXPECT_NEAR(g.pol.df_avg.err, 100 * g.pol.avg.err / (kPi * 1000), 1e-9);
+  // The centre point is the brightest: the median is below it, the 5th percentile a corner.
+  const double centre = 100 * r.detectors[1 + 4].pol.mean / (kPi * 1000);
+  EXPECT_LT(g.pol.df_median.mean, centre);
+  EXPECT_LE(g.pol.df_95.mean, g.pol.df_median.mean);
+  EXPECT_GT(g.pol.df_95.mean, 0);
+  // The pane passes more than its scalar twin: the paired dE_avg is resolved, and it is
+  // the difference of the averages.
+  ASSERT_TRUE(g.has_diff);
+  EXPECT_GT(g.diff.mean, 4 * g.diff.err);
+  EXPECT_NEAR(g.diff.mean, g.pol.avg.mean - g.scalar.avg.mean, 1e-9 * g.pol.avg.mean);
+  const nlohmann::ordered_json j = results_to_json(f.scene, r, "glazed_grid");
+  EXPECT_DOUBLE_EQ(j["grids"][0]["DF_avg_pol"].get<double>(), g.pol.df_avg.mean);
+  EXPECT_DOUBLE_EQ(j["grids"][0]["DF_95_scalar"].get<double>(), g.scalar.df_95.mean);
+  EXPECT_DOUBLE_EQ(j["outside_horizontal_illuminance"].get<double>(), r.daylight_reference);
+  // With the sun too: no daylight factor.
+  const SceneFile sunny =
+      load_scene_text(replaced(text, "  - {type: sky, model: uniform, zenith_luminance: 1000}",
+                               "  - {type: sky, model: uniform, zenith_luminance: 1000}\n"
+                               "  - {type: sun, position: {azimuth: 0, altitude: 60}, "
+                               "direct_normal_illuminance: 1000}"),
+                      "sunny");
+  const RunResult rs = run(sunny, EstimatorKind::backward, 1024);
+  EXPECT_EQ(rs.daylight_reference, 0);
+  EXPECT_FALSE(rs.grids[0].pol.has_df);
 }
 
 TEST(Daylight, APolarizedSkyAndTheSunThroughAPaneAgreeAcrossEstimators) {
