@@ -124,26 +124,24 @@ Light read_sky_light(const YamlReader& r, const YAML::Node& l, const std::string
   const YAML::Node lz = l["zenith_luminance"], dh = l["diffuse_horizontal_illuminance"];
   if (bool(lz) == bool(dh))
     r.fail(l, path, "give either zenith_luminance (cd/m^2) or diffuse_horizontal_illuminance (lx)");
-  s.zenith_luminance = 1;
   if (lz) {
     s.zenith_luminance = r.positive(lz, join(path, "zenith_luminance"));
     if (s.zenith_luminance > kMaxLuminance)
       r.fail(lz, join(path, "zenith_luminance"),
              fmt::format("must be at most {:g} cd/m^2", kMaxLuminance));
-    Light light = Light::sky_light(std::make_shared<const Sky>(s));
-    light.north = o.north;
-    return light;
+  } else {
+    const double e = r.positive(dh, join(path, "diffuse_horizontal_illuminance"));
+    if (e > kMaxIlluminance)
+      r.fail(dh, join(path, "diffuse_horizontal_illuminance"),
+             fmt::format("must be at most {:g} lx", kMaxIlluminance));
+    // The zenith luminance that gives this unobstructed horizontal illuminance.
+    s.zenith_luminance = 1;
+    const Sky unit(s);
+    if (!(unit.relative_horizontal_illuminance() > 0))
+      r.fail(dh, join(path, "diffuse_horizontal_illuminance"),
+             "this sky lights no horizontal surface (the whole sky is below the horizon)");
+    s.zenith_luminance = e / unit.relative_horizontal_illuminance();
   }
-  const double e = r.positive(dh, join(path, "diffuse_horizontal_illuminance"));
-  if (e > kMaxIlluminance)
-    r.fail(dh, join(path, "diffuse_horizontal_illuminance"),
-           fmt::format("must be at most {:g} lx", kMaxIlluminance));
-  // The zenith luminance that gives this unobstructed horizontal illuminance.
-  const Sky unit(s);
-  if (!(unit.relative_horizontal_illuminance() > 0))
-    r.fail(dh, join(path, "diffuse_horizontal_illuminance"),
-           "this sky lights no horizontal surface (the whole sky is below the horizon)");
-  s.zenith_luminance = e / unit.relative_horizontal_illuminance();
   Light light = Light::sky_light(std::make_shared<const Sky>(s));
   light.north = o.north;
   return light;

@@ -153,8 +153,10 @@ TEST(Daylight, ACameraSeesTheSkysRayleighPolarization) {
 }
 
 // A closed black box 2 x 2 x 1 m with an a x b opening centred in its roof, a detector at
-// the floor's centre; `pane`: the opening holds a thin pane of n = 1.52.
-std::string box_with_opening(double a, double b, bool pane) {
+// the floor's centre (then `more_detectors`, YAML list entries); `pane`: the opening holds
+// a thin pane of n = 1.52.
+std::string box_with_opening(double a, double b, bool pane,
+                             const std::string& more_detectors = "") {
   const double x0 = 1 - a / 2, x1 = 1 + a / 2, y0 = 1 - b / 2, y1 = 1 + b / 2;
   std::string s =
       "materials:\n  black: {type: lambert, reflectance: 0}\n"
@@ -175,8 +177,8 @@ std::string box_with_opening(double a, double b, bool pane) {
        roof(x1, 2, y0, y1, "black");
   if (pane) s += roof(x0, x1, y0, y1, "pane");
   s += "lights:\n  - {type: sky, model: uniform, zenith_luminance: 1000}\n"
-       "detectors:\n  - {name: below, position: [1, 1, 0], normal: [0, 0, 1]}\n"
-       "simulation: {seed: 3, polarization: both}\n";
+       "detectors:\n  - {name: below, position: [1, 1, 0], normal: [0, 0, 1]}\n" +
+       more_detectors + "simulation: {seed: 3, polarization: both}\n";
   return s;
 }
 
@@ -239,11 +241,10 @@ TEST(Daylight, GridsUnderASkyAloneReportTheirDaylightFactors) {
   // E (the uniform sky's unobstructed horizontal illuminance is pi L), in the results, the
   // JSON and with the paired difference of the grid average; with the sun as well there is
   // no daylight factor.
-  std::string text = box_with_opening(0.8, 0.5, true);
-  text = replaced(text, "  - {name: below, position: [1, 1, 0], normal: [0, 0, 1]}",
-                  "  - {name: below, position: [1, 1, 0], normal: [0, 0, 1]}\n"
-                  "  - {type: grid, name: floor, corner: [0.5, 0.5, 0], u: [1, 0, 0], v: [0, 1, "
-                  "0], nx: 3, ny: 3}");
+  const std::string text = box_with_opening(
+      0.8, 0.5, true,
+      "  - {type: grid, name: floor, corner: [0.5, 0.5, 0], u: [1, 0, 0], v: [0, 1, 0], nx: 3, "
+      "ny: 3}\n");
   const SceneFile f = load_scene_text(text, "glazed_grid");
   const RunResult r = run(f, EstimatorKind::backward, 20000);
   EXPECT_NEAR(r.daylight_reference, kPi * 1000, 1e-6 * kPi * 1000);
@@ -283,17 +284,16 @@ TEST(Daylight, APolarizedSkyAndTheSunThroughAPaneAgreeAcrossEstimators) {
   // The box's opening glazed, a clear sky (polarized) and the sun high in the south-east:
   // the forward paths from the sky's disc, the local estimate's and the walks' connections,
   // and the walks leaving through the pane must all count the same light.
-  std::string text = box_with_opening(1.2, 1.0, true);
+  std::string text = box_with_opening(1.2, 1.0, true,
+                                      "  - {name: wall, position: [0, 1, 0.5], normal: [1, 0, 0]}\n"
+                                      "  - {name: corner, position: [1.8, 1.8, 0], normal: [0, 0, "
+                                      "1]}\n");
   text = replaced(text, "reflectance: 0}", "reflectance: 0.5}");
   text = replaced(text, "  - {type: sky, model: uniform, zenith_luminance: 1000}",
                   "  - {type: sky, model: cie_general, cie_type: 12, sun: {azimuth: 150, "
                   "altitude: 55}, zenith_luminance: 4000}\n"
                   "  - {type: sun, position: {azimuth: 150, altitude: 55}, "
                   "direct_normal_illuminance: 60000}");
-  text = replaced(text, "  - {name: below, position: [1, 1, 0], normal: [0, 0, 1]}",
-                  "  - {name: below, position: [1, 1, 0], normal: [0, 0, 1]}\n"
-                  "  - {name: wall, position: [0, 1, 0.5], normal: [1, 0, 0]}\n"
-                  "  - {name: corner, position: [1.8, 1.8, 0], normal: [0, 0, 1]}");
   const SceneFile f = load_scene_text(text, "glazed");
   const RunResult local = run(f, EstimatorKind::local, 40000);
   const RunResult complete = run(f, EstimatorKind::complete, 40000);

@@ -86,22 +86,21 @@ Vec3 Light::sample_incoming(double u1, double u2, double& pdf) const {
   // Uniform over the sun's cone of solid angle 2 pi (1 - cos radius).
   const double z = 1 - u1 * (1 - sun_cos_radius), r = std::sqrt(std::max(0.0, 1 - z * z));
   const double phi = 2 * std::numbers::pi * u2;
-  pdf = 1 / (2 * std::numbers::pi * (1 - sun_cos_radius));
+  pdf = 1 / sun_solid_angle();
   return r * std::cos(phi) * u_axis + r * std::sin(phi) * v_axis + z * sun_direction;
 }
 
 double Light::pdf_incoming(const Vec3& w) const {
   if (kind == LightKind::sky) return sky->pdf(w);
-  return dot(w, sun_direction) >= sun_cos_radius ? 1 / (2 * std::numbers::pi * (1 - sun_cos_radius))
-                                                 : 0;
+  return dot(w, sun_direction) >= sun_cos_radius ? 1 / sun_solid_angle() : 0;
 }
 
 double Light::radiance_integral() const {
   if (kind == LightKind::sky) return sky->settings().zenith_luminance * sky->relative_integral();
   // A sun wholly below the horizon sends nothing (and is never chosen); one partly set is
   // sampled whole, its directions below the horizon weighing nothing.
-  if (dot(sun_direction, up) <= -std::sqrt(1 - sun_cos_radius * sun_cos_radius)) return 0;
-  return sun_radiance * 2 * std::numbers::pi * (1 - sun_cos_radius);
+  if (dot(sun_direction, up) <= -sun_sin_radius()) return 0;
+  return sun_radiance * sun_solid_angle();
 }
 
 double Light::horizontal_illuminance() const {
@@ -109,7 +108,7 @@ double Light::horizontal_illuminance() const {
   // The disc's projected solid angle on the horizontal is pi sin^2(radius) sin(altitude)
   // while all of it is above the horizon; a sun partly set is integrated numerically.
   const double s = dot(sun_direction, up);
-  const double sin_r = std::sqrt(1 - sun_cos_radius * sun_cos_radius);
+  const double sin_r = sun_sin_radius();
   if (s >= sin_r) return normal_illuminance * s;
   if (s <= -sin_r) return 0;
   double sum = 0;

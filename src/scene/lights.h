@@ -16,6 +16,7 @@
 // the flux they send across the disc of the scene's bounding sphere (what a history starting
 // from them carries, and what light selection weighs them by).
 
+#include <cmath>
 #include <memory>
 #include <numbers>
 
@@ -89,6 +90,9 @@ struct Light {
   Vec3 sample_incoming(double u1, double u2, double& pdf) const;
   double pdf_incoming(const Vec3& w) const;
   double radiance_integral() const;
+  // The sun's disc: its solid angle 2 pi (1 - cos r) and the sine of its angular radius r.
+  double sun_solid_angle() const { return 2 * std::numbers::pi * (1 - sun_cos_radius); }
+  double sun_sin_radius() const { return std::sqrt(1 - sun_cos_radius * sun_cos_radius); }
   // The unobstructed illuminance on a horizontal surface (the plane normal to `up`).
   double horizontal_illuminance() const;
   double area() const;
