@@ -13,6 +13,16 @@ option(STOKESLUX_WERROR "Treat compiler warnings as errors" ON)
 option(STOKESLUX_TESTS "Build the test suite" ON)
 option(STOKESLUX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(STOKESLUX_FUZZ "Build the libFuzzer targets of tests/fuzz (clang++, with ASan and UBSan)" OFF)
+option(STOKESLUX_PYTHON "Build the Python module (import stokeslux; pybind11)" ON)
+# The Python module is a shared library made of the layers' static libraries. Not in the
+# sanitizer and fuzzing builds: an instrumented module needs the sanitizer runtime loaded
+# before the interpreter starts.
+if(STOKESLUX_SANITIZE OR STOKESLUX_FUZZ)
+  set(STOKESLUX_PYTHON OFF)
+endif()
+if(STOKESLUX_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 add_compile_options(-Wall -Wextra)
 if(STOKESLUX_WERROR)
@@ -63,6 +73,9 @@ add_subdirectory(src/transport)
 add_subdirectory(src/run)
 add_subdirectory(src/cli)
 add_subdirectory(src/scenarios)
+if(STOKESLUX_PYTHON)
+  add_subdirectory(src/python)
+endif()
 
 # Formatting is part of the suite, so CI fails on unformatted code.
 find_program(CLANG_FORMAT clang-format)

@@ -8,6 +8,7 @@ STOKESLUX_PACKAGES=(
   libfmt-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-matplotlib clang-format
+  pybind11-dev python3-dev python3-numpy python3-pandas python3-pytest
   libembree-dev libtinyobjloader-dev libopenexr-dev
   openmpi-bin libopenmpi-dev
   tzdata

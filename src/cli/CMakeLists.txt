@@ -5,6 +5,7 @@ target_compile_definitions(stokeslux_cli PRIVATE STOKESLUX_TOOLS_DIR="${PROJECT_
 
 add_executable(stokeslux main.cpp)
 target_link_libraries(stokeslux PRIVATE stokeslux_cli)
+install(TARGETS stokeslux RUNTIME DESTINATION bin)
 
 stokeslux_layer_tests(cli_tests SOURCES fresnel_command_test.cpp run_command_test.cpp
                       sweep_command_test.cpp regression_test.cpp check_command_test.cpp

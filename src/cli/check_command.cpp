@@ -110,7 +110,9 @@ void add_check_command(CLI::App& app, int& status) {
   cmd->add_option("scene", args->scene, "scene file (YAML)")->required();
   cmd->add_option("--out", args->out,
                   "folder for SCENE_top.png, SCENE_side.png (default: the scene's folder)");
-  cmd->add_option("--set", args->sets, "override a scene key, as for run")->take_all();
+  cmd->add_option("--set", args->sets,
+                  "override a scene key, as for run (repeatable; default: none)")
+      ->take_all();
   cmd->callback([args, &status] { status = check(*args); });
 }
 

@@ -103,10 +103,12 @@ void add_fresnel_command(CLI::App& app, int& status) {
       "fresnel", "Print Fresnel reflectances, the Brewster angle and the Mueller matrix");
   auto ior = std::make_shared<std::string>();
   auto angle = std::make_shared<std::string>();
-  cmd->add_option("--ior", *ior, "refractive index: 1.5, or complex for a metal: 0.96+6.69i")
+  cmd->add_option(
+         "--ior", *ior,
+         "refractive index: 1.5, complex for a metal (0.96+6.69i) or a metal's name (aluminium)")
       ->required();
   cmd->add_option("--angle", *angle,
-                  "angle of incidence in degrees (0..90); without it, a table over angles");
+                  "angle of incidence in degrees (0..90; default: none, a table over 0..90)");
   cmd->callback([ior, angle, &status] { status = run_fresnel(*ior, *angle); });
 }
 

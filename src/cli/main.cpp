@@ -13,12 +13,14 @@
 #include "cli/run_command.h"
 #include "cli/sweep_command.h"
 #include "cli/usage_error.h"
+#include "run/checkpoint.h"
 #include "run/runner.h"
 
 int main(int argc, char** argv) {
   using namespace stokeslux;
   CLI::App app{"stokeslux: polarized lighting calculations by Monte Carlo local estimates"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", fmt::format("stokeslux {}", program_version()));
   int status = 0;
   add_run_command(app, status);
   add_sweep_command(app, status);

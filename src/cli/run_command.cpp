@@ -22,6 +22,7 @@
 #include "io/grid_csv.h"
 #include "io/npy_file.h"
 #include "io/output_file.h"
+#include "io/results_csv.h"
 #include "io/results_json.h"
 #include "run/progress_reporter.h"
 #include "transport/path_log.h"
@@ -131,8 +132,8 @@ std::vector<std::string> parse_columns(const std::string& text) {
   return keys;
 }
 
-// --out OUT.json: the results (OUT.json, OUT_GRID.csv per grid, OUT_CAMERA.exr per
-// camera) appear together or not at all, then the pictures of every grid and camera, also
+// --out OUT.json: the results (OUT.json, its table OUT.csv, OUT_GRID.csv per grid, OUT_CAMERA.exr
+// per camera) appear together or not at all, then the pictures of every grid and camera, also
 // together or not at all (a plot that fails keeps the results: exit 1). False if a plot
 // failed.
 bool write_output_files(const RunArgs& a, const SceneFile& file, const RunResult& result,
@@ -147,6 +148,7 @@ bool write_output_files(const RunArgs& a, const SceneFile& file, const RunResult
       write_file_atomically(
           results.path_for(fs::path(a.out).filename().string()),
           [&](std::ostream& out) { write_results_json(out, file.scene, result, a.scene); });
+      write_file_atomically(results.path_for(stem + ".csv"), results_csv(file.scene, result));
       for (std::size_t g = 0; g < file.scene.grids.size(); ++g)
         write_file_atomically(
             results.path_for(fmt::format("{}_{}.csv", stem, file.scene.grids[g].name)),
@@ -155,7 +157,7 @@ bool write_output_files(const RunArgs& a, const SceneFile& file, const RunResult
       // The EXRs are results; the planes the camera plots read are scratch in `pictures`.
       const bool cameras_plotted = write_camera_files(result, stem, results, pictures);
       results.commit();
-      say(fmt::format("results written to {}\n", a.out));
+      say(fmt::format("results written to {} and {}.csv\n", a.out, prefix));
       if (!file.scene.grids.empty()) say(fmt::format("grid tables written to {}_*.csv\n", prefix));
       for (const CameraResult& cam : result.cameras)
         say(fmt::format("camera {} written to {}_{}.exr\n", cam.name, prefix, cam.name));
@@ -195,6 +197,10 @@ int run(const RunArgs& a) {
     loaded = load_scene_or_usage_error(a.scene, a.options.overrides());
     std::vector<std::string> inputs = loaded->inputs;
     inputs.push_back(a.scene);
+    if (!a.out.empty() && std::filesystem::path(a.out).extension() == ".csv")
+      throw UsageError(fmt::format(
+          "--out {}: give the JSON's name (FILE.json): the table FILE.csv is written beside it",
+          a.out));
     if (team.root() && !a.out.empty()) check_output_folder(a.out, inputs);
     if (team.root() && !checkpoint_path.empty()) {
       if (!a.out.empty() &&
@@ -297,32 +303,36 @@ void add_run_command(CLI::App& app, int& status) {
   CLI::App* cmd = app.add_subcommand("run", "Simulate a scene and print illuminance per detector");
   auto args = std::make_shared<RunArgs>();
   cmd->add_option("scene", args->scene, "scene file (YAML)")->required();
-  cmd->add_option("--out", args->out, "write the results JSON here");
+  cmd->add_option("--out", args->out,
+                  "write the results JSON here, its table FILE.csv beside it, and the grids' and "
+                  "cameras' files (default: none, the tables are printed only)");
   cmd->add_flag("--quiet,-q", args->quiet,
-                "print only warnings and errors (no progress line, no tables)");
+                "print only warnings and errors: no progress line, no tables (default: off)");
   cmd->add_option("--columns", args->columns,
                   "the table's columns, e.g. E_pol,E_scalar,rel_diff,R (or all; default: what "
                   "fits 120 characters)");
-  cmd->add_flag("--no-smooth", args->no_smooth,
-                "grid pictures: one flat colour per point instead of interpolated shading");
+  cmd->add_flag(
+      "--no-smooth", args->no_smooth,
+      "grid pictures: one flat colour per point instead of interpolated shading (default: off)");
   cmd->add_flag("--checks", args->checks,
-                "print the statistical checks of every detector (R, VOV, tail slope, trends)");
+                "print the statistical checks of every detector: R, VOV, tail slope, trends "
+                "(default: off; failed checks are warned about either way)");
   cmd->add_option_function<std::string>(
       "--replay-history",
       [args](const std::string& text) {
         args->replay = static_cast<std::int64_t>(
             parse_whole_number("--replay-history", text, 0, (std::uint64_t(1) << 53) - 1));
       },
-      "trace only history I (of the run's seed) and print its scores");
+      "trace only history I (of the run's seed) and print its path and scores (default: none)");
   cmd->add_option("--checkpoint", args->checkpoint,
                   "keep the run's state in this file (at round ends, every --checkpoint-every "
-                  "seconds, and when it stops), to go on from with --resume");
+                  "seconds, and when it stops), to go on from with --resume (default: none)");
   cmd->add_option("--checkpoint-every", args->checkpoint_every,
-                  "seconds between checkpoints (default 300)")
+                  "seconds between checkpoints (default: 300)")
       ->check(CLI::Range(0.0, 1e7));
   cmd->add_option("--resume", args->resume,
                   "go on from this checkpoint (of the same scene, seed and version), and keep "
-                  "writing it unless --checkpoint names another file");
+                  "writing it unless --checkpoint names another file (default: none)");
   args->options.add_to(*cmd);
   cmd->callback([args, &status] { status = run(*args); });
 }

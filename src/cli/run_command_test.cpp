@@ -146,7 +146,7 @@ TEST(RunCommand, GridPicturesAppearAllOrNone) {
   for (const auto& e : fs::directory_iterator(dir))
     left.push_back(e.path().filename().string());
   std::sort(left.begin(), left.end());
-  const std::vector<std::string> expected = {"office.json", "office_workplane.csv",
+  const std::vector<std::string> expected = {"office.csv", "office.json", "office_workplane.csv",
                                              "python_then_fail.sh"};
   EXPECT_EQ(left, expected) << r.output;
   fs::remove_all(dir);

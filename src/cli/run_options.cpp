@@ -42,21 +42,23 @@ std::uint64_t parse_whole_number(const std::string& option, const std::string& t
 }
 
 void RunOptions::add_to(CLI::App& cmd) {
-  cmd.add_option("--set", sets, "override a scene key, e.g. materials.wall.specular_fraction=0.6")
+  cmd.add_option("--set", sets,
+                 "override a scene key, e.g. materials.wall.specular_fraction=0.6 (repeatable; "
+                 "default: none)")
       ->take_all();
   cmd.add_option_function<std::string>(
       "--histories",
       [this](const std::string& text) {
         histories = parse_whole_number("--histories", text, 1, std::uint64_t(1) << 53);
       },
-      "number of histories, 1 to 2^53 (overrides the scene file)");
+      "number of histories, 1 to 2^53 (default: the scene's simulation.histories)");
   cmd.add_option_function<std::string>(
       "--seed",
       [this](const std::string& text) {
         seed = parse_whole_number("--seed", text, 0, std::uint64_t(1) << 53);
         seed_given = true;
       },
-      "random seed, 0 to 2^53 (overrides the scene file)");
+      "random seed, 0 to 2^53 (default: the scene's simulation.seed)");
   cmd.add_option("--threads", threads, "worker threads (default: every core)")
       ->check(CLI::Range(1, 4096));
 }

@@ -190,7 +190,7 @@ void add_sweep_command(CLI::App& app, int& status) {
   cmd->add_option("--param", args->param,
                   "KEY=V1,V2,... e.g. materials.wall.specular_fraction=0,0.5,1")
       ->required();
-  cmd->add_option("--out", args->out, "output folder (default results/SCENE_NAME)");
+  cmd->add_option("--out", args->out, "output folder (default: results/SCENE_NAME)");
   args->options.add_to(*cmd);
   cmd->callback([args, &status] { status = sweep(*args); });
 }

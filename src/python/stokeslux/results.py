@@ -1,0 +1,201 @@
+"""A run's results: the JSON of `stokeslux run --out`, as Python values and tables."""
+
+import json
+
+import numpy as np
+
+# The per-point quantities a grid's arrays are made of, where the run computed them.
+_LISTS = ("position", "normal", "direction")
+
+
+class Grid:
+    """A calculation grid's results as numpy arrays of shape (nx, ny): [i, j] is the point
+    at corner + (i + 0.5) / nx u + (j + 0.5) / ny v, named GRID/i/j.
+
+    g.E_pol, g.E_pol_err, g.E_scalar, g.E_scalar_err, g.dE, g.dE_err (None where the run
+    did not compute them), g["rel_diff"] and any other per-point quantity of the JSON,
+    g.x, g.y, g.z (m), and g.metrics: the grid's JSON entry (E_avg_pol, E_min_pol, U0_pol
+    and their errors, ..., and the daylight factors under a sky)."""
+
+    def __init__(self, entry, points):
+        self.name = entry["name"]
+        self.nx, self.ny = entry["nx"], entry["ny"]
+        self.corner, self.u, self.v = entry["corner"], entry["u"], entry["v"]
+        self.metrics = dict(entry)
+        self._arrays = {}
+        shape = (self.nx, self.ny)
+        keys = [k for k, v in points[0].items() if isinstance(v, (int, float)) and not isinstance(v, bool)]
+        for key in keys:
+            self._arrays[key] = np.array([p[key] for p in points], dtype=float).reshape(shape)
+        pos = np.array([p["position"] for p in points], dtype=float).reshape(shape + (3,))
+        self._arrays["x"], self._arrays["y"], self._arrays["z"] = pos[..., 0], pos[..., 1], pos[..., 2]
+
+    def keys(self):
+        """The names of the per-point arrays."""
+        return list(self._arrays)
+
+    def __getitem__(self, key):
+        return self._arrays[key]
+
+    def __contains__(self, key):
+        return key in self._arrays
+
+    def __getattr__(self, key):
+        if key.startswith("_"):
+            raise AttributeError(key)
+        arrays = self.__dict__.get("_arrays", {})
+        if key in arrays:
+            return arrays[key]
+        if key in ("E_pol", "E_pol_err", "E_scalar", "E_scalar_err", "dE", "dE_err", "rel_diff", "rel_diff_err"):
+            return None  # not computed by this run (polarization on or off)
+        raise AttributeError(f"grid {self.__dict__.get('name')!r} has no {key!r} (it has {', '.join(arrays)})")
+
+    def __repr__(self):
+        return f"<stokeslux.Grid {self.name}: {self.nx} x {self.ny} points>"
+
+
+class Results:
+    """What a run produced. res.data is the whole JSON (every field docs/results.md
+    describes); res.detectors its detectors (grid points included, as GRID/i/j), each a dict
+    with every JSON field; str(res) the console table."""
+
+    def __init__(self, raw):
+        self._json = raw["json"]
+        self._csv = raw["csv"]
+        self.table = raw["table"]
+        self.checks_table = raw["checks"]
+        self.warnings = list(raw["warnings"])
+        self.data = json.loads(self._json)
+
+    # The run
+    @property
+    def histories(self):
+        return self.data["histories"]
+
+    @property
+    def seconds(self):
+        return self.data["seconds"]
+
+    @property
+    def seed(self):
+        return self.data["seed"]
+
+    @property
+    def estimator(self):
+        return self.data["estimator"]
+
+    @property
+    def stop_reason(self):
+        """histories, target, time_limit, unscored or interrupted."""
+        return self.data["stop_reason"]
+
+    @property
+    def interrupted(self):
+        return self.data["stop_reason"] == "interrupted"
+
+    # What it found
+    @property
+    def detectors(self):
+        return self.data["detectors"]
+
+    @property
+    def grids(self):
+        return self.data["grids"]
+
+    @property
+    def lights(self):
+        return self.data["lights"]
+
+    @property
+    def glare(self):
+        return self.data["glare"]
+
+    @property
+    def cameras(self):
+        return self.data["cameras"]
+
+    def __getitem__(self, name):
+        """A detector's dict by its name."""
+        for d in self.data["detectors"]:
+            if d["name"] == name:
+                return d
+        raise KeyError(f"no detector {name!r}")
+
+    def grid(self, name=None):
+        """A grid's results as numpy arrays (Grid); the only grid when name is left out."""
+        grids = self.data["grids"]
+        if name is None:
+            if len(grids) != 1:
+                raise KeyError(f"the run has {len(grids)} grids: name one ({', '.join(g['name'] for g in grids)})")
+            entry = grids[0]
+        else:
+            found = [g for g in grids if g["name"] == name]
+            if not found:
+                raise KeyError(f"no grid {name!r} (the grids: {', '.join(g['name'] for g in grids) or 'none'})")
+            entry = found[0]
+        first = entry["first_detector"]
+        points = self.data["detectors"][first : first + entry["nx"] * entry["ny"]]
+        return Grid(entry, points)
+
+    def to_json(self, path=None):
+        """The results JSON, as `run --out` writes it; written to `path` when given."""
+        if path is not None:
+            with open(path, "w", encoding="utf-8") as f:
+                f.write(self._json)
+        return self._json
+
+    def to_csv(self, path=None):
+        """The tidy table `run --out FILE.json` writes as FILE.csv: a row per detector, every
+        quantity and its error in columns, units in the headings."""
+        if path is not None:
+            with open(path, "w", encoding="utf-8") as f:
+                f.write(self._csv)
+        return self._csv
+
+    def to_pandas(self):
+        """A pandas DataFrame with a row per detector (grid points included): name, x, y,
+        z, the normal (or view direction), every quantity and its _err, R, FOM, grid, i, j
+        for grid points, E_by_light_K for each light, and the checks as checks_KEY."""
+        try:
+            import pandas as pd
+        except ImportError as e:  # pragma: no cover - pandas is in the setup
+            raise ImportError("to_pandas() needs pandas (Debian: python3-pandas)") from e
+        grid_of = {}
+        for g in self.data["grids"]:
+            for k in range(g["nx"] * g["ny"]):
+                grid_of[g["first_detector"] + k] = (g["name"], k // g["ny"], k % g["ny"])
+        rows = []
+        for index, d in enumerate(self.data["detectors"]):
+            row = {"name": d["name"], "type": d.get("type", "illuminance")}
+            g = grid_of.get(index)
+            row["grid"], row["i"], row["j"] = g if g else (None, None, None)
+            for key, value in d.items():
+                if key in ("name", "type"):
+                    continue
+                if key in _LISTS:
+                    prefix = "" if key == "position" else key + "_"
+                    for axis, v in zip("xyz", value):
+                        row[prefix + axis] = v
+                elif key in ("E_by_light", "E_by_light_err", "E_direct_by_light"):
+                    for k, v in enumerate(value):
+                        row[f"{key}_{k}"] = v
+                elif key == "checks":
+                    for ck, cv in value.items():
+                        if isinstance(cv, dict):
+                            for sk, sv in cv.items():
+                                row[f"checks_{ck}_{sk}"] = sv
+                        else:
+                            row[f"checks_{ck}"] = cv
+                else:
+                    row[key] = value
+            rows.append(row)
+        return pd.DataFrame(rows)
+
+    def __str__(self):
+        return self.table
+
+    def __repr__(self):
+        return (
+            f"<stokeslux.Results {len(self.detectors)} detectors, {self.histories} histories, "
+            f"{self.estimator}, stop_reason {self.stop_reason}>"
+        )
