@@ -63,7 +63,7 @@ function(stokeslux_layer_tests name)
   endif()
 endfunction()
 
-# One static library per layer (DESIGN.md); each links only the layers above it.
+# One static library per layer (docs/development.md); each links only the layers above it.
 add_subdirectory(src/core)
 add_subdirectory(src/optics)
 add_subdirectory(src/scene)

@@ -8,7 +8,7 @@ BUILD_DIR="${BUILD_DIR:-$ROOT/build}"
 install_missing_packages
 build_stokeslux "$BUILD_DIR"
 
-# The main job: the paper experiment (MODEL.md section 6). The paper room swept over the
+# The main job: the paper experiment (README: the worked example). The paper room swept over the
 # specular fraction a of its walls, with and without polarization on the same paths, by
 # the complete estimate and, on the same histories, the paper's pure local estimate and a
 # polarization-blind constant-reflectance mirror model (models.png, summary.md);

@@ -1,4 +1,4 @@
-// The `stokeslux` command: one subcommand per job (DESIGN.md, command line).
+// The `stokeslux` command: one subcommand per job (docs/commands.md).
 
 #include <cstdio>
 #include <exception>

@@ -1,5 +1,5 @@
 #pragma once
-// The reference frame of a Stokes vector (MODEL.md section 2): the propagation direction
+// The reference frame of a Stokes vector (docs/physics.md): the propagation direction
 // d and a unit reference axis x perpendicular to it. The frame (x, y, d) is right-handed,
 // so y = d x x. L1 > 0 means more light polarized along x than along y.
 

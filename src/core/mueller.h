@@ -1,5 +1,5 @@
 #pragma once
-// 4x4 Mueller matrices acting on Stokes component vectors (MODEL.md sections 2-3).
+// 4x4 Mueller matrices acting on Stokes component vectors (docs/physics.md).
 // A Mueller matrix maps components given in an input frame to components in an output
 // frame; which frames those are is the caller's contract (see optics/interaction.h).
 
@@ -80,7 +80,7 @@ constexpr Mueller rotator_from_double_angle(double cos2, double sin2) {
 // R(phi) of eq. 2-3.
 Mueller rotator(double phi);
 
-// An ideal depolarizer of reflectance rho (MODEL.md section 3, Lambertian reflection):
+// An ideal depolarizer of reflectance rho (docs/physics.md, Lambertian reflection):
 // only element (0,0) is non-zero.
 constexpr Mueller depolarizer(double rho) {
   return Mueller::diagonal(rho, 0, 0, 0);

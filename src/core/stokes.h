@@ -1,5 +1,5 @@
 #pragma once
-// A Stokes vector with the frame it is expressed in (MODEL.md section 2). Components are
+// A Stokes vector with the frame it is expressed in (docs/physics.md). Components are
 // in photometric units (luminance, flux or illuminance, whatever the owner tallies); L0 is
 // the intensity and the only frame-independent component. L3's sign convention: in terms
 // of the complex field components along (x, y), L3 = 2 Im(conj(E_x) E_y); with it the

@@ -1,5 +1,5 @@
 #pragma once
-// The results JSON of DESIGN.md (`run --out`).
+// The results JSON of docs/results.md (`run --out`).
 
 #include <nlohmann/json.hpp>
 #include <ostream>

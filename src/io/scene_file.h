@@ -1,5 +1,5 @@
 #pragma once
-// The YAML scene format of DESIGN.md: materials, surfaces, lights, detectors and the
+// The YAML scene format of docs/scene-format.md: materials, surfaces, lights, detectors and the
 // simulation block, checked completely before anything runs.
 
 #include <string>

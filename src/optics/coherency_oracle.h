@@ -1,5 +1,5 @@
 #pragma once
-// The frame-free oracle of MODEL.md section 3, shared by the oracle tests: the 3x3
+// The frame-free oracle of docs/physics.md, shared by the oracle tests: the 3x3
 // coherency matrix G = <E E^H> of light in world coordinates, built from a Stokes vector
 // in its frame and read back in any frame. Test support only.
 

@@ -1,5 +1,5 @@
 #pragma once
-// A smooth interface between two dielectrics (MODEL.md section 7): index `outside` on the
+// A smooth interface between two dielectrics (docs/materials.md): index `outside` on the
 // front side (the side the normal points to) and `inside` behind it. A dielectric
 // material is two delta lobes, reflection and refraction (Snell), chosen with the
 // unpolarized Fresnel reflectance; beyond the critical angle the reflection is total and

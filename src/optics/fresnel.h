@@ -1,5 +1,5 @@
 #pragma once
-// Fresnel reflection and transmission at a smooth interface (MODEL.md section 3, eq. 7-9).
+// Fresnel reflection and transmission at a smooth interface (docs/physics.md, eq. 7-9).
 // The index n is the relative one, n_t / n_i, of the medium the light enters over the one
 // it comes from: for light from air into a medium of complex refractive index n' + i k
 // (k >= 0 absorbs; k = 0 for dielectrics) simply that index; for light leaving glass into
@@ -38,7 +38,7 @@ struct FresnelAmplitudes {
 FresnelAmplitudes fresnel_amplitudes(Complex n, double cos_incidence);
 
 // Transmission into a dielectric of relative index eta (real): t_s = 2 cos_i / (cos_i +
-// eta cos_t), t_p = 2 cos_i / (eta cos_i + cos_t) (MODEL.md section 7), with the p axes
+// eta cos_t), t_p = 2 cos_i / (eta cos_i + cos_t) (docs/materials.md), with the p axes
 // d x s on both sides. Power transmittances T_x = (eta cos_t / cos_i) |t_x|^2, so that
 // R_x + T_x = 1. total: beyond the critical angle (nothing is transmitted).
 struct FresnelTransmission {

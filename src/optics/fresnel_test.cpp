@@ -19,7 +19,7 @@ struct Reference {
 
 TEST(Fresnel, DielectricReflectancesMatchTheModelTable) {
   const double brewster = std::atan(1.5) / kDeg;
-  // MODEL.md section 3 (n = 1.5); the 30 degree row from eq. 7's sin^2 / tan^2 formulas.
+  // docs/physics.md (n = 1.5); the 30 degree row from eq. 7's sin^2 / tan^2 formulas.
   const Reference table[] = {{0, 0.04, 0.04},          {30, 0.057796, 0.025249},
                              {45, 0.092013, 0.008466}, {brewster, 0.147929, 0},
                              {60, 0.176571, 0.001802}, {75, 0.399356, 0.106765}};

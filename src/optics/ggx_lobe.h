@@ -1,7 +1,7 @@
 #pragma once
 // Rough reflection by isotropic GGX microfacets (Trowbridge-Reitz; alpha as in Walter et
-// al. 2007, `roughness` in scene files), for dielectrics and metals alike (MODEL.md
-// section 7):
+// al. 2007, `roughness` in scene files), for dielectrics and metals alike
+// (docs/materials.md):
 //   D(m) = alpha^2 / (pi cos^4 t_m (alpha^2 + tan^2 t_m)^2)
 //   G2 = 1 / (1 + Lambda(d_in) + Lambda(d_out)), Lambda = (sqrt(1 + alpha^2 tan^2 t) - 1) / 2
 // (Smith's height-correlated masking-shadowing), and the polarized BRDF

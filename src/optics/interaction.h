@@ -1,5 +1,5 @@
 #pragma once
-// The one interaction step every estimator uses (MODEL.md eq. 4-5):
+// The one interaction step every estimator uses (docs/physics.md, eq. 4-5):
 //   L_out = R_out * M(theta) * R_in * L_in
 // rotate the incoming Stokes vector into the plane-of-incidence frame, apply the surface's
 // Mueller matrix, and express the result in the outgoing frame.
@@ -30,7 +30,7 @@ inline Stokes interact(const Stokes& in, const Vec3& normal, const Vec3& d_out, 
 }
 
 // Importance: the adjoint of a Stokes vector, for paths traced from the detector back
-// towards the lights (MODEL.md eq. 5 read right to left). `row` is the first row of the
+// towards the lights (docs/physics.md, eq. 5 read right to left). `row` is the first row of the
 // path's transfer matrix: the detector's reading is row . L for light of Stokes vector L
 // travelling along frame.dir in `frame`. A detector reads intensity, so a fresh path has
 // row = (W, 0, 0, 0), and only this row of the 4x4 product ever matters.

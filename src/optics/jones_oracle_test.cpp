@@ -1,4 +1,4 @@
-// The frame-free oracle of MODEL.md section 3: carry the 3x3 coherency matrix
+// The frame-free oracle of docs/physics.md: carry the 3x3 coherency matrix
 // G = <E E^H> in world coordinates through chains of specular reflections with the
 // world-space Jones matrix J = r_s s s^T + r_p p_out p_in^T, and compare with the
 // Stokes/Mueller path through the interaction step, for any number of bounces, any
@@ -20,7 +20,7 @@ namespace {
 
 using namespace testing;
 
-// World-space Jones matrix of one reflection (MODEL.md section 3).
+// World-space Jones matrix of one reflection (docs/physics.md).
 Mat3 jones(const Vec3& d_in, const Vec3& n, const Vec3& d_out, Complex rs, Complex rp,
            const Vec3& fallback) {
   const Vec3 s = plane_of_incidence_axis(d_in, n, fallback);

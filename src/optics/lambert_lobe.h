@@ -1,5 +1,5 @@
 #pragma once
-// The Lambertian lobe (MODEL.md section 3): an ideal depolarizer of reflectance rho, BRDF
+// The Lambertian lobe (docs/physics.md): an ideal depolarizer of reflectance rho, BRDF
 // rho / pi, sampled cosine-weighted on the side the path arrives from.
 
 #include <cmath>

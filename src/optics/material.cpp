@@ -276,7 +276,7 @@ BxdfSample Material::sample(const SurfaceFrame& sf, const Vec3& dir, double u_lo
   // One named result, returned once, so that it is built in place (no copy of the matrix).
   BxdfSample out = p > 0 ? sample_lobe(k, sf, dir, u1, u2, mode) : BxdfSample{};
   if (p <= 0) out.weight = Mueller::zero();
-  // A mixture's lobe weight is its own (share / choice = 1, MODEL.md section 5 note 3); a
+  // A mixture's lobe weight is its own (share / choice = 1, docs/physics.md, the mixture); a
   // layered material's is share / choice.
   if (adaptive) {
     const double f = share[k] / p;

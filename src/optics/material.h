@@ -14,7 +14,7 @@
 //   coated_diffuse  glossy paint: a coating's reflection over a Lambertian base
 //
 // Sampling chooses a lobe with probability w_k (materials whose lobes sum to a mixture,
-// eq. 21: the weight of the sampled lobe is then its own, MODEL.md section 5 note 3), or,
+// eq. 21: the weight of the sampled lobe is then its own, docs/physics.md, the mixture), or,
 // for layered materials whose parts trade energy with the angle (dielectric, pane, paint),
 // with probability proportional to w_k times the lobe's hint at this incidence.
 //
@@ -85,7 +85,7 @@ struct Material {
   void refresh();
 
   // The non-delta lobes summed: the kernel of the local estimate and of next-event
-  // estimation (eq. 20; expected-value scoring, MODEL.md section 5 note 2).
+  // estimation (eq. 20; expected-value scoring, docs/physics.md, the local estimate, note 2).
   LobeValue eval(const SurfaceFrame& sf, const Vec3& d_in, const Vec3& d_out) const;
   // The density with which sample() yields the non-delta tracing direction `next`.
   double pdf(const SurfaceFrame& sf, const Vec3& dir, const Vec3& next) const;

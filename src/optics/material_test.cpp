@@ -72,7 +72,7 @@ TEST(Material, SpecularSampleIsTheMirrorDirectionWithTheLobeOwnWeight) {
   EXPECT_TRUE(s.delta());
   EXPECT_NEAR(s.direction.x, kDown45.x, 1e-15);
   EXPECT_NEAR(s.direction.z, -kDown45.z, 1e-15);
-  // Not a * M_F: the probability a of choosing the lobe cancels (MODEL.md section 5 note 3).
+  // Not a * M_F: the probability a of choosing the lobe cancels (docs/physics.md, the mixture).
   testing::expect_mueller_near(s.weight, fresnel_mueller(1.5, std::sqrt(0.5)), 1e-15);
   EXPECT_DOUBLE_EQ(s.scalar_weight, s.weight(0, 0));
 }
@@ -105,7 +105,7 @@ TEST(Material, LobeChoiceFrequencyIsTheSpecularFraction) {
 
 TEST(Material, MeanSampledWeightIsTheAlbedoOfEq21ExactlyLinearInA) {
   // One bounce: E[weight] = a R_F(theta) + (1 - a) rho_D. A delta probability mixed into
-  // the diffuse density (MODEL.md section 5 note 3) would break this linearity.
+  // the diffuse density (docs/physics.md, the mixture) would break this linearity.
   const double rF = fresnel_amplitudes(1.5, std::sqrt(0.5)).unpolarized();
   for (double a : {0.0, 0.25, 0.6, 1.0}) {
     const Material m = Material::mix(a, 1.5, 0.5);

@@ -1,4 +1,4 @@
-// Physical realizability of every material (MODEL.md section 3): for random incidence
+// Physical realizability of every material (docs/physics.md): for random incidence
 // angles and random fully or partially polarized inputs, the reflected light satisfies
 // L0 >= |(L1, L2, L3)| and carries no more intensity than came in.
 

@@ -1,9 +1,8 @@
 #pragma once
-// A thin pane (window glass, a luminaire cover) with air on both sides (MODEL.md section
-// 7): the incoherent sum of the light reflected back and forth inside it, summed per
-// polarization as a geometric series of Mueller products, not of scalar reflectances.
-// With interface reflectances R_x, transmittances T_x = 1 - R_x (x = s, p) and the
-// internal pass transmittance tau:
+// A thin pane (window glass, a luminaire cover) with air on both sides (docs/materials.md): the
+// incoherent sum of the light reflected back and forth inside it, summed per polarization as a
+// geometric series of Mueller products, not of scalar reflectances. With interface reflectances
+// R_x, transmittances T_x = 1 - R_x (x = s, p) and the internal pass transmittance tau:
 //   T_pane,x = T_x^2 tau / (1 - R_x^2 tau^2),   R_pane,x = R_x + T_x^2 R_x tau^2 / (1 - R_x^2
 //   tau^2)
 // and in eq. 7's coherence block (r_s r_p real for a dielectric, r' = -r inside)

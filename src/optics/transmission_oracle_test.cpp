@@ -1,4 +1,4 @@
-// The frame-free coherency-matrix oracle (MODEL.md section 3) extended to every lobe that
+// The frame-free coherency-matrix oracle (docs/physics.md) extended to every lobe that
 // passes light on: refraction into and out of a dielectric (with total internal
 // reflection), thin panes (the incoherent sum of their internal reflections, done as a sum
 // of coherency matrices over the paths), tilted polarizers and retarders. Chains of five

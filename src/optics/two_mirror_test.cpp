@@ -1,4 +1,4 @@
-// MODEL.md section 3, the worked check: unpolarized light reflected twice at 45 degrees
+// docs/physics.md, the worked check: unpolarized light reflected twice at 45 degrees
 // by n = 1.5 surfaces, with the planes of incidence crossed or parallel. Built from 3-D
 // directions and normals through the interaction step, not by placing matrices by hand.
 

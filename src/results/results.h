@@ -1,5 +1,5 @@
 #pragma once
-// What a simulation produces (the results contract of DESIGN.md): per detector the mean
+// What a simulation produces (the docs/results.md): per detector the mean
 // and standard error of the polarized and scalar illuminance, their paired difference,
 // the direct and the indirect part, and counters of what the paths did.
 

@@ -16,7 +16,7 @@ using testing::paper_room;
 using testing::run;
 constexpr double kPi = std::numbers::pi;
 
-// MODEL.md section 6: the paper-room disc seen at horizontal offset d on the floor.
+// The paper room: its disc seen at horizontal offset d on the floor.
 double disc_illuminance(double d) {
   return testing::disc_illuminance(1000 / (kPi * kPi * 0.05 * 0.05), 0.05, 0.9999, d);
 }

@@ -1,4 +1,4 @@
-// The local estimate against analytic answers (MODEL.md sections 5-6).
+// The local estimate against analytic answers (docs/physics.md, the local estimate).
 
 #include "transport/local_estimate.h"
 
@@ -35,7 +35,7 @@ TEST(LocalEstimate, DirectLightMatchesTheDiscFormulaAtTheNinePaperRoomPoints) {
     EXPECT_LT(e.err, 0.003 * expected);
     EXPECT_EQ(r.detectors[i].indirect.mean, 0);  // black walls reflect nothing
   }
-  // The reference values of MODEL.md section 6.
+  // The reference values of the paper room (the disc formula).
   EXPECT_NEAR(disc_illuminance(L, 0.05, 0.9999, 0), 317.579, 1e-3);
   EXPECT_NEAR(disc_illuminance(L, 0.05, 0.9999, 0.25), 281.467, 1e-3);
   EXPECT_NEAR(disc_illuminance(L, 0.05, 0.9999, std::sqrt(0.125)), 251.171, 1e-3);

@@ -1,5 +1,5 @@
 // Scenes whose answer needs specular-to-detector paths, with references derived from the
-// formulas (MODEL.md section 3): one Fresnel plate, and two plates at 45 degrees whose
+// formulas (docs/physics.md): one Fresnel plate, and two plates at 45 degrees whose
 // planes of incidence are crossed or parallel.
 
 #include <gtest/gtest.h>

@@ -15,7 +15,7 @@
 
 namespace stokeslux::testing {
 
-// The paper room of MODEL.md section 6 with the nine floor detectors, plus a black
+// The paper room (README) with the nine floor detectors, plus a black
 // material for direct-light checks.
 inline const char* kPaperRoom = R"(
 materials:

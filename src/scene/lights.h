@@ -1,5 +1,5 @@
 #pragma once
-// Light sources (MODEL.md section 6 and beyond). Every light has a flux (lumens) and an
+// Light sources (docs/scene-format.md). Every light has a flux (lumens) and an
 // optional polarization state (a normalized Stokes vector in the frame whose reference
 // axis is the projection of a world vector `polarization_axis` onto the plane
 // perpendicular to the ray: e.g. a luminaire behind a polarizing film).

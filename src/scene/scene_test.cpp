@@ -47,7 +47,7 @@ TEST(Scene, LightsArePickedInProportionToFlux) {
 
 TEST(DiscLight, RadianceAndEmission) {
   const Light l = Light::disc({0.5, 0.5, 0.9999}, {0, 0, -1}, 0.05, 1000);
-  EXPECT_NEAR(l.radiance(), 40528.47, 0.01);  // MODEL.md section 6
+  EXPECT_NEAR(l.radiance(), 40528.47, 0.01);  // the paper room's disc (README)
   EXPECT_NEAR(l.emission_kernel({0, 0, -1}), 1 / std::numbers::pi, 1e-15);
   EXPECT_EQ(l.emission_kernel({0, 0, 1}), 0);
   const Vec3 p = l.sample_point(0.7, 0.2);

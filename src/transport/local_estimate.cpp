@@ -1,12 +1,12 @@
-// The forward local estimate (MODEL.md section 5). A history starts on a light (uniform
-// point, cosine-weighted direction, unpolarized weight Q_0 = total flux) and is a chain of
+// The forward local estimate (docs/physics.md, the local estimate). A history starts on a light
+// (uniform point, cosine-weighted direction, unpolarized weight Q_0 = total flux) and is a chain of
 // collisions r_n with Stokes weights Q_n in flux units. The emission point and every
 // collision score every detector with the kernel of eq. 20,
 //   k(r_n, r) = [R rho(r_n; in -> towards r) R] cos(at r_n) cos(at r) / |r - r_n|^2 Theta,
 // using only the non-delta part of the material (each non-delta lobe's Mueller BRDF, rotated
 // by the interaction step), expected-value scored whatever
-// lobe the history follows next (MODEL.md section 5 note 2). Delta lobes score nothing:
-// light whose last reflection before the detector is specular is missed by this estimator.
+// lobe the history follows next (docs/physics.md, the local estimate, note 2). Delta lobes score
+// nothing: light whose last reflection before the detector is specular is missed by this estimator.
 // The scalar weight rides along the same path (polarization-blind transport), so E_pol and
 // E_scalar come from the same histories and their difference has its own small error.
 

@@ -1,5 +1,5 @@
 #pragma once
-// The forward local estimate (MODEL.md section 5, eq. 17-20): the paper's method.
+// The forward local estimate (docs/physics.md, eq. 17-20): the paper's method.
 
 #include <vector>
 

@@ -1,4 +1,4 @@
-# The paper room (MODEL.md section 6): the inside of a 1 m cube whose six faces reflect
+# The paper room (README: the worked example): the inside of a 1 m cube whose six faces reflect
 # rho = a rho_F + (1 - a) rho_D (eq. 21) with Fresnel n = 1.5 and Lambertian 0.5, lit by a
 # 1000 lm Lambertian disc of radius 0.05 m just below the ceiling, illuminance at nine
 # floor points. a is materials.wall.specular_fraction; ./run.sh sweeps it from 0 to 1.
