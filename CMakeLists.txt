@@ -22,6 +22,12 @@ if(STOKESLUX_SANITIZE OR STOKESLUX_FUZZ)
 endif()
 if(STOKESLUX_PYTHON)
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  # Position-independent code lets g++ assume that any global function may be replaced at
+  # load time, so it stops inlining them across a file: 3.5 % of the backward estimator's
+  # speed in the office. Nothing is ever interposed here, so say so.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-fno-semantic-interposition)
+  endif()
 endif()
 
 add_compile_options(-Wall -Wextra)

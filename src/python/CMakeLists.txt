@@ -11,6 +11,9 @@ find_package(pybind11 CONFIG REQUIRED)
 set(package_dir ${CMAKE_BINARY_DIR}/python/stokeslux)
 pybind11_add_module(_stokeslux MODULE NO_EXTRAS module.cpp scene_binding.cpp optics_binding.cpp)
 target_link_libraries(_stokeslux PRIVATE stokeslux_cli)
+# The engine's symbols stay inside the module: calls between its files then go straight to
+# their target, as in the executable, not through the module's symbol table.
+target_link_options(_stokeslux PRIVATE -Wl,--exclude-libs,ALL)
 target_include_directories(_stokeslux PRIVATE ${PROJECT_SOURCE_DIR}/src)
 set_target_properties(_stokeslux PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 

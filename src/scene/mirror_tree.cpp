@@ -1,4 +1,5 @@
 #include "scene/mirror_tree.h"
+#include "core/fast_tls.h"
 
 #include <algorithm>
 #include <cmath>
@@ -202,7 +203,7 @@ const std::vector<int>* MirrorTree::cell_candidates(int fixed, const Vec3& x) co
   const CandidateGrid& grid = *grids_->per_point[fixed];
   const long cell = grid.cell_of(x);
   if (cell < 0) return nullptr;
-  thread_local std::vector<int> scratch;
+  STOKESLUX_FAST_TLS thread_local std::vector<int> scratch;
   return &grid.list(
       cell,
       [&](std::vector<int>& out) {

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/fast_tls.h"
 #include "core/rng.h"
 #include "optics/interaction.h"
 #include "transport/detector_scoring.h"
@@ -32,7 +33,7 @@ void LocalEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& counte
   const bool pol_on = options_.polarized, scalar_on = options_.scalar;
   // A path from every light, each with its own flux (stratified: no light-selection noise).
   const bool one_light = scene_.lights.size() == 1;
-  thread_local std::vector<double> before;
+  STOKESLUX_FAST_TLS thread_local std::vector<double> before;
   forward_walk_every_light(
       scene_, options_, light_primitive_, rng, counters,
       // n = 0: the source's own emission distribution is the kernel (cos / pi per flux).

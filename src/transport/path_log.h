@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/fast_tls.h"
 #include "core/vec3.h"
 
 namespace stokeslux {
@@ -25,7 +26,7 @@ struct PathLog {
 
 // This thread's log, null when no one is listening.
 inline PathLog*& path_log() {
-  thread_local PathLog* log = nullptr;
+  STOKESLUX_FAST_TLS thread_local PathLog* log = nullptr;
   return log;
 }
 
