@@ -2,7 +2,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 add_library(stokeslux_io STATIC ior_text.cpp yaml_reader.cpp yaml_document.cpp scene_file.cpp daylight_input.cpp civil_time.cpp results_json.cpp
                                 sweep_output.cpp output_file.cpp
-                                photometric_file.cpp obj_file.cpp input_file.cpp grid_csv.cpp results_csv.cpp
+                                photometric_file.cpp obj_file.cpp input_file.cpp grid_csv.cpp results_csv.cpp csv_cell.cpp
                                 scene_geometry.cpp mtl_material.cpp exr_file.cpp npy_file.cpp)
 find_package(tinyobjloader REQUIRED)
 find_package(OpenEXR 3 CONFIG REQUIRED)

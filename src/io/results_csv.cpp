@@ -2,22 +2,10 @@
 
 #include <fmt/format.h>
 
+#include "io/csv_cell.h"
 #include "results/quantities.h"
 
 namespace stokeslux {
-
-namespace {
-
-// A detector's name as a CSV cell: quoted where it holds a comma, a quote or a line break.
-std::string cell(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s)
-    out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
-}  // namespace
 
 std::string results_csv(const Scene& scene, const RunResult& r) {
   bool any_luminance = false;
@@ -51,10 +39,10 @@ std::string results_csv(const Scene& scene, const RunResult& r) {
     if (grid_of[k] >= 0) {
       const DetectorGrid& grid = scene.grids[grid_of[k]];
       const std::size_t at = k - grid.first;
-      where = fmt::format("{},{},{}", cell(grid.name), at / grid.ny, at % grid.ny);
+      where = fmt::format("{},{},{}", csv_cell(grid.name), at / grid.ny, at % grid.ny);
       type = "grid";
     }
-    s += fmt::format("{},{},{},{},{},{},{},{},{},{}", cell(p.name), type, where, p.position.x,
+    s += fmt::format("{},{},{},{},{},{},{},{},{},{}", csv_cell(p.name), type, where, p.position.x,
                      p.position.y, p.position.z, p.normal.x, p.normal.y, p.normal.z,
                      p.luminance() ? "cd/m^2" : "lx");
     for (const Quantity* q : quantities) {

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "io/csv_cell.h"
 #include "io/results_json.h"
 #include "results/quantities.h"
 
@@ -14,15 +15,6 @@ namespace {
 
 std::string pm(const Estimate& e) {
   return format_with_error(e.mean, e.err);
-}
-
-// A CSV cell: quoted when it holds a comma, a quote or a line break (RFC 4180).
-std::string csv_cell(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s)
-    q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 import json
 import math
+import numbers
 import os
 import warnings
 
@@ -42,15 +43,12 @@ def _plain(value):
 
 
 def _whole(what, value, lo, hi):
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise InputError(f"run: {what} must be a whole number from {lo} to {hi}, got {value!r}")
-    if isinstance(value, float) and not value.is_integer():
-        raise InputError(f"run: {what} must be a whole number from {lo} to {hi}, got {value!r}")
-    if not lo <= value <= hi:
-        bound = "2^53" if hi == _MAX_WHOLE else str(hi)
-        raise InputError(
-            f"run: {what} must be a whole number from {lo} to {bound}, got {value!r}"
-        )
+    """A whole number in [lo, hi] (Python's or numpy's ints, or floats such as 1e6)."""
+    bound = "2^53" if hi == _MAX_WHOLE else str(hi)
+    ok = not isinstance(value, bool) and isinstance(value, numbers.Real)
+    ok = ok and math.isfinite(value) and float(value).is_integer() and lo <= value <= hi
+    if not ok:
+        raise InputError(f"run: {what} must be a whole number from {lo} to {bound}, got {value!r}")
     return int(value)
 
 

@@ -37,20 +37,20 @@ def scene_format():
     return open(os.path.join(SOURCE_DIR, "docs", "scene-format.md"), encoding="utf-8").read()
 
 
-def test_every_key_the_parser_accepts_is_documented():
-    keys = literal_lists("check_map")
-    assert len(keys) > 60, "the parser's key lists were not found"
+def assert_documented(call, what, at_least):
+    found = literal_lists(call)
+    assert len(found) > at_least, f"the parser's {what} were not found"
     doc = scene_format()
-    missing = [f"{k} ({where})" for k, where in sorted(keys.items()) if f"`{k}`" not in doc]
-    assert not missing, "keys missing from docs/scene-format.md: " + ", ".join(missing)
+    missing = [f"{k} ({where})" for k, where in sorted(found.items()) if f"`{k}`" not in doc]
+    assert not missing, f"{what} missing from docs/scene-format.md: " + ", ".join(missing)
+
+
+def test_every_key_the_parser_accepts_is_documented():
+    assert_documented("check_map", "keys", 60)
 
 
 def test_every_choice_the_parser_offers_is_documented():
-    values = literal_lists("choice")
-    assert len(values) > 20, "the parser's choices were not found"
-    doc = scene_format()
-    missing = [f"{v} ({where})" for v, where in sorted(values.items()) if f"`{v}`" not in doc]
-    assert not missing, "values missing from docs/scene-format.md: " + ", ".join(missing)
+    assert_documented("choice", "values", 20)
 
 
 def markdown_files():

@@ -146,5 +146,6 @@ def test_numpy_values_are_fine_in_dicts_and_sets():
     scene.set("lights.0.center", np.array([0.5, 0.5, 0.99]))
     scene.set("surfaces.0.facing", "inward")
     scene.set("simulation.polarization", "both")
-    assert scene.run(histories=1024).histories == 1024
+    assert scene.run(histories=np.int64(1024), seed=np.uint32(3)).histories == 1024
+    assert scene.run(histories=2e3).histories == 2000
     assert "<dict>" in repr(scene)
