@@ -6,6 +6,11 @@ target_compile_definitions(stokeslux_cli PRIVATE STOKESLUX_TOOLS_DIR="${PROJECT_
 add_executable(stokeslux main.cpp)
 target_link_libraries(stokeslux PRIVATE stokeslux_cli)
 install(TARGETS stokeslux RUNTIME DESTINATION bin)
+# The plotting scripts `run --out`, `sweep` and `check` draw their pictures with.
+install(FILES ${PROJECT_SOURCE_DIR}/tools/plot_camera.py ${PROJECT_SOURCE_DIR}/tools/plot_grid.py
+              ${PROJECT_SOURCE_DIR}/tools/plot_models.py ${PROJECT_SOURCE_DIR}/tools/plot_scene.py
+              ${PROJECT_SOURCE_DIR}/tools/plot_sweep.py
+        DESTINATION share/stokeslux/tools)
 
 stokeslux_layer_tests(cli_tests SOURCES fresnel_command_test.cpp run_command_test.cpp
                       sweep_command_test.cpp regression_test.cpp check_command_test.cpp

@@ -32,12 +32,12 @@ endforeach()
 
 # The Python tests (pytest), one ctest entry per file.
 if(STOKESLUX_TESTS)
-  foreach(t scene_test results_test interrupt_test optics_test docs_test)
+  foreach(t scene_test results_test interrupt_test optics_test docs_test install_test)
     add_test(NAME python_${t}
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/tests/${t}.py)
     set_tests_properties(python_${t} PROPERTIES
-      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;STOKESLUX_EXE=$<TARGET_FILE:stokeslux>;STOKESLUX_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;STOKESLUX_EXE=$<TARGET_FILE:stokeslux>;STOKESLUX_SOURCE_DIR=${PROJECT_SOURCE_DIR};STOKESLUX_BUILD_DIR=${CMAKE_BINARY_DIR};CMAKE_COMMAND=${CMAKE_COMMAND}"
       TIMEOUT 600)
   endforeach()
 endif()

@@ -3,6 +3,7 @@
 // released while histories are traced and Ctrl-C (KeyboardInterrupt) stopping the run at
 // the next chunk, as SIGINT stops `stokeslux run`.
 
+#include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include <atomic>
@@ -16,6 +17,8 @@
 #include <thread>
 #include <tuple>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "cli/results_table.h"
 #include "io/results_csv.h"
@@ -101,6 +104,34 @@ bool run_watching_signals(const Scene& scene, RunSettings& settings, RunResult& 
   return interrupted;
 }
 
+// Each camera's pixels as numpy arrays of shape (height, width), rows from the top, as
+// in its EXR: {name: {S0, S1, S2, S3, L_scalar, dL and each one's _err}}, the planes the
+// run computed (S0..S3 with polarized transport, L_scalar with scalar, dL with both).
+py::dict camera_planes(const RunResult& r) {
+  py::dict cameras;
+  for (const CameraResult& c : r.cameras) {
+    py::dict planes;
+    const auto put = [&](const std::string& name, const std::vector<Estimate>& image) {
+      if (image.empty()) return;
+      py::array_t<double> mean({c.height, c.width}), err({c.height, c.width});
+      double* m = mean.mutable_data();
+      double* e = err.mutable_data();
+      for (std::size_t p = 0; p < image.size(); ++p) {
+        m[p] = image[p].mean;
+        e[p] = image[p].err;
+      }
+      planes[py::str(name)] = mean;
+      planes[py::str(fmt::format("{}_err", name))] = err;
+    };
+    for (int i = 0; i < 4; ++i)
+      put(fmt::format("S{}", i), c.stokes[i]);
+    put("L_scalar", c.scalar);
+    put("dL", c.diff);
+    cameras[py::str(c.name)] = planes;
+  }
+  return cameras;
+}
+
 py::dict run(const SceneFile& file, std::uint64_t histories, std::int64_t seed, int threads,
              bool progress, const std::string& scene_path) {
   RunSettings settings;
@@ -121,6 +152,7 @@ py::dict run(const SceneFile& file, std::uint64_t histories, std::int64_t seed, 
   write_results_json(json, file.scene, result, scene_path);
   py::dict out;
   out["json"] = json.str();
+  out["cameras"] = camera_planes(result);
   out["csv"] = results_csv(file.scene, result);
   out["table"] = results_table(file.scene, result);
   out["checks"] = checks_table(file.scene, result);

@@ -30,7 +30,7 @@ from stokeslux.optics import (
     rotator,
     unpolarized,
 )
-from stokeslux.results import Grid, Results
+from stokeslux.results import Camera, Grid, Results
 from stokeslux.scene import Scene
 
 __all__ = [
@@ -40,6 +40,7 @@ __all__ = [
     "Scene",
     "Results",
     "Grid",
+    "Camera",
     "Fresnel",
     "FresnelTransmission",
     "fresnel",

@@ -8,30 +8,29 @@ import numpy as np
 _LISTS = ("position", "normal", "direction")
 
 
-class Grid:
-    """A calculation grid's results as numpy arrays of shape (nx, ny): [i, j] is the point
-    at corner + (i + 0.5) / nx u + (j + 0.5) / ny v, named GRID/i/j.
+def _named(entries, kind, name):
+    """The entry called `name` of a JSON list (grids, cameras); the only one if name is None."""
+    if name is None:
+        if len(entries) != 1:
+            names = ", ".join(e["name"] for e in entries)
+            raise KeyError(f"the run has {len(entries)} {kind}s: name one ({names})")
+        return entries[0]
+    for e in entries:
+        if e["name"] == name:
+            return e
+    names = ", ".join(e["name"] for e in entries) or "none"
+    raise KeyError(f"no {kind} {name!r} (the {kind}s: {names})")
 
-    g.E_pol, g.E_pol_err, g.E_scalar, g.E_scalar_err, g.dE, g.dE_err (None where the run
-    did not compute them), g["rel_diff"] and any other per-point quantity of the JSON,
-    g.x, g.y, g.z (m), and g.metrics: the grid's JSON entry (E_avg_pol, E_min_pol, U0_pol
-    and their errors, ..., and the daylight factors under a sky)."""
 
-    def __init__(self, entry, points):
-        self.name = entry["name"]
-        self.nx, self.ny = entry["nx"], entry["ny"]
-        self.corner, self.u, self.v = entry["corner"], entry["u"], entry["v"]
-        self.metrics = dict(entry)
-        self._arrays = {}
-        shape = (self.nx, self.ny)
-        keys = [k for k, v in points[0].items() if isinstance(v, (int, float)) and not isinstance(v, bool)]
-        for key in keys:
-            self._arrays[key] = np.array([p[key] for p in points], dtype=float).reshape(shape)
-        pos = np.array([p["position"] for p in points], dtype=float).reshape(shape + (3,))
-        self._arrays["x"], self._arrays["y"], self._arrays["z"] = pos[..., 0], pos[..., 1], pos[..., 2]
+class _Arrays:
+    """Named numpy arrays, as items and as attributes; those of `_OPTIONAL` that a run did
+    not compute (polarized or scalar transport off) read as None."""
+
+    _KIND = "result"
+    _OPTIONAL = ()
 
     def keys(self):
-        """The names of the per-point arrays."""
+        """The names of the arrays."""
         return list(self._arrays)
 
     def __getitem__(self, key):
@@ -46,12 +45,76 @@ class Grid:
         arrays = self.__dict__.get("_arrays", {})
         if key in arrays:
             return arrays[key]
-        if key in ("E_pol", "E_pol_err", "E_scalar", "E_scalar_err", "dE", "dE_err", "rel_diff", "rel_diff_err"):
-            return None  # not computed by this run (polarization on or off)
-        raise AttributeError(f"grid {self.__dict__.get('name')!r} has no {key!r} (it has {', '.join(arrays)})")
+        if key.removesuffix("_err") in self._OPTIONAL:
+            return None
+        name = self.__dict__.get("name")
+        raise AttributeError(f"{self._KIND} {name!r} has no {key!r} (it has {', '.join(arrays)})")
+
+
+class Grid(_Arrays):
+    """A calculation grid's results as numpy arrays of shape (nx, ny): [i, j] is the point
+    at corner + (i + 0.5) / nx u + (j + 0.5) / ny v, named GRID/i/j.
+
+    g.E_pol, g.E_pol_err, g.E_scalar, g.E_scalar_err, g.dE, g.dE_err (None where the run
+    did not compute them), g["rel_diff"] and any other per-point quantity of the JSON,
+    g.x, g.y, g.z (m), and g.metrics: the grid's JSON entry (E_avg_pol, E_min_pol, U0_pol
+    and their errors, ..., and the daylight factors under a sky)."""
+
+    _KIND = "grid"
+    _OPTIONAL = ("E_pol", "E_scalar", "dE", "rel_diff")
+
+    def __init__(self, entry, points):
+        self.name = entry["name"]
+        self.nx, self.ny = entry["nx"], entry["ny"]
+        self.corner, self.u, self.v = entry["corner"], entry["u"], entry["v"]
+        self.metrics = dict(entry)
+        self._arrays = {}
+        shape = (self.nx, self.ny)
+        keys = [k for k, v in points[0].items() if isinstance(v, (int, float)) and not isinstance(v, bool)]
+        for key in keys:
+            self._arrays[key] = np.array([p[key] for p in points], dtype=float).reshape(shape)
+        pos = np.array([p["position"] for p in points], dtype=float).reshape(shape + (3,))
+        self._arrays["x"], self._arrays["y"], self._arrays["z"] = pos[..., 0], pos[..., 1], pos[..., 2]
 
     def __repr__(self):
         return f"<stokeslux.Grid {self.name}: {self.nx} x {self.ny} points>"
+
+
+class Camera(_Arrays):
+    """A camera's image as numpy arrays of shape (height, width), rows from the top (as in
+    its EXR): c.S0 ... c.S3 (the Stokes vector of the luminance arriving at each pixel,
+    cd/m^2, in the frame x = the image's right, y = its up), c.L_scalar (polarization-
+    blind, on the same paths), c.dL = S0 - L_scalar, each with its _err (None where the run
+    did not compute it); c.dolp and c.aolp (degrees from the image's right towards its
+    up) derived from the means; c.settings, the camera's JSON entry."""
+
+    _KIND = "camera"
+    _OPTIONAL = ("S0", "S1", "S2", "S3", "L_scalar", "dL")
+
+    def __init__(self, entry, planes):
+        self.name = entry["name"]
+        self.width, self.height = entry["width"], entry["height"]
+        self.settings = dict(entry)
+        self._arrays = dict(planes)
+
+    @property
+    def dolp(self):
+        """Degree of linear polarization per pixel (0 where S0 is 0)."""
+        if "S0" not in self._arrays:
+            return None
+        s0 = self._arrays["S0"]
+        lin = np.hypot(self._arrays["S1"], self._arrays["S2"])
+        return np.divide(lin, s0, out=np.zeros_like(s0), where=s0 > 0)
+
+    @property
+    def aolp(self):
+        """Angle of linear polarization per pixel, degrees (-90 to 90)."""
+        if "S0" not in self._arrays:
+            return None
+        return np.degrees(0.5 * np.arctan2(self._arrays["S2"], self._arrays["S1"]))
+
+    def __repr__(self):
+        return f"<stokeslux.Camera {self.name}: {self.width} x {self.height} pixels>"
 
 
 class Results:
@@ -66,6 +129,7 @@ class Results:
         self.checks_table = raw["checks"]
         self.warnings = list(raw["warnings"])
         self.data = json.loads(self._json)
+        self._camera_planes = raw.get("cameras", {})
 
     # The run
     @property
@@ -123,19 +187,15 @@ class Results:
 
     def grid(self, name=None):
         """A grid's results as numpy arrays (Grid); the only grid when name is left out."""
-        grids = self.data["grids"]
-        if name is None:
-            if len(grids) != 1:
-                raise KeyError(f"the run has {len(grids)} grids: name one ({', '.join(g['name'] for g in grids)})")
-            entry = grids[0]
-        else:
-            found = [g for g in grids if g["name"] == name]
-            if not found:
-                raise KeyError(f"no grid {name!r} (the grids: {', '.join(g['name'] for g in grids) or 'none'})")
-            entry = found[0]
+        entry = _named(self.data["grids"], "grid", name)
         first = entry["first_detector"]
         points = self.data["detectors"][first : first + entry["nx"] * entry["ny"]]
         return Grid(entry, points)
+
+    def camera(self, name=None):
+        """A camera's image as numpy arrays (Camera); the only camera when name is left out."""
+        entry = _named(self.data["cameras"], "camera", name)
+        return Camera(entry, self._camera_planes[entry["name"]])
 
     def to_json(self, path=None):
         """The results JSON, as `run --out` writes it; written to `path` when given."""

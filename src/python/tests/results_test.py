@@ -105,3 +105,24 @@ def test_a_scalar_run_has_no_polarized_arrays(source_dir):
     g = res.grid()
     assert g.E_pol is None and g.E_scalar is not None
     assert "E_pol" not in res.detectors[0]
+
+
+def test_camera_arrays_are_the_images_pixels(source_dir):
+    scene = stokeslux.Scene.load("examples/cameras/paper_room_corner.yaml")
+    scene.set("detectors.0.width", 16).set("detectors.0.height", 12).set("detectors.0.samples", 4)
+    res = scene.run()
+    c = res.camera("corner")
+    entry = res.cameras[0]
+    assert (c.width, c.height) == (16, 12)
+    for key in ("S0", "S1", "S2", "S3", "L_scalar", "dL", "S0_err", "dL_err"):
+        assert c[key].shape == (12, 16), key
+    centre = entry["centre"]
+    y, x = centre["y"], centre["x"]
+    assert c.S0[y, x] == centre["S0"] and c.S0_err[y, x] == centre["S0_err"]
+    assert c.S2[y, x] == centre["S2"] and c.L_scalar[y, x] == centre["L_scalar"]
+    assert c.S0.mean() == pytest.approx(entry["mean_luminance"], rel=1e-12)
+    assert np.allclose(c.dL, c.S0 - c.L_scalar, rtol=1e-9, atol=1e-9 * c.S0.max())
+    assert c.dolp.shape == (12, 16) and 0 <= c.dolp.min() and c.dolp.max() <= 1 + 1e-12
+    assert res.camera().name == "corner"
+    with pytest.raises(KeyError, match="no camera 'nowhere'"):
+        res.camera("nowhere")
