@@ -46,8 +46,8 @@ std::vector<Override> overrides(const std::vector<OverrideTuple>& in) {
 
 // The run on a thread of its own while the calling (main) thread, holding the GIL only
 // for that, looks for Python's signals every 50 ms: a KeyboardInterrupt sets the
-// runner's interrupt flag. Returns whether one did (its exception cleared).
-bool run_watching_signals(const Scene& scene, RunSettings& settings, RunResult& result) {
+// runner's interrupt flag (its exception cleared: the results say they are interrupted).
+void run_watching_signals(const Scene& scene, RunSettings& settings, RunResult& result) {
   std::atomic<bool> stop{false};
   settings.interrupt = &stop;
   std::exception_ptr error;
@@ -75,15 +75,11 @@ bool run_watching_signals(const Scene& scene, RunSettings& settings, RunResult& 
         py::gil_scoped_acquire gil;
         // Only the main thread sees signals; elsewhere this is always 0.
         if (PyErr_CheckSignals() != 0) {
-          if (PyErr_ExceptionMatches(PyExc_KeyboardInterrupt)) {
-            PyErr_Clear();
-            interrupted = true;
-            stop = true;
-          } else {
-            // Another handler raised: stop too, and let its exception through below.
-            stop = true;
-            interrupted = true;
-          }
+          // A KeyboardInterrupt becomes the results so far; another signal handler's
+          // exception stops the run too, and goes through below.
+          if (PyErr_ExceptionMatches(PyExc_KeyboardInterrupt)) PyErr_Clear();
+          interrupted = true;
+          stop = true;
         }
       }
       lock.lock();
@@ -101,7 +97,6 @@ bool run_watching_signals(const Scene& scene, RunSettings& settings, RunResult& 
       throw py::error_already_set();
     }
   }
-  return interrupted;
 }
 
 // Each camera's pixels as numpy arrays of shape (height, width), rows from the top, as
