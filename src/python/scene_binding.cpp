@@ -155,32 +155,27 @@ py::dict run(const SceneFile& file, std::uint64_t histories, std::int64_t seed, 
   return out;
 }
 
+// The names of a scene's detectors or grids, in order.
+template <typename Named>
+std::vector<std::string> names_of(const std::vector<Named>& items) {
+  std::vector<std::string> names;
+  for (const Named& item : items)
+    names.push_back(item.name);
+  return names;
+}
+
 }  // namespace
 
 void bind_scene(py::module_& m) {
   py::class_<SceneFile>(m, "LoadedScene", "A scene file read and checked")
       .def_readonly("path", &SceneFile::path)
       .def_readonly("warnings", &SceneFile::warnings)
-      .def_readonly("inputs", &SceneFile::inputs)
-      .def_readonly("mtl_materials", &SceneFile::mtl_materials)
       .def_property_readonly("detector_names",
-                             [](const SceneFile& f) {
-                               std::vector<std::string> names;
-                               for (const PointDetector& d : f.scene.detectors)
-                                 names.push_back(d.name);
-                               return names;
-                             })
+                             [](const SceneFile& f) { return names_of(f.scene.detectors); })
       .def_property_readonly("grid_names",
-                             [](const SceneFile& f) {
-                               std::vector<std::string> names;
-                               for (const DetectorGrid& g : f.scene.grids)
-                                 names.push_back(g.name);
-                               return names;
-                             })
+                             [](const SceneFile& f) { return names_of(f.scene.grids); })
       .def_property_readonly("material_names",
                              [](const SceneFile& f) { return f.scene.material_names; })
-      .def_property_readonly("light_count",
-                             [](const SceneFile& f) { return f.scene.lights.size(); })
       .def_property_readonly("histories", [](const SceneFile& f) { return f.settings.histories; })
       .def_property_readonly("seed", [](const SceneFile& f) { return f.settings.seed; })
       .def_property_readonly(
