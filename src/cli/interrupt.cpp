@@ -10,22 +10,29 @@ namespace {
 // What a handler may touch: lock-free atomics (checked below) and write(2).
 std::atomic<bool> g_interrupted{false};
 std::atomic<int> g_signal{0};
+std::atomic<int> g_count{0};
+std::atomic<int> g_count_at_writing{-1};  // -1: the run is not writing yet
 static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
 
 struct sigaction g_old_int, g_old_term;
 
 void on_signal(int sig) {
-  if (g_interrupted.load() && sig == SIGINT) {
+  ++g_count;
+  if (g_interrupted.load()) {
     constexpr char kNow[] = "\nstokeslux: interrupted again: quitting without writing\n";
     [[maybe_unused]] const ssize_t n = write(STDERR_FILENO, kNow, sizeof kNow - 1);
-    _exit(128 + SIGINT);
+    _exit(128 + sig);
   }
   if (!g_interrupted.exchange(true)) {
     g_signal = sig;
     constexpr char kSoon[] =
         "\nstokeslux: interrupted: stopping at the next chunk of histories and writing the "
         "results so far (Ctrl-C again quits at once without writing)\n";
-    [[maybe_unused]] const ssize_t n = write(STDERR_FILENO, kSoon, sizeof kSoon - 1);
+    constexpr char kWriting[] =
+        "\nstokeslux: interrupted while writing the outputs: none of them is published\n";
+    const bool writing = g_count_at_writing.load() >= 0;
+    [[maybe_unused]] const ssize_t n = writing ? write(STDERR_FILENO, kWriting, sizeof kWriting - 1)
+                                               : write(STDERR_FILENO, kSoon, sizeof kSoon - 1);
   }
 }
 
@@ -34,6 +41,8 @@ void on_signal(int sig) {
 InterruptGuard::InterruptGuard() {
   g_interrupted = false;
   g_signal = 0;
+  g_count = 0;
+  g_count_at_writing = -1;
   struct sigaction sa = {};
   sa.sa_handler = on_signal;
   sigemptyset(&sa.sa_mask);
@@ -49,6 +58,19 @@ InterruptGuard::~InterruptGuard() {
 
 const std::atomic<bool>* InterruptGuard::flag() const {
   return &g_interrupted;
+}
+
+int signals_received() {
+  return g_count.load();
+}
+
+void InterruptGuard::begin_writing() const {
+  g_count_at_writing = g_count.load();
+}
+
+bool InterruptGuard::interrupted_while_writing() const {
+  const int at = g_count_at_writing.load();
+  return at >= 0 && g_count.load() > at;
 }
 
 int InterruptGuard::signal() const {

@@ -78,14 +78,16 @@ int replay(const RunArgs& a, const SceneFile& file, const RunSettings& settings)
   return finite ? 0 : 1;
 }
 
-// Each camera beside the JSON OUT.json: OUT_NAME.exr (into `results`), and its pictures
-// OUT_NAME_*.png (into `pictures`) drawn by tools/plot_camera.py from a temporary
-// OUT_NAME.planes.npy. False if a plot failed.
-bool write_camera_files(const RunResult& r, const std::string& stem, const StagedFiles& results,
-                        const StagedFiles& pictures) {
+// Each camera beside the JSON OUT.json: OUT_NAME.exr, and its pictures OUT_NAME_*.png drawn
+// by tools/plot_camera.py from a temporary OUT_NAME.planes.npy, all staged; `plotted` false
+// once a plot failed (no more are tried).
+void write_camera_files(const RunResult& r, const std::string& stem, StagedFiles& staged,
+                        bool& plotted) {
   for (std::size_t c = 0; c < r.cameras.size(); ++c) {
     const CameraResult& cam = r.cameras[c];
     const std::string base = fmt::format("{}_{}", stem, cam.name);
+    write_camera_exr(staged.path_for(base + ".exr"), cam, staged.final_path(base + ".exr"));
+    if (!plotted) continue;
     const std::size_t n = static_cast<std::size_t>(cam.width) * cam.height;
     // S0..S3, L_scalar, S0_err, dL, dL_err; NaN where not computed.
     std::vector<float> planes(8 * n, std::numeric_limits<float>::quiet_NaN());
@@ -99,17 +101,14 @@ bool write_camera_files(const RunResult& r, const std::string& stem, const Stage
     put(5, cam.stokes[0], true);
     put(6, cam.diff, false);
     put(7, cam.diff, true);
-    const std::string npy = pictures.path_for(base + ".planes.npy");
-    write_camera_exr(results.path_for(base + ".exr"), cam);
+    // Scratch, not an output: a hidden name the commit leaves out.
+    const std::string npy = staged.path_for(".stokeslux-" + base + ".planes.npy");
     write_npy(npy, {8, static_cast<std::size_t>(cam.height), static_cast<std::size_t>(cam.width)},
               planes);
-    const bool plotted =
-        run_python_tool("plot_camera.py", {npy, pictures.path_for(base), cam.name});
+    plotted = run_python_tool("plot_camera.py", {npy, staged.path_for(base), cam.name});
     std::error_code ignored;
     std::filesystem::remove(npy, ignored);
-    if (!plotted) return false;
   }
-  return true;
 }
 
 // --columns KEY,KEY,... (or all), checked before the run.
@@ -133,51 +132,65 @@ std::vector<std::string> parse_columns(const std::string& text) {
 }
 
 // --out OUT.json: the results (OUT.json, its table OUT.csv, OUT_GRID.csv per grid, OUT_CAMERA.exr
-// per camera) appear together or not at all, then the pictures of every grid and camera, also
-// together or not at all (a plot that fails keeps the results: exit 1). False if a plot
-// failed.
-bool write_output_files(const RunArgs& a, const SceneFile& file, const RunResult& result,
-                        const std::function<void(const std::string&)>& say) {
+// per camera) and the pictures of every grid and camera are staged, then published together
+// (io/output_file.h): an error or a signal leaves none of them. A plot that fails keeps the
+// results without the pictures (exit 1: the tools can draw them from the tables later).
+// Returns the command's status.
+int write_output_files(const RunArgs& a, const SceneFile& file, const RunResult& result,
+                       const InterruptGuard& interrupt,
+                       const std::function<void(const std::string&)>& say) {
   namespace fs = std::filesystem;
   const std::string folder = fs::path(a.out).parent_path().string();
   const std::string stem = fs::path(a.out).stem().string();
   const std::string prefix = (fs::path(folder) / stem).string();
+  interrupt.begin_writing();
+  const auto dropped = [&] {
+    fmt::print(stderr, "stokeslux: interrupted while writing: nothing written to {}\n",
+               folder.empty() ? "." : folder);
+    return interrupt.exit_status();
+  };
   try {
-    {
-      StagedFiles results(folder);
-      write_file_atomically(
-          results.path_for(fs::path(a.out).filename().string()),
-          [&](std::ostream& out) { write_results_json(out, file.scene, result, a.scene); });
-      write_file_atomically(results.path_for(stem + ".csv"), results_csv(file.scene, result));
-      for (std::size_t g = 0; g < file.scene.grids.size(); ++g)
-        write_file_atomically(
-            results.path_for(fmt::format("{}_{}.csv", stem, file.scene.grids[g].name)),
-            grid_csv(file.scene, result, g));
-      StagedFiles pictures(folder);
-      // The EXRs are results; the planes the camera plots read are scratch in `pictures`.
-      const bool cameras_plotted = write_camera_files(result, stem, results, pictures);
-      results.commit();
-      say(fmt::format("results written to {} and {}.csv\n", a.out, prefix));
-      if (!file.scene.grids.empty()) say(fmt::format("grid tables written to {}_*.csv\n", prefix));
-      for (const CameraResult& cam : result.cameras)
-        say(fmt::format("camera {} written to {}_{}.exr\n", cam.name, prefix, cam.name));
-      if (!cameras_plotted) return false;
-      if (!file.scene.grids.empty()) {
-        std::vector<std::string> args = {"--into", pictures.folder()};
-        if (a.no_smooth) args.push_back("--no-smooth");
-        for (const DetectorGrid& g : file.scene.grids)
-          args.push_back(fmt::format("{}_{}.csv", prefix, g.name));
-        if (!run_python_tool("plot_grid.py", args)) return false;
-      }
-      pictures.commit();
-    }
-    if (!file.scene.grids.empty()) say(fmt::format("grid pictures written to {}_*.png\n", prefix));
+    StagedFiles staged(folder);
+    staged.write(fs::path(a.out).filename().string(),
+                 [&](std::ostream& out) { write_results_json(out, file.scene, result, a.scene); });
+    staged.write(stem + ".csv", results_csv(file.scene, result));
+    for (std::size_t g = 0; g < file.scene.grids.size(); ++g)
+      staged.write(fmt::format("{}_{}.csv", stem, file.scene.grids[g].name),
+                   grid_csv(file.scene, result, g));
+    // The results are these; what the plots add are pictures.
+    std::vector<std::string> results = staged.names();
     for (const CameraResult& cam : result.cameras)
-      say(fmt::format("camera {}'s pictures written to {}_{}_*.png\n", cam.name, prefix, cam.name));
+      results.push_back(fmt::format("{}_{}.exr", stem, cam.name));
+    bool plotted = true;
+    write_camera_files(result, stem, staged, plotted);
+    if (plotted && !file.scene.grids.empty()) {
+      std::vector<std::string> args = {"--into", staged.folder()};
+      if (a.no_smooth) args.push_back("--no-smooth");
+      for (const DetectorGrid& g : file.scene.grids)
+        args.push_back(staged.path_for(fmt::format("{}_{}.csv", stem, g.name)));
+      plotted = run_python_tool("plot_grid.py", args);
+    }
+    if (interrupt.interrupted_while_writing()) return dropped();
+    if (plotted)
+      staged.commit();
+    else
+      staged.commit(results);
+    say(fmt::format("results written to {} and {}.csv\n", a.out, prefix));
+    if (!file.scene.grids.empty()) say(fmt::format("grid tables written to {}_*.csv\n", prefix));
+    for (const CameraResult& cam : result.cameras)
+      say(fmt::format("camera {} written to {}_{}.exr\n", cam.name, prefix, cam.name));
+    if (!plotted) {
+      fmt::print(stderr, "stokeslux: the results are written, without the pictures\n");
+      return 1;
+    }
   } catch (const OutputError& e) {
+    if (interrupt.interrupted_while_writing()) return dropped();
     throw UsageError(e.what());
   }
-  return true;
+  if (!file.scene.grids.empty()) say(fmt::format("grid pictures written to {}_*.png\n", prefix));
+  for (const CameraResult& cam : result.cameras)
+    say(fmt::format("camera {}'s pictures written to {}_{}_*.png\n", cam.name, prefix, cam.name));
+  return 0;
 }
 
 int run(const RunArgs& a) {
@@ -203,8 +216,8 @@ int run(const RunArgs& a) {
           a.out));
     if (team.root() && !a.out.empty()) {
       check_output_folder(a.out, inputs);
-      check_outputs_spare_inputs(std::filesystem::absolute(a.out).parent_path().string(), inputs,
-                                 run_output_names(a.out, loaded->scene));
+      check_output_names(std::filesystem::absolute(a.out).parent_path().string(), inputs,
+                         run_output_names(a.out, loaded->scene));
     }
     if (team.root() && !checkpoint_path.empty()) {
       if (!a.out.empty() &&
@@ -293,7 +306,10 @@ int run(const RunArgs& a) {
   if (team.root())
     for (const std::string& w : failed_checks(file.scene, result))
       fmt::print(stderr, "stokeslux: warning: {}\n", w);
-  if (team.root() && !a.out.empty() && !write_output_files(a, file, result, say)) return 1;
+  if (team.root() && !a.out.empty()) {
+    const int written = write_output_files(a, file, result, interrupt, say);
+    if (written != 0) return written;
+  }
   if (team.root() && !checkpoint_path.empty() && !checkpoint_failed)
     say(fmt::format("checkpoint written to {} ({} histories)\n", checkpoint_path, checkpointed));
   if (result.stop_reason == StopReason::interrupted) {

@@ -404,4 +404,62 @@ TEST(RunCommand, OutputsNeverOverwriteInputs) {
   fs::remove_all(dir);
 }
 
+std::vector<std::string> entries(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir))
+    names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+TEST(RunCommand, OutputsThatCannotBePublishedAreRefusedBeforeTheRun) {
+  const fs::path dir = temp_path("unpublishable");
+  fs::remove_all(dir);
+  fs::create_directories(dir / "r.csv");
+  // The table's name is a folder: refused before a history runs, nothing written.
+  const auto folder =
+      run_stokeslux("run " + kExample + " --histories 1000 --out " + (dir / "r.json").string());
+  EXPECT_EQ(folder.status, 2) << folder.output;
+  EXPECT_NE(folder.output.find((dir / "r.csv").string() + ": cannot write: it is a folder"),
+            std::string::npos)
+      << folder.output;
+  EXPECT_EQ(folder.output.find("histories in"), std::string::npos) << folder.output;
+  EXPECT_EQ(entries(dir), std::vector<std::string>{"r.csv"});
+  // A 255-character name is legal (the temporary names are short); a grid's table named
+  // after it would be longer than the file system allows: refused before the run.
+  const std::string stem(250, 'n');
+  const auto longest = run_stokeslux("run " + kExample + " --histories 1000 -q --out " +
+                                     (dir / (stem + ".json")).string());
+  EXPECT_EQ(longest.status, 0) << longest.output;
+  EXPECT_TRUE(fs::exists(dir / (stem + ".json")));
+  EXPECT_TRUE(fs::exists(dir / (stem + ".csv")));
+  const std::string office = std::string(STOKESLUX_SOURCE_DIR) + "/examples/office/office.yaml";
+  const auto grid = run_stokeslux("run " + office + " --histories 1000 -q --out " +
+                                  (dir / (std::string(250, 'g') + ".json")).string());
+  EXPECT_EQ(grid.status, 2) << grid.output;
+  EXPECT_NE(grid.output.find("more than the 255 its folder allows"), std::string::npos)
+      << grid.output;
+  EXPECT_EQ(entries(dir).size(), 3u);
+  fs::remove_all(dir);
+}
+
+TEST(RunCommand, ASignalWhileWritingPublishesNothing) {
+  const fs::path dir = temp_path("signal_writing");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // A "python" that sends SIGTERM to stokeslux while the grid's pictures are drawn.
+  const fs::path python = dir / "term_parent.sh";
+  std::ofstream(python) << "#!/bin/sh\nkill -TERM $PPID\nexec sleep 20\n";
+  fs::permissions(python, fs::perms::owner_all);
+  setenv("STOKESLUX_PYTHON", python.c_str(), 1);
+  const std::string office = std::string(STOKESLUX_SOURCE_DIR) + "/examples/office/office.yaml";
+  const auto r = run_stokeslux("run " + office + " --histories 1000 -q --out " +
+                               (dir / "office.json").string());
+  unsetenv("STOKESLUX_PYTHON");
+  EXPECT_EQ(r.status, 143) << r.output;
+  EXPECT_NE(r.output.find("nothing written"), std::string::npos) << r.output;
+  EXPECT_EQ(entries(dir), std::vector<std::string>{"term_parent.sh"}) << r.output;
+  fs::remove_all(dir);
+}
+
 }  // namespace

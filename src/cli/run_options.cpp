@@ -1,10 +1,11 @@
 #include "cli/run_options.h"
 
 #include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
-
 #include <filesystem>
 #include <fstream>
 
@@ -12,6 +13,8 @@
 
 #include "cli/usage_error.h"
 #include "core/hash.h"
+#include "io/output_file.h"
+#include "io/yaml_reader.h"
 
 namespace stokeslux {
 
@@ -136,31 +139,42 @@ void check_output_folder(const std::string& path, const std::vector<std::string>
         fmt::format("{}: cannot write: it is a folder (give a file name, e.g. "
                     "{}/results.json)",
                     path, path));
-  check_outputs_spare_inputs(fs::path(path).parent_path().string(), inputs,
-                             {fs::path(path).filename().string()});
+  check_output_names(fs::path(path).parent_path().string(), inputs,
+                     {fs::path(path).filename().string()});
   // Writable: the results go to a temporary file in the folder, renamed at the end
-  // (io/output_file.h); try one now rather than after the run.
-  const fs::path probe = parent / fmt::format(".stokeslux-write-test-{}", ::getpid());
-  {
-    std::ofstream test(probe);
-    if (!test)
-      throw UsageError(
-          fmt::format("{}: cannot write: folder {} is not writable", path, parent.string()));
+  // (io/output_file.h); make one now (a new file of a random name) rather than find out
+  // after the run.
+  try {
+    const PrivateFile probe = create_private_file(parent.string(), path);
+    ::close(probe.fd);
+    ::unlink(probe.path.c_str());
+  } catch (const OutputError&) {
+    throw UsageError(
+        fmt::format("{}: cannot write: folder {} is not writable", path, parent.string()));
   }
-  fs::remove(probe, ec);
 }
 
-void check_outputs_spare_inputs(const std::string& folder, const std::vector<std::string>& inputs,
-                                const std::vector<std::string>& names) {
+void check_output_names(const std::string& folder, const std::vector<std::string>& inputs,
+                        const std::vector<std::string>& names) {
   namespace fs = std::filesystem;
-  for (const std::string& in : inputs)
-    for (const std::string& n : names) {
-      std::error_code ec;
-      const fs::path out = fs::path(folder) / n;
+  const fs::path dir = folder.empty() ? fs::path(".") : fs::path(folder);
+  errno = 0;
+  const long most = ::pathconf(dir.c_str(), _PC_NAME_MAX);
+  for (const std::string& n : names) {
+    std::error_code ec;
+    const fs::path out = fs::path(folder) / n;
+    // Every name fits the folder's file system (the temporary names are short).
+    if (most > 0 && static_cast<long>(n.size()) > most)
+      throw UsageError(fmt::format(
+          "{}: cannot write: its name has {} characters, more than the {} its folder allows",
+          shortened(out.string()), n.size(), most));
+    if (fs::is_directory(fs::symlink_status(out, ec)))
+      throw UsageError(fmt::format("{}: cannot write: it is a folder", out.string()));
+    for (const std::string& in : inputs)
       if (fs::exists(out, ec) && fs::equivalent(out, in, ec))
         throw UsageError(fmt::format("{}: cannot write the results over an input of the run ({})",
                                      out.string(), in));
-    }
+  }
 }
 
 std::vector<std::string> run_output_names(const std::string& out, const Scene& scene) {

@@ -49,13 +49,14 @@ SceneFile load_scene_or_usage_error(const std::string& path, const std::vector<O
 // it is not a folder, it is none of `inputs`), so that a long run does not end in an
 // unwritable output or overwrite its own scene.
 void check_output_folder(const std::string& path, const std::vector<std::string>& inputs = {});
-// Refuses (UsageError) a run whose outputs would overwrite one of its inputs (check_output_folder
-// does it for its file): `names` are
-// the files it writes into `folder`, each compared with every input by file identity
-// (device and inode, links resolved), so a scene, mesh or photometric file under any of
-// those names, or a link to one, is named in the error.
-void check_outputs_spare_inputs(const std::string& folder, const std::vector<std::string>& inputs,
-                                const std::vector<std::string>& names);
+// Refuses (UsageError), before the run, outputs that could not be published or would
+// overwrite an input (check_output_folder does it for its file): `names` are the files it
+// writes into `folder`, each refused if longer than the folder's file system allows or a
+// folder, and compared with every input by file identity (device and inode, links
+// resolved), so a scene, mesh or photometric file under any of those names, or a link to
+// one, is named in the error.
+void check_output_names(const std::string& folder, const std::vector<std::string>& inputs,
+                        const std::vector<std::string>& names);
 // The names `run --out FOLDER/STEM.json` writes into FOLDER beside the JSON (which
 // check_output_folder checks): STEM.csv, per grid STEM_GRID.csv and its three pictures, per
 // camera STEM_CAMERA.exr and its five pictures.

@@ -2,6 +2,8 @@
 
 #include "cli/interrupt.h"
 
+#include <unistd.h>
+
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -88,6 +90,27 @@ Override parse_param(const std::string& text, std::vector<std::string>& values) 
   return key;
 }
 
+// The sweep's folder (made at the end if missing) can be written: checked before the first
+// value runs, not after the last.
+void check_sweep_folder(const std::string& out_dir) {
+  std::error_code ec;
+  fs::path at = fs::absolute(out_dir, ec);
+  while (!at.empty() && !fs::exists(at, ec) && at != at.parent_path())
+    at = at.parent_path();
+  if (!fs::is_directory(at, ec))
+    throw UsageError(fmt::format("--out {}: {} is not a folder", out_dir, at.string()));
+  // A file made there (and removed) says more than access(): root passes access() on a
+  // read-only file system's folder.
+  try {
+    const PrivateFile probe = create_private_file(at.string(), out_dir);
+    ::close(probe.fd);
+    ::unlink(probe.path.c_str());
+  } catch (const OutputError&) {
+    throw UsageError(
+        fmt::format("--out {}: cannot write: folder {} is not writable", out_dir, at.string()));
+  }
+}
+
 int sweep(const SweepArgs& a) {
   Team& team = job_team();
   std::vector<std::string> values;
@@ -110,9 +133,11 @@ int sweep(const SweepArgs& a) {
     std::vector<std::string> inputs =
         files.empty() ? std::vector<std::string>{} : files.front().inputs;
     inputs.push_back(a.scene);
-    if (team.root())
-      check_outputs_spare_inputs(
-          out_dir, inputs, {"table.md", "sweep.csv", "sweep.json", "sweep.png", "models.png"});
+    if (team.root()) {
+      check_output_names(out_dir, inputs,
+                         {"table.md", "sweep.csv", "sweep.json", "sweep.png", "models.png"});
+      check_sweep_folder(out_dir);
+    }
   });
 
   Sweep result{a.scene, param.key, {}};
@@ -145,36 +170,40 @@ int sweep(const SweepArgs& a) {
   const Scene& scene = files.front().scene;
   const std::string table = sweep_markdown(scene, result);
   fmt::print("{}", table);
+  // The tables and the pictures are staged and published together (io/output_file.h); a
+  // plot that fails (its tool's error is on stderr) keeps the tables.
+  interrupt.begin_writing();
+  const bool models = files.front().settings.transport.reweighted;
+  bool plotted = true;
   try {
-    // The three are made first and written together: all of them or none.
-    const std::string csv = sweep_csv(scene, result), json = sweep_json(scene, result);
     fs::create_directories(out_dir);
-    write_files_atomically({{(fs::path(out_dir) / "table.md").string(), table},
-                            {(fs::path(out_dir) / "sweep.csv").string(), csv},
-                            {(fs::path(out_dir) / "sweep.json").string(), json}});
+    StagedFiles staged(out_dir);
+    staged.write("table.md", table);
+    staged.write("sweep.csv", sweep_csv(scene, result));
+    staged.write("sweep.json", sweep_json(scene, result));
+    const std::vector<std::string> tables = staged.names();
+    const std::string csv = staged.path_for("sweep.csv");
+    plotted = run_python_tool("plot_sweep.py", {csv, staged.path_for("sweep.png")});
+    // Three surface models on the same paths: their own picture.
+    if (plotted && models)
+      plotted = run_python_tool("plot_models.py", {csv, staged.path_for("models.png")});
+    if (interrupt.interrupted_while_writing()) {
+      fmt::print(stderr, "stokeslux: interrupted while writing: nothing written to {}\n", out_dir);
+      return interrupt.exit_status();
+    }
+    if (plotted)
+      staged.commit();
+    else
+      staged.commit(tables);
   } catch (const OutputError& e) {
     throw UsageError(e.what());
   } catch (const fs::filesystem_error& e) {
     throw UsageError(fmt::format("--out {}: {}", out_dir, e.what()));
   }
-  // The tables are written: a plot that fails (its tool's error is on stderr) keeps them.
-  const auto kept = [&] {
+  if (!plotted) {
     fmt::print(stderr, "stokeslux: table.md, sweep.csv and sweep.json are written to {}\n",
                out_dir);
     return 1;
-  };
-  // The pictures appear together or not at all.
-  const bool models = files.front().settings.transport.reweighted;
-  try {
-    StagedFiles pictures(out_dir);
-    const std::string csv = (fs::path(out_dir) / "sweep.csv").string();
-    if (!run_python_tool("plot_sweep.py", {csv, pictures.path_for("sweep.png")})) return kept();
-    // Three surface models on the same paths: their own picture.
-    if (models && !run_python_tool("plot_models.py", {csv, pictures.path_for("models.png")}))
-      return kept();
-    pictures.commit();
-  } catch (const OutputError& e) {
-    throw UsageError(e.what());
   }
   if (models)
     fmt::print("models.png (polarized Fresnel, scalar Fresnel, mirror) written to {}\n", out_dir);

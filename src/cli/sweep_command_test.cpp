@@ -109,4 +109,16 @@ TEST(SweepCommand, ABadValueStopsEverythingBeforeAnyRun) {
   EXPECT_FALSE(fs::exists(dir));
 }
 
+TEST(SweepCommand, AnUnwritableFolderIsRefusedBeforeTheFirstValue) {
+  // /proc takes no new files, for root too: the check makes one rather than ask access().
+  const auto r = run_stokeslux("sweep " + kExample +
+                               " --param materials.wall.specular_fraction=0,1 --histories 1000 "
+                               "--out /proc/stokeslux_sweep_test");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--out /proc/stokeslux_sweep_test: cannot write: folder /proc"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("histories"), std::string::npos) << r.output;
+}
+
 }  // namespace

@@ -57,7 +57,8 @@ std::vector<std::string> exr_channel_names(const CameraResult& c) {
   return names;
 }
 
-void write_camera_exr(const std::string& path, const CameraResult& c) {
+void write_camera_exr(const std::string& path, const CameraResult& c, const std::string& shown) {
+  const std::string& shown_name = shown.empty() ? path : shown;
   const std::size_t n = static_cast<std::size_t>(c.width) * c.height;
   // The planes as floats: a value and an error plane per channel.
   std::vector<std::pair<std::string, std::vector<float>>> planes;
@@ -70,23 +71,26 @@ void write_camera_exr(const std::string& path, const CameraResult& c) {
     planes.emplace_back(name, std::move(mean));
     planes.emplace_back(name + "_err", std::move(err));
   }
-  write_file_atomically(path, [&](std::ostream& out) {
-    Imf::Header header(c.width, c.height);
-    Imf::FrameBuffer fb;
-    for (auto& [name, plane] : planes) {
-      header.channels().insert(name, Imf::Channel(Imf::FLOAT));
-      fb.insert(name, Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(plane.data()), sizeof(float),
-                                 sizeof(float) * c.width));
-    }
-    try {
-      OStreamAdapter stream(out, path);
-      Imf::OutputFile file(stream, header);
-      file.setFrameBuffer(fb);
-      file.writePixels(c.height);
-    } catch (const std::exception& e) {
-      throw OutputError(fmt::format("{}: cannot write the image: {}", path, e.what()));
-    }
-  });
+  write_file_atomically(
+      path,
+      [&](std::ostream& out) {
+        Imf::Header header(c.width, c.height);
+        Imf::FrameBuffer fb;
+        for (auto& [name, plane] : planes) {
+          header.channels().insert(name, Imf::Channel(Imf::FLOAT));
+          fb.insert(name, Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(plane.data()),
+                                     sizeof(float), sizeof(float) * c.width));
+        }
+        try {
+          OStreamAdapter stream(out, shown_name);
+          Imf::OutputFile file(stream, header);
+          file.setFrameBuffer(fb);
+          file.writePixels(c.height);
+        } catch (const std::exception& e) {
+          throw OutputError(fmt::format("{}: cannot write the image: {}", shown_name, e.what()));
+        }
+      },
+      shown_name);
 }
 
 std::map<std::string, std::vector<float>> read_exr(const std::string& path, int& width,

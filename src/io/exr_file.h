@@ -16,8 +16,10 @@ namespace stokeslux {
 
 // The channel names the file holds for camera result c, in order.
 std::vector<std::string> exr_channel_names(const CameraResult& c);
-// Throws OutputError naming the file if it cannot be written.
-void write_camera_exr(const std::string& path, const CameraResult& c);
+// Throws OutputError naming the file (or `shown`, the file the user asked for, when path is
+// a staged one) if it cannot be written.
+void write_camera_exr(const std::string& path, const CameraResult& c,
+                      const std::string& shown = {});
 
 // Every channel of an EXR file, row by row from the top; width and height set. Throws
 // InputError naming the file if it cannot be read.

@@ -4,6 +4,7 @@
 
 #include <tiny_obj_loader.h>
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -11,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -22,7 +24,9 @@ namespace {
 
 // At most this many vertices and faces (a few GB of mesh and accelerator): more is a
 // mistake, refused before anything is allocated for it.
-constexpr long kMaxObjVertices = 20'000'000, kMaxObjFaces = 20'000'000;
+constexpr long kMaxObjVertices = 20'000'000, kMaxObjFaces = kMaxSceneTriangles;
+// An OBJ line is a vertex or a face: one longer than this is not OBJ text.
+constexpr std::size_t kMaxLineBytes = 1u << 20;
 // A face is cut into corners - 2 triangles (ear clipping, quadratic in its corners): a
 // polygon of more corners than this is a mistake, and would stall the triangulation.
 constexpr int kMaxFaceCorners = 1000;
@@ -33,11 +37,24 @@ constexpr std::uintmax_t kMaxMtlBytes = 64u << 20;
 // number ("v nan 0 1", "v x y z", "v 1 2") as 0: a first pass over the text checks the
 // vertices (three finite numbers, then an optional w or colour) and finds faces that refer
 // to vertices that do not exist (yet), with their lines, and counts both.
-void check_obj_text(const std::string& path) {
-  std::ifstream in(path);
+void check_obj_text(const std::string& path, long most_triangles) {
+  std::ifstream in(path, std::ios::binary);
+  // Lines are read into a bounded buffer: a file of one endless line (a sparse file of NULs)
+  // is refused at its first megabyte, not read whole into memory.
+  std::vector<char> buffer(kMaxLineBytes + 1);
   std::string line;
   long vertices = 0, faces = 0;
-  for (long number = 1; std::getline(in, line); ++number) {
+  for (long number = 1;; ++number) {
+    in.getline(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    const std::streamsize got = in.gcount();
+    if (in.fail() && !in.eof() && got == static_cast<std::streamsize>(kMaxLineBytes))
+      throw InputError(fmt::format("{}:{}: a line longer than {} bytes: not an OBJ file", path,
+                                   number, kMaxLineBytes));
+    if (got == 0 && !in) break;
+    line.assign(buffer.data(), static_cast<std::size_t>(got) - (in.eof() ? 0 : 1));
+    if (line.find('\0') != std::string::npos)
+      throw InputError(
+          fmt::format("{}:{}: a NUL byte: not an OBJ file (a text file)", path, number));
     std::istringstream words(line);
     std::string key;
     words >> key;
@@ -101,9 +118,10 @@ void check_obj_text(const std::string& path) {
             fmt::format("{}:{}: a face needs at least 3 corners, got {}", path, number, corners));
       // The limit counts the triangles a face makes, not the lines.
       faces += corners - 2;
-      if (faces > kMaxObjFaces)
+      if (faces > most_triangles)
         throw InputError(
-            fmt::format("{}:{}: more than {} triangles (the limit)", path, number, kMaxObjFaces));
+            fmt::format("{}:{}: more than {} triangles (the limit{})", path, number, most_triangles,
+                        most_triangles < kMaxObjFaces ? ", over all the scene's meshes" : ""));
     }
   }
 }
@@ -112,9 +130,10 @@ void check_obj_text(const std::string& path) {
 
 TriangleMesh read_obj(const std::string& path, const MeshTransform& transform,
                       const std::function<int(const std::string&, const std::string&,
-                                              const MtlMaterial*)>& material_of) {
+                                              const MtlMaterial*)>& material_of,
+                      long most_triangles) {
   check_readable(path, "mesh file");
-  check_obj_text(path);
+  check_obj_text(path, std::min(most_triangles, kMaxObjFaces));
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;

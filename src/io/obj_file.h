@@ -31,11 +31,17 @@ struct MtlMaterial {
   double d = 1;                                 // dissolve: 1 opaque (Tr = 1 - d)
 };
 
+// At most this many triangles in all the meshes of a scene (a few GB of mesh and
+// accelerator): more is a mistake, refused before it is allocated.
+constexpr long kMaxSceneTriangles = 20'000'000;
+
 // `material_of(usemtl_name, group_name, mtl)` returns the material index for a face, or -2
 // if neither name is mapped and there is no default (then loading fails with a message);
-// mtl is the face's MTL material, null without one.
+// mtl is the face's MTL material, null without one. `most_triangles`: what the scene's
+// limit leaves for this file (faces count as the triangles they make).
 TriangleMesh read_obj(const std::string& path, const MeshTransform& transform,
                       const std::function<int(const std::string&, const std::string&,
-                                              const MtlMaterial*)>& material_of);
+                                              const MtlMaterial*)>& material_of,
+                      long most_triangles = kMaxSceneTriangles);
 
 }  // namespace stokeslux

@@ -1,6 +1,11 @@
 #pragma once
-// Output files appear whole or not at all: content goes to a temporary file in the same
-// folder, which is renamed over the target once complete.
+// Output files appear whole or not at all: content goes to a new temporary file in the same
+// folder, which is renamed over the target once complete. Temporary files and staging
+// folders are created with O_CREAT | O_EXCL (mkstemp, mkdtemp: random names, mode 0600 and
+// 0700), so a name planted in a shared folder, a symbolic link included, is never opened
+// or written through. Their names, .stokeslux-tmp-HOST-PID-XXXXXX and
+// .stokeslux-staging-HOST-PID-XXXXXX, say which process made them: what a killed process
+// (SIGKILL, a power cut) left is removed by the next run that writes into the folder.
 
 #include <functional>
 #include <ostream>
@@ -17,32 +22,57 @@ struct OutputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A new file of a random name in `folder` (empty: the working folder), created with
+// O_CREAT | O_EXCL | O_NOFOLLOW, mode 0600. The caller owns the descriptor and the file.
+// OutputError naming `shown` (the file the user asked for) if it cannot be made.
+struct PrivateFile {
+  int fd = -1;
+  std::string path;
+};
+PrivateFile create_private_file(const std::string& folder, const std::string& shown);
+// The mode a file the user creates gets (0666 less the umask), for a temporary file that
+// becomes an output.
+unsigned output_file_mode();
+// Removes the temporary files and staging folders that processes of this host, no longer
+// alive, left in `folder` (once per folder and process).
+void remove_stale_temporaries(const std::string& folder);
+
 // Throw OutputError naming the file if it cannot be written.
 void write_file_atomically(const std::string& path, const std::string& content);
-// The content written by `write` into the stream, without holding it all in memory.
-void write_file_atomically(const std::string& path,
-                           const std::function<void(std::ostream&)>& write);
-// Several files that belong together (a sweep's tables): all are written to temporary
-// names, then renamed; a failure before the renames leaves none of them.
+// The content written by `write` into the stream, without holding it all in memory. Errors
+// name `shown` (default: path).
+void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write,
+                           const std::string& shown = {});
+// Several files that belong together (a sweep's tables): all are written, then published
+// together (StagedFiles); a failure leaves none of them.
 void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files);
 
-// A set of files made by several steps (pictures drawn by the Python tools) that must
-// appear together or not at all: each step writes into a hidden staging folder beside
-// the final one (path_for), and commit() moves every file made there into the final
-// folder. Destroyed without commit() (a step failed), the staging folder and all in it
-// are removed.
+// A set of files that must appear together or not at all (a run's results and pictures):
+// each is written into a private staging folder beside the final one (write, or path_for
+// for a tool that writes it itself), and commit() moves them into the final folder. A
+// commit checks first that every target can take its file (none is a folder), keeps the
+// files it replaces until all are moved, and puts them back if a move fails, with SIGINT
+// and SIGTERM held meanwhile. Destroyed without commit() (a step failed, a signal), the
+// staging folder and all in it are removed.
 class StagedFiles {
  public:
   explicit StagedFiles(const std::string& final_folder);  // OutputError if not creatable
   ~StagedFiles();
   StagedFiles(const StagedFiles&) = delete;
   StagedFiles& operator=(const StagedFiles&) = delete;
+  // Writes the file that will be final_folder/name; errors name that file.
+  void write(const std::string& name, const std::function<void(std::ostream&)>& content);
+  void write(const std::string& name, const std::string& content);
   // Where a step writes the file that will be final_folder/name.
   std::string path_for(const std::string& name) const;
+  // The final file for `name`, for messages.
+  std::string final_path(const std::string& name) const;
   const std::string& folder() const { return staging_; }
-  // Moves the files into the final folder (renames: same file system); OutputError on a
-  // failure, with the files not yet moved removed.
+  // The names staged so far.
+  std::vector<std::string> names() const;
+  // Publishes every staged file, or only those in `only` (the others are dropped).
   void commit();
+  void commit(const std::vector<std::string>& only);
 
  private:
   std::string final_, staging_;

@@ -582,7 +582,8 @@ class SceneBuilder {
             if (auto it = map.find(usemtl); !usemtl.empty() && it != map.end()) return it->second;
             if (auto it = map.find(group); it != map.end()) return it->second;
             return fallback;
-          });
+          },
+          kMaxSceneTriangles - triangles_);
     } catch (const InputError& e) {
       r_.fail(file, join(path, "file"), e.what());
     }
@@ -601,6 +602,7 @@ class SceneBuilder {
           fmt::format("{}: {} open edges: the surface is not closed, light may "
                       "leave the scene (the run counts the rays that do)",
                       full, open));
+    triangles_ += static_cast<long>(mesh.triangles.size());
     scene.meshes.push_back(std::move(mesh));
   }
 
@@ -1130,6 +1132,7 @@ class SceneBuilder {
   std::vector<std::string> inputs_;  // the files the scene names
   std::size_t camera_pixels_ = 0;    // of the cameras read so far
   std::vector<std::string> warnings_;
+  long triangles_ = 0;  // in the meshes read so far (io/obj_file.h's kMaxSceneTriangles)
   std::vector<std::string> mtl_descriptions_;  // materials built from MTL files
   std::optional<YAML::Node> luminance_node_;   // the first luminance detector, for messages
   std::optional<YAML::Node> glare_node_;       // the first glare observer

@@ -3,6 +3,9 @@
 
 #include "io/scene_file.h"
 
+#include "io/input_error.h"
+#include "io/obj_file.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -151,6 +154,41 @@ TEST(SceneFile, MaterialsFromTheMtlFile) {
   EXPECT_TRUE(f.scene.materials[2].transmits());
   EXPECT_FALSE(f.scene.materials[0].transmits());
   std::filesystem::remove_all(dir);
+}
+
+// The triangle limit is the scene's, over all its meshes, and counts what faces make; a file
+// of one endless line (a sparse gigabyte of NULs) is refused at its first megabyte.
+TEST(SceneFile, MeshLimitsCountTrianglesOfAllMeshesAndRefuseEndlessLines) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "stokeslux_obj_limits";
+  fs::create_directories(dir);
+  std::ofstream(dir / "quads.obj") << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
+                                      "f 1 2 3 4\nf 1 2 3 4\nf 1 2 3 4\n";
+  const auto material = [](const std::string&, const std::string&, const MtlMaterial*) {
+    return 0;
+  };
+  EXPECT_EQ(read_obj((dir / "quads.obj").string(), {}, material, 6).triangles.size(), 6u);
+  try {
+    read_obj((dir / "quads.obj").string(), {}, material, 5);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "quads.obj:7: more than 5 triangles (the limit, over all the scene's meshes)"),
+              std::string::npos)
+        << e.what();
+  }
+  const fs::path sparse = dir / "sparse.obj";
+  std::ofstream(sparse).close();
+  fs::resize_file(sparse, std::uintmax_t(1) << 30);
+  try {
+    read_obj(sparse.string(), {}, material);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("sparse.obj:1: a line longer than 1048576 bytes"),
+              std::string::npos)
+        << e.what();
+  }
+  fs::remove_all(dir);
 }
 
 TEST(SceneFile, InwardBoxFacesPointIntoTheBox) {

@@ -91,6 +91,10 @@ void ErrorHistory::read(ByteReader& in) {
   if (step_ == 0 || (step_ & (step_ - 1)) != 0 || t_.size() != n_.size() ||
       r_.size() != n_.size() * (bins_ + diff_bins_))
     throw BadBytes("the error history does not fit together");
+  // Snapshots in the order they were taken, at finite times (a checkpoint is user input).
+  for (std::size_t i = 0; i < n_.size(); ++i)
+    if (!std::isfinite(t_[i]) || t_[i] < 0 || (i > 0 && (n_[i] < n_[i - 1] || t_[i] < t_[i - 1])))
+      throw BadBytes("the error history is out of order");
 }
 
 float ErrorHistory::rel_error(std::size_t i, std::size_t bin, Checked c) const {

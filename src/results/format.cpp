@@ -8,6 +8,7 @@
 namespace stokeslux {
 
 std::string format_with_error(double mean, double err) {
+  if (std::isnan(err)) return fmt::format("{:.6g} ± unknown", mean);  // one sample
   if (!(err > 0)) return fmt::format("{:.6g} ± 0", mean);
   const int decimals = 1 - static_cast<int>(std::floor(std::log10(err)));
   // Round-off (a dE of 1e-15 lx where nothing differs) in exponent form, not as a row of

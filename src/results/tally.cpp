@@ -109,7 +109,12 @@ void TallyArray::read(ByteReader& in) {
   in.get_exact(powers_.data(), powers_.size());
   // Sums of finite scores are finite (a checkpoint is user input).
   for (const SampleSum& x : sums_)
-    if (!std::isfinite(x.sum) || !std::isfinite(x.sum2)) throw BadBytes("a sum is not finite");
+    if (!std::isfinite(x.sum) || !std::isfinite(x.sum2) || x.sum2 < 0)
+      throw BadBytes("a sum is not finite");
+  for (const PowerSums& p : powers_)
+    if (!std::isfinite(p.sum3[0] + p.sum3[1] + p.sum4[0] + p.sum4[1] + p.diff_scalar) ||
+        p.sum4[0] < 0 || p.sum4[1] < 0)
+      throw BadBytes("a power sum is not finite");
   for (int c = 0; c < kCheckedCount; ++c) {
     in.get_exact(tail_count_[c].data(), tail_count_[c].size());
     std::size_t total = 0;

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <limits>
 #include <mutex>
 
 #include "results/tally.h"
@@ -144,7 +145,10 @@ std::optional<CameraResult> render_camera(const Scene& scene, std::size_t index,
     std::vector<Estimate> out(cam.pixels());
     for (std::size_t p = 0; p < out.size(); ++p) {
       const SampleSum& sum = tallies.sum(p, c);
-      out[p] = {sum.mean(samples), sum.standard_error(samples)};
+      // One sample tells nothing of its spread: the error is unknown (NaN: "± unknown" in
+      // the table, null in the JSON), never 0.
+      out[p] = {sum.mean(samples), samples < 2 ? std::numeric_limits<double>::quiet_NaN()
+                                               : sum.standard_error(samples)};
     }
     return out;
   };

@@ -1,6 +1,7 @@
 #include "run/checkpoint.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -57,23 +58,25 @@ void write_checkpoint(const std::string& path, const CheckpointIdentity& id,
   head.put<std::uint64_t>(payload.bytes().size());
   head.put(Fnv1a().add(payload.bytes().data(), payload.bytes().size()).value());
 
-  const std::string tmp = fmt::format("{}.tmp-{}", path, ::getpid());
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw OutputError(fmt::format("{}: cannot write: {}", path, std::strerror(errno)));
+  // A new file of a random name (never one planted, nor through a link), renamed over the
+  // checkpoint once whole and synced.
+  const PrivateFile tmp =
+      create_private_file(std::filesystem::path(path).parent_path().string(), path);
+  const int fd = tmp.fd;
   try {
     write_all(fd, head.bytes().data(), head.bytes().size(), path);
     write_all(fd, payload.bytes().data(), payload.bytes().size(), path);
-    if (::fsync(fd) != 0)
+    if (::fchmod(fd, static_cast<mode_t>(output_file_mode())) != 0 || ::fsync(fd) != 0)
       throw OutputError(fmt::format("{}: cannot write: {}", path, std::strerror(errno)));
   } catch (...) {
     ::close(fd);
-    ::unlink(tmp.c_str());
+    ::unlink(tmp.path.c_str());
     throw;
   }
   ::close(fd);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+  if (std::rename(tmp.path.c_str(), path.c_str()) != 0) {
     const int e = errno;
-    ::unlink(tmp.c_str());
+    ::unlink(tmp.path.c_str());
     throw OutputError(fmt::format("{}: cannot write: {}", path, std::strerror(e)));
   }
   // The rename itself survives a crash only once the folder is synced.

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 
 #include "core/rng.h"
 #include "io/scene_file.h"
@@ -93,6 +94,56 @@ TEST(Checkpoint, ARunExtendedFromItsLastCheckpointEqualsOneRunThatFar) {
   Job whole = make_job({{"simulation.histories", "20000"}});
   expect_same_numbers(run_simulation(whole.file.scene, whole.settings), resumed);
   EXPECT_EQ(a.histories, 10240u);
+}
+
+TEST(Checkpoint, ARunResumedTwiceFromBeforeThePilotsEndEqualsOneStraightRun) {
+  // 4,096 histories end inside the 8-chunk pilot: the estimator's balance waits for the
+  // pilot's end (not where that run stopped), so 4,096 -> 8,192 -> 16,384 is one run.
+  Job first = make_job({{"simulation.histories", "4096"}});
+  run_saving(first);
+  ASSERT_TRUE(first.saved);
+  EXPECT_FALSE(first.saved->balanced);
+  Job second = make_job({{"simulation.histories", "8192"}});
+  second.settings.resume = &*first.saved;
+  run_saving(second);
+  ASSERT_TRUE(second.saved);
+  Job third = make_job({{"simulation.histories", "16384"}});
+  third.settings.resume = &*second.saved;
+  const RunResult resumed = run_simulation(third.file.scene, third.settings);
+  Job whole = make_job({{"simulation.histories", "16384"}});
+  expect_same_numbers(run_simulation(whole.file.scene, whole.settings), resumed);
+}
+
+TEST(Checkpoint, AStateWithNonFiniteNumbersIsRefused) {
+  Job job = make_job({{"simulation.histories", "2048"}});
+  run_saving(job);
+  ASSERT_TRUE(job.saved);
+  const auto refused = [&](const RunState& state) {
+    ByteWriter out;
+    state.write(out);
+    RunState back(run_layout(job.settings.simulation), run_bins(job.file.scene));
+    ByteReader in(out.bytes());
+    try {
+      back.read(in);
+    } catch (const BadBytes&) {
+      return true;
+    }
+    return false;
+  };
+  EXPECT_FALSE(refused(*job.saved));
+  RunState balance = *job.saved;
+  balance.balance.assign(balance.total.bins(), 1.0);
+  EXPECT_FALSE(refused(balance));
+  balance.balance[1] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(refused(balance));
+  RunState score = *job.saved;
+  std::vector<double> values(run_layout(job.settings.simulation).size(),
+                             std::numeric_limits<double>::quiet_NaN());
+  score.total.add(0, values.data());
+  EXPECT_TRUE(refused(score));
+  RunState time = *job.saved;
+  time.seconds = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(refused(time));
 }
 
 TEST(Checkpoint, ARunInterruptedAtARoundsEndResumesToTheSameTargetAndNumbers) {

@@ -40,6 +40,8 @@ void RunState::read(ByteReader& in) {
   if (b > 1) throw BadBytes("the balance flag is neither true nor false");
   balanced = b == 1;
   balance = in.get_vector<double>(total.bins());
+  for (double x : balance)
+    if (!std::isfinite(x) || x < 0) throw BadBytes("a balance is not a finite share");
   seconds = in.get<double>();
   traced_seconds = in.get<double>();
   if ((round_chunks > 0 ? round_merged >= round_chunks : round_merged != 0) ||

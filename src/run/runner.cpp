@@ -531,8 +531,10 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
     }
     // After the pilot, while no thread traces: the estimator may rebalance its work from
     // the tallies so far (a deterministic function of them: reproducibility holds; every
-    // rank gets the root's to balance alike).
-    if (!state.balanced && done > 0) {
+    // rank gets the root's to balance alike). Only at the pilot's end, whatever the run was
+    // asked for: a run of fewer histories that balanced where it stopped would leave a
+    // checkpoint whose resumption differs from a straight run.
+    if (!state.balanced && done >= kPilotChunks * kChunk) {
       share_tallies();
       estimator->balance(total, done, counters);
       state.balanced = true;
