@@ -101,11 +101,11 @@ if(STOKESLUX_TESTS)
            $<TARGET_FILE:stokeslux> $<$<BOOL:${STOKESLUX_SANITIZE}>:--sanitized>)
 endif()
 # Under mpirun (tests/mpi/mpi_test.py): ranks and threads give the same numbers, a sweep,
-# SIGTERM to every rank, errors. Not in the sanitizer build: OpenMPI's own allocations
+# SIGTERM to every rank and to one, errors. Not in the sanitizer build: OpenMPI's own allocations
 # would be reported as leaks.
 find_program(MPIRUN mpirun)
 if(STOKESLUX_TESTS AND STOKESLUX_HAVE_MPI AND MPIRUN AND NOT STOKESLUX_SANITIZE)
-  foreach(case ranks sweep sigterm errors)
+  foreach(case ranks sweep sigterm sigterm_one errors)
     add_test(NAME mpi_${case} COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/mpi/mpi_test.py
              $<TARGET_FILE:stokeslux> ${PROJECT_SOURCE_DIR} ${case})
     # Each starts several ranks on the CI's two cores.

@@ -3,6 +3,10 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <vector>
+
+#include "run/team.h"
+
 namespace stokeslux {
 
 namespace {
@@ -71,6 +75,12 @@ void InterruptGuard::begin_writing() const {
 bool InterruptGuard::interrupted_while_writing() const {
   const int at = g_count_at_writing.load();
   return at >= 0 && g_count.load() > at;
+}
+
+void InterruptGuard::agree_on_signal(Team& team) const {
+  std::vector<std::int64_t> sig = {g_signal.load()};
+  team.max_all(sig);
+  if (g_signal.load() == 0) g_signal = static_cast<int>(sig[0]);
 }
 
 int InterruptGuard::signal() const {

@@ -9,6 +9,8 @@
 
 namespace stokeslux {
 
+class Team;
+
 // SIGINTs and SIGTERMs received since the guard was made: the output phase compares it
 // with its count at the run's end; a plotting tool is stopped when it grows.
 int signals_received();
@@ -26,6 +28,9 @@ class InterruptGuard {
   // them (interrupted_while_writing() says so) instead of stopping the run.
   void begin_writing() const;
   bool interrupted_while_writing() const;
+  // Collective in an MPI job, once the run has stopped on every rank: the signal one rank
+  // got becomes every rank's (so all exit 128 + it, not 128 where none came).
+  void agree_on_signal(Team& team) const;
   // The signal that set the flag (0: none).
   int signal() const;
   // 128 + signal(), the shell's convention for a process ended by a signal.

@@ -3,12 +3,15 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <memory>
 
 #include <fmt/format.h>
 
 #include "cli/usage_error.h"
+#include "core/bytes.h"
+#include "io/yaml_reader.h"
 #include "run/checkpoint.h"
 #include "run/runner.h"
 
@@ -92,6 +95,45 @@ void agree_on(const std::function<void()>& setup) {
   } catch (...) {
     throw AgreedError(status, "an unknown error");
   }
+}
+
+void agree_with_root(const RankFields& fields) {
+  Team& team = job_team();
+  if (team.size() == 1) return;
+  ByteWriter out;
+  if (team.root()) {
+    out.put<std::uint64_t>(fields.size());
+    for (const auto& [name, value] : fields) {
+      out.put_string(name);
+      out.put_string(value);
+    }
+  }
+  std::vector<std::uint8_t> bytes = out.bytes();
+  team.broadcast(bytes);
+  agree_on([&] {
+    if (team.root()) return;
+    ByteReader in(bytes);
+    RankFields root;
+    try {
+      const auto n = in.get<std::uint64_t>();
+      for (std::uint64_t i = 0; i < n && i < 1000; ++i) {
+        std::string name = in.get_string(1 << 20);
+        root.emplace_back(std::move(name), in.get_string(1 << 20));
+      }
+    } catch (const BadBytes&) {
+      throw UsageError("the ranks do not agree: rank 0's settings could not be read");
+    }
+    for (std::size_t i = 0; i < std::max(root.size(), fields.size()); ++i) {
+      const std::string name = i < fields.size() ? fields[i].first : root[i].first;
+      const std::string mine = i < fields.size() ? fields[i].second : "(none)";
+      const std::string theirs = i < root.size() ? root[i].second : "(none)";
+      if (i >= root.size() || i >= fields.size() || root[i] != fields[i])
+        throw UsageError(fmt::format(
+            "the ranks do not agree on {}: {} on rank {}, {} on rank 0 (every rank must run "
+            "the same scene, files and settings)",
+            name, shortened(mine), team.rank(), shortened(theirs)));
+    }
+  });
 }
 
 void print_error(const std::string& text) {

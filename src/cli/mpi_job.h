@@ -10,6 +10,8 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "run/team.h"
 
@@ -39,6 +41,15 @@ struct AgreedError : std::runtime_error {
 // others) and the others throw OtherRankFailed with that status. Alone, `setup`'s own
 // error passes through.
 void agree_on(const std::function<void()>& setup);
+
+// Collective, after agree_on's setup: every rank's `fields` (a name and its value: the
+// scene's fingerprint, the seed, the histories, ...) are compared with the root's. Where a
+// rank's differ, the lowest such rank says which field and both values (UsageError, status
+// 2 on every rank), before any history is traced: ranks that loaded different scenes or
+// were given different settings would merge numbers that do not belong together, or wait
+// for one another forever. Alone: nothing.
+using RankFields = std::vector<std::pair<std::string, std::string>>;
+void agree_with_root(const RankFields& fields);
 
 // An error message on this rank's real stderr (the root's as it is; another rank's with
 // its number).

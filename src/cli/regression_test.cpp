@@ -6,8 +6,8 @@
 // detector's result no longer depends on the other detectors: the new values agreed with
 // the old within 2.1 standard errors at every detector). The run's 4,096 histories end
 // inside the pilot, which no longer balances `complete`'s split where a run stops (only at
-// the pilot's end): its specular_split is 1 everywhere, the numbers unchanged. Left out: times and what follows
-// from them (seconds, histories/s, FOM), and the error of dE / E_scalar.
+// the pilot's end): its specular_split is 1 everywhere, the numbers unchanged. Left out: times and
+// what follows from them (seconds, histories/s, FOM), and the error of dE / E_scalar.
 
 #include <gtest/gtest.h>
 

@@ -25,6 +25,7 @@
 #include "io/results_csv.h"
 #include "io/results_json.h"
 #include "run/progress_reporter.h"
+#include "run/thread_start.h"
 #include "transport/path_log.h"
 
 namespace stokeslux {
@@ -226,6 +227,11 @@ int run(const RunArgs& a) {
       check_output_folder(checkpoint_path, inputs);
     }
     settings = a.options.run_settings(loaded->settings);
+    try {
+      check_threads_can_start(run_threads(settings, team));
+    } catch (const ThreadsUnavailable& e) {
+      throw UsageError(e.what());
+    }
     // It reads every input file again: only for a run that checkpoints.
     if (!checkpoint_path.empty())
       identity = checkpoint_identity(*loaded, a.options.overrides(), settings.simulation);
@@ -240,6 +246,17 @@ int run(const RunArgs& a) {
     }
   });
   const SceneFile& file = *loaded;
+  if (team.size() > 1) {
+    RankFields fields =
+        rank_fields(checkpoint_path.empty()
+                        ? checkpoint_identity(file, a.options.overrides(), settings.simulation)
+                        : identity,
+                    settings.simulation);
+    // Steps only some ranks would take wait for the others forever.
+    fields.emplace_back("--resume", a.resume.empty() ? "not given" : "given");
+    fields.emplace_back("--replay-history", std::to_string(a.replay));
+    agree_with_root(fields);
+  }
   if (!a.resume.empty() && team.size() > 1) {
     // The root's checkpoint to every rank: they need not share a file system.
     team.broadcast(resumed_bytes.bytes());
@@ -291,9 +308,12 @@ int run(const RunArgs& a) {
     return 1;
   } catch (const RunInterrupted& e) {
     progress.finish();
+    interrupt.agree_on_signal(team);
     if (team.root()) fmt::print(stderr, "stokeslux: {}: nothing written\n", e.what());
     return interrupt.exit_status();
   }
+  // A signal to one rank stops them all (at a round's end): every rank exits as that one.
+  interrupt.agree_on_signal(team);
   progress.finish();
   // --quiet: warnings and errors only (the results are in --out). The root alone speaks
   // and writes.

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <memory>
 
 #include <sstream>
 
@@ -460,6 +461,25 @@ TEST(RunCommand, ASignalWhileWritingPublishesNothing) {
   EXPECT_NE(r.output.find("nothing written"), std::string::npos) << r.output;
   EXPECT_EQ(entries(dir), std::vector<std::string>{"term_parent.sh"}) << r.output;
   fs::remove_all(dir);
+}
+
+TEST(RunCommand, ThreadsThatCannotStartAreRefusedNotFatal) {
+#ifdef STOKESLUX_SANITIZED_TESTS
+  GTEST_SKIP() << "AddressSanitizer reserves more address space than the cap leaves";
+#else
+  // Under a 4 GB address-space cap 1,000 threads' stacks do not fit: libgomp would end the
+  // process with exit 1; the run refuses it first, naming how many can start.
+  const std::string cmd = "sh -c 'ulimit -v 4000000 && exec " + std::string(STOKESLUX_EXE) +
+                          " run " + kExample + " --histories 1000 -q --threads 1000' 2>&1";
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, pipe.get()))
+    out.append(buf, n);
+  const int raw = pclose(pipe.release());
+  EXPECT_EQ(WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, 2) << out;
+  EXPECT_NE(out.find("1000 worker threads cannot start here: only "), std::string::npos) << out;
+#endif
 }
 
 }  // namespace

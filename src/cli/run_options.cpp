@@ -116,6 +116,22 @@ CheckpointIdentity checkpoint_identity(const SceneFile& file, const std::vector<
   return {program_version(), h.value(), s.seed, estimator_name(s.estimator)};
 }
 
+std::vector<std::pair<std::string, std::string>> rank_fields(const CheckpointIdentity& id,
+                                                             const SimulationSettings& s) {
+  std::string targets;
+  for (const std::string& t : s.target_detectors)
+    targets += (targets.empty() ? "" : ",") + t;
+  return {{"the program's version", id.version},
+          {"the scene (its files and --set options)", fmt::format("{:016x}", id.scene)},
+          {"the seed", std::to_string(s.seed)},
+          {"the estimator", estimator_name(s.estimator)},
+          {"the histories", std::to_string(s.max_histories())},
+          {"the target relative error", fmt::format("{}", s.target_rel_error)},
+          {"the target quantity", target_quantity_name(s.target_quantity)},
+          {"the target detectors", targets.empty() ? "all" : targets},
+          {"the time limit", fmt::format("{} s", s.time_limit)}};
+}
+
 SceneFile load_scene_or_usage_error(const std::string& path, const std::vector<Override>& o) {
   try {
     SceneFile f = load_scene_file(path, o);

@@ -42,6 +42,12 @@ std::uint64_t parse_whole_number(const std::string& option, const std::string& t
 CheckpointIdentity checkpoint_identity(const SceneFile& file, const std::vector<Override>& o,
                                        const SimulationSettings& s);
 
+// What every rank of an MPI job must agree on (cli/mpi_job.h's agree_with_root): the
+// program, the scene's fingerprint (its files and --set options), the seed, the estimator,
+// the histories and the stopping rules.
+std::vector<std::pair<std::string, std::string>> rank_fields(const CheckpointIdentity& id,
+                                                             const SimulationSettings& s);
+
 // Loads the scene with the overrides, turning input errors into UsageError.
 SceneFile load_scene_or_usage_error(const std::string& path, const std::vector<Override>& o);
 

@@ -15,6 +15,8 @@
 #include "io/output_file.h"
 #include "io/sweep_output.h"
 #include "run/progress_reporter.h"
+#include "run/runner.h"
+#include "run/thread_start.h"
 
 namespace stokeslux {
 
@@ -118,6 +120,7 @@ int sweep(const SweepArgs& a) {
   const std::string out_dir =
       a.out.empty() ? (fs::path("results") / fs::path(a.scene).stem()).string() : a.out;
   std::vector<SceneFile> files;
+  std::vector<Override> first_overrides;  // the first value's, for the ranks' agreement
   // Every value is checked before anything runs (on every rank: cli/mpi_job.h).
   agree_on([&] {
     param = parse_param(a.param, values);
@@ -128,17 +131,36 @@ int sweep(const SweepArgs& a) {
       std::vector<Override> o = base;
       o.push_back({param.key, v, "--param"});
       files.push_back(load_scene_or_usage_error(a.scene, o));
+      if (first_overrides.empty()) first_overrides = o;
     }
     // The sweep's files may not overwrite the scene or a file it reads.
     std::vector<std::string> inputs =
         files.empty() ? std::vector<std::string>{} : files.front().inputs;
     inputs.push_back(a.scene);
+    try {
+      check_threads_can_start(run_threads(a.options.run_settings(files.front().settings), team));
+    } catch (const ThreadsUnavailable& e) {
+      throw UsageError(e.what());
+    }
     if (team.root()) {
       check_output_names(out_dir, inputs,
                          {"table.md", "sweep.csv", "sweep.json", "sweep.png", "models.png"});
       check_sweep_folder(out_dir);
     }
   });
+
+  if (team.size() > 1) {
+    const SceneFile& first = files.front();
+    RankFields fields =
+        rank_fields(checkpoint_identity(first, first_overrides,
+                                        a.options.run_settings(first.settings).simulation),
+                    a.options.run_settings(first.settings).simulation);
+    std::string all;
+    for (const std::string& v : values)
+      all += (all.empty() ? "" : ";") + v;
+    fields.emplace_back("--param", param.key + "=" + all);
+    agree_with_root(fields);
+  }
 
   Sweep result{a.scene, param.key, {}};
   // A signal stops the value running at its next chunk; the values done so far (that one
@@ -160,7 +182,9 @@ int sweep(const SweepArgs& a) {
     progress.finish();
     if (result.points.back().result.stop_reason == StopReason::interrupted) break;
   }
-  // The root alone writes.
+  // A signal to one rank stops them all: every rank exits as that one. The root alone
+  // writes.
+  interrupt.agree_on_signal(team);
   if (!team.root()) return interrupt.signal() != 0 ? interrupt.exit_status() : 0;
   if (interrupt.signal() != 0 && result.points.empty()) {
     fmt::print(stderr, "stokeslux: interrupted before any history was done: nothing written\n");

@@ -11,7 +11,7 @@ if(STOKESLUX_MPI AND MPI_CXX_FOUND)
 else()
   set(team_source no_mpi_team.cpp)
 endif()
-add_library(stokeslux_run STATIC runner.cpp progress_reporter.cpp camera_render.cpp team.cpp chunk_merger.cpp
+add_library(stokeslux_run STATIC runner.cpp thread_start.cpp progress_reporter.cpp camera_render.cpp team.cpp chunk_merger.cpp
                                 ${team_source} run_state.cpp checkpoint.cpp)
 target_link_libraries(stokeslux_run PUBLIC stokeslux_transport stokeslux_io fmt::fmt OpenMP::OpenMP_CXX)
 target_compile_definitions(stokeslux_run PRIVATE STOKESLUX_VERSION="${PROJECT_VERSION}")

@@ -1,5 +1,7 @@
 #include "run/runner.h"
 
+#include "run/thread_start.h"
+
 #include <omp.h>
 
 #include <algorithm>
@@ -313,6 +315,12 @@ void check_results_finite(const Scene& scene, const RunResult& r) {
         if (bad((*image)[p])) throw NonFiniteScore(fmt::format("camera {}'s pixel {}", c.name, p));
 }
 
+int run_threads(const RunSettings& settings, const Team& team) {
+  // Ranks sharing a machine share its cores.
+  return settings.threads > 0 ? settings.threads
+                              : std::max(1, omp_get_num_procs() / team.ranks_on_this_machine());
+}
+
 RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   const auto start = std::chrono::steady_clock::now();
   const SimulationSettings& sim = settings.simulation;
@@ -322,10 +330,8 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   const std::unique_ptr<Estimator> estimator =
       settings.estimator ? settings.estimator(scene, sim)
                          : make_estimator(sim.estimator, scene, sim.transport);
-  // Ranks sharing a machine share its cores.
-  const int threads = settings.threads > 0
-                          ? settings.threads
-                          : std::max(1, omp_get_num_procs() / team.ranks_on_this_machine());
+  const int threads = run_threads(settings, team);
+  check_threads_can_start(threads);
   const std::size_t n_det = scene.detectors.size();
   // Grid averages after the points, then the breakdown by light.
   const HistoryScores blank = history_scores_for(scene);

@@ -92,7 +92,12 @@ struct NonFiniteScore : std::runtime_error {
 // defined (no luminaire in view, no indirect light), which is reported as such.
 void check_results_finite(const Scene& scene, const RunResult& r);
 
-// Throws NonFiniteScore, and std::invalid_argument for a target detector the scene lacks.
+// The worker threads a run of `settings` uses on this rank: settings.threads, else the
+// machine's cores shared by the ranks on it.
+int run_threads(const RunSettings& settings, const Team& team);
+
+// Throws NonFiniteScore, std::invalid_argument for a target detector the scene lacks, and
+// ThreadsUnavailable (run/thread_start.h) where its threads cannot start.
 RunResult run_simulation(const Scene& scene, const RunSettings& settings);
 
 // One history alone (index `history` of the run's seed): its scores per detector.

@@ -7,7 +7,9 @@
   sigterm  SIGTERM to every rank (as a batch scheduler sends it) ends every rank with 143,
            rank 0 writes the partial results and a checkpoint, and the run resumed from it
            under mpirun ends bit-identical to one never stopped;
-  errors   an input error under mpirun: one message, exit 2, nothing written.
+  sigterm_one  SIGTERM to one rank of three: every rank stops and exits 143 (three tries);
+  errors   an input error under mpirun: one message, exit 2, nothing written; ranks given
+           different scenes, seeds, histories or stopping rules: one message, exit 2.
 
 Usage: mpi_test.py STOKESLUX SOURCE_DIR CASE"""
 import json
@@ -141,6 +143,35 @@ def case_sigterm(tmp):
         same_json(full, resumed, "resumed under mpirun vs never stopped")
 
 
+def case_sigterm_one(tmp):
+    """SIGTERM to one rank alone: every rank stops at the round's end, rank 0 writes, and
+    every rank (so mpirun) exits 143."""
+    part = os.path.join(tmp, "part.json")
+    cmd = [*MPIRUN, "-n", "3", EXE, "run", ROOM, "--histories", "400000", "--threads", "1",
+           "-q", "--out", part]
+    for attempt in range(3):
+        p = subprocess.Popen(cmd, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                             text=True)
+        deadline = time.time() + 60
+        ranks = []
+        while time.time() < deadline and len(ranks) < 3:
+            time.sleep(0.2)
+            r = subprocess.run(["pgrep", "-P", str(p.pid)], capture_output=True, text=True)
+            ranks = sorted(int(x) for x in r.stdout.split())
+        time.sleep(1.0)
+        os.kill(ranks[-1], signal.SIGTERM)
+        try:
+            text, _ = p.communicate(timeout=120)
+        except subprocess.TimeoutExpired:
+            p.kill()
+            check(False, "mpirun did not end after SIGTERM to one rank")
+            return
+        check(p.returncode == 143, f"try {attempt}: mpirun exits {p.returncode}, not 143\n{text}")
+        check(os.path.exists(part), f"try {attempt}: partial results\n{text}")
+        if os.path.exists(part):
+            os.remove(part)
+
+
 def case_errors(tmp):
     out = os.path.join(tmp, "bad.json")
     rc, text = run(["run", ROOM, "--set", "materials.wall.diffuse_reflectance=2", "--out", out], 2)
@@ -153,10 +184,26 @@ def case_errors(tmp):
     check(rc == 0, f"checkpointed run: exit {rc}\n{text}")
     rc, text = run(["run", CLASSROOM, "--histories", "2000", "--resume", ck], 2)
     check(rc == 2 and text.count("another scene") == 1, f"other scene: exit {rc}\n{text}")
+    # Ranks given different scenes, files or settings (MPMD: one command line per rank):
+    # one message naming what differs, exit 2 on every rank, before any history.
+    base = ["run", ROOM, "--histories", "2000", "-q"]
+    for other, what in [([*base[:3], "4000", "-q"], "on the histories: 4000 on rank 1"),
+                        ([*base, "--seed", "5"], "on the seed: 5 on rank 1"),
+                        ([*base, "--set", "materials.wall.diffuse_reflectance=0.4"],
+                         "on the scene"),
+                        (["run", CLASSROOM, "--histories", "2000", "-q"], "on the scene"),
+                        ([*base, "--set", "simulation.estimator=local"], "on the scene"),
+                        ([*base, "--set", "simulation.time_limit=100"], "on the time limit")]:
+        cmd = [*MPIRUN, "-n", "1", EXE, *base, "--out", out, ":", "-n", "1", EXE, *other]
+        p = subprocess.run(cmd, env=ENV, capture_output=True, text=True, timeout=120)
+        text = p.stdout + p.stderr
+        check(p.returncode == 2 and text.count("the ranks do not agree " + what) == 1,
+              f"ranks differing {what}: exit {p.returncode}\n{text}")
+        check("histories in" not in text and not os.path.exists(out), f"{what}: nothing run")
 
 
 with tempfile.TemporaryDirectory(prefix="stokeslux_mpi_") as tmp:
     {"ranks": case_ranks, "sweep": case_sweep, "sigterm": case_sigterm,
-     "errors": case_errors}[CASE](tmp)
+     "sigterm_one": case_sigterm_one, "errors": case_errors}[CASE](tmp)
 print("FAILED" if failures else "passed", CASE)
 sys.exit(1 if failures else 0)

@@ -159,3 +159,24 @@ def test_a_dict_nested_too_deep_is_an_input_error_not_a_recursion_error():
         inner = inner["a"]
     with pytest.raises(stokeslux.InputError, match="nested more than 499 levels"):
         stokeslux.Scene.from_dict(d)
+
+
+def test_threads_that_cannot_start_raise_instead_of_ending_python(source_dir):
+    # Under a 4 GB address-space cap, 1,000 threads' stacks do not fit: OpenMP would end the
+    # interpreter; the run raises RuntimeError first and the interpreter goes on.
+    import subprocess
+    import sys
+    code = (
+        "import resource, stokeslux\n"
+        "resource.setrlimit(resource.RLIMIT_AS, (4 << 30, 4 << 30))\n"
+        "s = stokeslux.Scene.load('examples/paper_room.yaml')\n"
+        "try:\n"
+        "    s.run(histories=1000, threads=1000)\n"
+        "except RuntimeError as e:\n"
+        "    print('raised:', e)\n"
+        "print('alive')\n")
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                       env=dict(os.environ), cwd=source_dir, timeout=120)
+    assert p.returncode == 0, p.stderr
+    assert "1000 worker threads cannot start here" in p.stdout, p.stdout + p.stderr
+    assert "alive" in p.stdout
