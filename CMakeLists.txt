@@ -95,6 +95,9 @@ if(STOKESLUX_TESTS)
   # summary.md's conclusions follow from its numbers (tools/paper_summary.py).
   add_test(NAME paper_summary COMMAND /usr/bin/python3
            ${PROJECT_SOURCE_DIR}/tools/paper_summary_test.py)
+  # The plotting tools' files are replaced safely (tools/atomic_file.py).
+  add_test(NAME tools_atomic_file COMMAND /usr/bin/python3
+           ${PROJECT_SOURCE_DIR}/tools/atomic_file_test.py)
   # Every file of tests/bad_inputs is refused with its message, exit 2 and no output, in
   # bounded memory and time.
   add_test(NAME bad_inputs COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/bad_inputs/run.py

@@ -13,6 +13,9 @@ import math
 import os
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from atomic_file import replace_atomically  # noqa: E402
+
 # The paper's figures: differences "above 20 %" at a = 0.6 and "above 30 %" at a = 1.
 PAPER = {0.6: 20.0, 1.0: 30.0}
 
@@ -98,10 +101,13 @@ def main(csv_path, out_path):
                          f"({orders:.1f} orders of magnitude).")
         lines.append(sentence)
         lines.append("")
-    tmp = out_path + ".tmp"
-    with open(tmp, "w") as f:
-        f.write("\n".join(lines).rstrip() + "\n")
-    os.replace(tmp, out_path)
+    text = "\n".join(lines).rstrip() + "\n"
+
+    def write(tmp):
+        with open(tmp, "w") as f:
+            f.write(text)
+
+    replace_atomically(out_path, write)
 
 
 if __name__ == "__main__":

@@ -30,14 +30,15 @@ import matplotlib.colors as mcolors  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from atomic_file import replace_atomically  # noqa: E402
+
 DOLP_MASK = 0.02
 
 
 def save(fig, path):
-    tmp = path + ".tmp.png"
-    fig.savefig(tmp, dpi=110)
+    replace_atomically(path, lambda tmp: fig.savefig(tmp, dpi=110))
     plt.close(fig)
-    os.replace(tmp, path)
 
 
 def figure(width, height):
@@ -80,12 +81,11 @@ def tonemapped_picture(s0, path):
     x = finite * exposure
     mapped = (x / (1 + x)) ** (1 / 2.2)
     rgb = np.repeat(mapped[:, :, None], 3, axis=2)
-    tmp = path + ".tmp.png"
-    plt.imsave(tmp, np.clip(rgb, 0, 1), format="png",
-               metadata={"Software": "stokeslux",
-                         "Comment": f"exposure {exposure:.6g} per cd/m^2 (Reinhard, gamma 2.2); "
-                                    f"log-average luminance {key:.6g} cd/m^2"})
-    os.replace(tmp, path)
+    replace_atomically(path, lambda tmp: plt.imsave(
+        tmp, np.clip(rgb, 0, 1), format="png",
+        metadata={"Software": "stokeslux",
+                  "Comment": f"exposure {exposure:.6g} per cd/m^2 (Reinhard, gamma 2.2); "
+                             f"log-average luminance {key:.6g} cd/m^2"}))
 
 
 def dolp_picture(dolp, title, path):

@@ -24,6 +24,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.ticker import MaxNLocator  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from atomic_file import replace_atomically  # noqa: E402
+
 
 # The columns a picture needs (a grid of a million points is read as these arrays only).
 NEEDED = ("i", "j", "x", "y", "E_pol", "E_scalar", "rel_diff", "rel_diff_err", "excluded")
@@ -69,10 +72,8 @@ def read_grid(path):
 
 
 def save(fig, path):
-    tmp = path + ".tmp.png"
-    fig.savefig(tmp, dpi=110)
+    replace_atomically(path, lambda tmp: fig.savefig(tmp, dpi=110))
     plt.close(fig)
-    os.replace(tmp, path)
 
 
 def whole_lux_levels(values):

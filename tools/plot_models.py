@@ -18,6 +18,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from atomic_file import replace_atomically  # noqa: E402
+
 
 def main(csv_path, png_path, centre="P22"):
     with open(csv_path, newline="") as f:
@@ -71,9 +74,7 @@ def main(csv_path, png_path, centre="P22"):
     bottom.grid(alpha=0.3)
     bottom.legend(fontsize=7)
     fig.tight_layout()
-    tmp = png_path + ".tmp.png"
-    fig.savefig(tmp, dpi=110)
-    os.replace(tmp, png_path)
+    replace_atomically(png_path, lambda tmp: fig.savefig(tmp, dpi=110))
 
 
 if __name__ == "__main__":

@@ -17,6 +17,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from atomic_file import replace_atomically  # noqa: E402
+
 
 def main(csv_path, png_path):
     with open(csv_path, newline="") as f:
@@ -70,9 +73,7 @@ def main(csv_path, png_path):
     bottom.grid(alpha=0.3)
     bottom.legend(fontsize=7, ncol=5)
     fig.tight_layout()
-    tmp = png_path + ".tmp.png"
-    fig.savefig(tmp, dpi=110)
-    os.replace(tmp, png_path)
+    replace_atomically(png_path, lambda tmp: fig.savefig(tmp, dpi=110))
 
 
 if __name__ == "__main__":

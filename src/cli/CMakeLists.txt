@@ -9,7 +9,7 @@ install(TARGETS stokeslux RUNTIME DESTINATION bin)
 # The plotting scripts `run --out`, `sweep` and `check` draw their pictures with.
 install(FILES ${PROJECT_SOURCE_DIR}/tools/plot_camera.py ${PROJECT_SOURCE_DIR}/tools/plot_grid.py
               ${PROJECT_SOURCE_DIR}/tools/plot_models.py ${PROJECT_SOURCE_DIR}/tools/plot_scene.py
-              ${PROJECT_SOURCE_DIR}/tools/plot_sweep.py
+              ${PROJECT_SOURCE_DIR}/tools/plot_sweep.py ${PROJECT_SOURCE_DIR}/tools/atomic_file.py
         DESTINATION share/stokeslux/tools)
 
 stokeslux_layer_tests(cli_tests SOURCES fresnel_command_test.cpp run_command_test.cpp

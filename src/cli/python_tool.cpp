@@ -83,7 +83,9 @@ bool run_python_tool(const std::string& script, const std::vector<std::string>& 
     }
     ::usleep(20000);
   }
-  if (stopped) return false;  // the signal's message is said; the caller drops the outputs
+  // Stopped by us, or ended by the same Ctrl-C (the terminal sends it to both): the
+  // signal's message is said, and the caller drops the outputs.
+  if (stopped || signals_received() != signals) return false;
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return true;
   fmt::print(stderr, "stokeslux: error: {} failed ({})\n", script, cmd);
   return false;

@@ -4,7 +4,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -119,26 +121,51 @@ int sweep(const SweepArgs& a) {
   Override param;
   const std::string out_dir =
       a.out.empty() ? (fs::path("results") / fs::path(a.scene).stem()).string() : a.out;
-  std::vector<SceneFile> files;
-  std::vector<Override> first_overrides;  // the first value's, for the ranks' agreement
+  // Each value is loaded and checked up front, but only the first value's scene is kept
+  // (its tables are the sweep's): the others are loaded again, one at a time, when they
+  // run, so that memory does not grow with the values.
+  std::optional<SceneFile> first;
+  std::vector<std::vector<Override>> overrides;  // per value
+  std::vector<SimulationSettings> settings_of;   // per value
   // Every value is checked before anything runs (on every rank: cli/mpi_job.h).
   agree_on([&] {
     param = parse_param(a.param, values);
     const std::vector<Override> base = a.options.overrides();
     if (team.root() && fs::exists(out_dir) && !fs::is_directory(out_dir))
       throw UsageError(fmt::format("--out {}: exists and is not a folder", out_dir));
+    // A warning is said once, with how many of the values it concerns.
+    std::vector<std::pair<std::string, std::size_t>> warnings;
     for (const std::string& v : values) {
       std::vector<Override> o = base;
       o.push_back({param.key, v, "--param"});
-      files.push_back(load_scene_or_usage_error(a.scene, o));
-      if (first_overrides.empty()) first_overrides = o;
+      SceneFile f;
+      try {
+        f = load_scene_file(a.scene, o);
+      } catch (const InputError& e) {
+        throw UsageError(e.what());
+      }
+      for (const std::string& w : f.warnings) {
+        auto it = std::find_if(warnings.begin(), warnings.end(),
+                               [&](const auto& x) { return x.first == w; });
+        if (it == warnings.end())
+          warnings.emplace_back(w, 1);
+        else
+          ++it->second;
+      }
+      overrides.push_back(std::move(o));
+      settings_of.push_back(f.settings);
+      if (!first) first = std::move(f);
     }
+    for (const auto& [w, n] : warnings)
+      fmt::print(stderr, "stokeslux: warning: {}{}\n", w,
+                 values.size() > 1 && n < values.size()
+                     ? fmt::format(" ({} of the {} values)", n, values.size())
+                     : "");
     // The sweep's files may not overwrite the scene or a file it reads.
-    std::vector<std::string> inputs =
-        files.empty() ? std::vector<std::string>{} : files.front().inputs;
+    std::vector<std::string> inputs = first->inputs;
     inputs.push_back(a.scene);
     try {
-      check_threads_can_start(run_threads(a.options.run_settings(files.front().settings), team));
+      check_threads_can_start(run_threads(a.options.run_settings(first->settings), team));
     } catch (const ThreadsUnavailable& e) {
       throw UsageError(e.what());
     }
@@ -150,11 +177,8 @@ int sweep(const SweepArgs& a) {
   });
 
   if (team.size() > 1) {
-    const SceneFile& first = files.front();
-    RankFields fields =
-        rank_fields(checkpoint_identity(first, first_overrides,
-                                        a.options.run_settings(first.settings).simulation),
-                    a.options.run_settings(first.settings).simulation);
+    const SimulationSettings s = a.options.run_settings(first->settings).simulation;
+    RankFields fields = rank_fields(checkpoint_identity(*first, overrides.front(), s), s);
     std::string all;
     for (const std::string& v : values)
       all += (all.empty() ? "" : ";") + v;
@@ -166,15 +190,26 @@ int sweep(const SweepArgs& a) {
   // A signal stops the value running at its next chunk; the values done so far (that one
   // included, marked interrupted) are written, the rest are not run.
   const InterruptGuard interrupt;
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    RunSettings settings = a.options.run_settings(files[i].settings);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    RunSettings settings = a.options.run_settings(settings_of[i]);
     settings.interrupt = interrupt.flag();
     settings.team = &team;
     ProgressReporter progress(
         fmt::format("[{} = {}, {}/{}] ", param.key, values[i], i + 1, values.size()));
     settings.progress = [&](const Progress& p) { progress(p); };
+    // Checked above; read again (a file changed since is an error like any other).
+    std::optional<SceneFile> again;
+    if (i > 0) {
+      try {
+        again = load_scene_file(a.scene, overrides[i]);
+      } catch (const InputError& e) {
+        progress.finish();
+        throw UsageError(e.what());
+      }
+    }
+    const Scene& scene = i == 0 ? first->scene : again->scene;
     try {
-      result.points.push_back({values[i], run_simulation(files[i].scene, settings)});
+      result.points.push_back({values[i], run_simulation(scene, settings)});
     } catch (const RunInterrupted&) {
       progress.finish();
       break;
@@ -191,13 +226,13 @@ int sweep(const SweepArgs& a) {
     return interrupt.exit_status();
   }
 
-  const Scene& scene = files.front().scene;
+  const Scene& scene = first->scene;
   const std::string table = sweep_markdown(scene, result);
   fmt::print("{}", table);
   // The tables and the pictures are staged and published together (io/output_file.h); a
   // plot that fails (its tool's error is on stderr) keeps the tables.
   interrupt.begin_writing();
-  const bool models = files.front().settings.transport.reweighted;
+  const bool models = first->settings.transport.reweighted;
   bool plotted = true;
   try {
     fs::create_directories(out_dir);

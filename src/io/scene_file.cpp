@@ -145,12 +145,13 @@ class SceneBuilder {
               "another time)");
     // A light whose flux cannot leave it: mounted above the ceiling, inside a wall, or
     // facing a surface right in front of it.
-    // 4096 rays a light, fewer when there are thousands (at least 256: the fraction's error
-    // stays below 3 %, and the warning is for lights more than half stopped): 100,000 point
-    // lights took 52 s to read with 4096 each.
+    // 1024 rays a light (the fraction's standard error at most 1.6 %; the warning is for
+    // lights more than half stopped), fewer when there are thousands (at least 256: below
+    // 3.2 %): 100,000 point lights took 52 s to read with 4096 each, and this check was
+    // 40 % of reading a small scene, every value of a sweep.
     const std::size_t n_lights = out.scene.lights.size();
     const int rays =
-        n_lights <= 1000 ? 4096 : std::max(256, static_cast<int>(4'096'000 / n_lights));
+        n_lights <= 1000 ? 1024 : std::max(256, static_cast<int>(1'024'000 / n_lights));
     for (std::size_t i = 0; i < out.scene.lights.size(); ++i) {
       const double blocked = blocked_fraction(out.scene, static_cast<int>(i), rays);
       if (blocked > 0.5)

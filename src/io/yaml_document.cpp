@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <mutex>
 #include <sstream>
 #include <string_view>
 
@@ -32,9 +33,8 @@ struct DocumentStarts : YAML::EventHandler {
   void OnMapEnd() override {}
 };
 
-}  // namespace
-
-YAML::Node load_one_document(const std::string& text, const std::string& name) {
+// The document, parsed (two passes: one for the documents' starts, one for the nodes).
+YAML::Node parse_one_document(const std::string& text, const std::string& name) {
   if (const std::size_t nul = text.find('\0'); nul != std::string::npos) {
     const std::size_t line_start = text.rfind('\n', nul);
     const std::size_t column = line_start == std::string::npos ? nul + 1 : nul - line_start;
@@ -71,6 +71,29 @@ YAML::Node load_one_document(const std::string& text, const std::string& name) {
     throw InputError(fmt::format("{}:{}:{}: YAML syntax error: {}", name, e.mark.line + 1,
                                  e.mark.column + 1, e.msg));
   }
+}
+
+}  // namespace
+
+YAML::Node load_one_document(const std::string& text, const std::string& name) {
+  // The last small document read is kept (a copy: callers change theirs): a sweep reads
+  // the same file once per value, and parsing is most of the time it takes.
+  constexpr std::size_t kKeptBytes = 1 << 20;
+  static std::mutex lock;
+  static std::string kept_text, kept_name;
+  static YAML::Node kept;
+  {
+    const std::lock_guard<std::mutex> hold(lock);
+    if (kept && text == kept_text && name == kept_name) return YAML::Clone(kept);
+  }
+  YAML::Node root = parse_one_document(text, name);
+  if (text.size() <= kKeptBytes) {
+    const std::lock_guard<std::mutex> hold(lock);
+    kept = YAML::Clone(root);
+    kept_text = text;
+    kept_name = name;
+  }
+  return root;
 }
 
 }  // namespace stokeslux

@@ -39,7 +39,8 @@ def test_installed_command_and_package(tmp_path):
     assert version.returncode == 0 and version.stdout.startswith("stokeslux ")
     # The installed grid plotter, replaced by one that leaves a mark: the command must run it.
     tools = prefix / "share" / "stokeslux" / "tools"
-    for script in ("plot_grid.py", "plot_camera.py", "plot_sweep.py", "plot_scene.py", "plot_models.py"):
+    for script in ("plot_grid.py", "plot_camera.py", "plot_sweep.py", "plot_scene.py", "plot_models.py",
+                   "atomic_file.py"):
         assert (tools / script).exists(), script
     mark = tmp_path / "installed_plotter_ran"
     (tools / "plot_grid.py").write_text(f"open({str(mark)!r}, 'w').close()\n")
