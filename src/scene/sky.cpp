@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <numbers>
 #include <stdexcept>
 #include <vector>
@@ -45,6 +49,37 @@ Sky::Sky(const SkySettings& s) : s_(s) {
                             p_.e * std::cos(zs) * std::cos(zs);
     norm_ = f_zenith * (1 + p_.a * std::exp(p_.b));
   }
+  // The shapes alive, by their settings: a new Sky of a known shape shares its table.
+  static std::mutex lock;
+  static std::map<std::vector<double>, std::weak_ptr<const Shape>> shapes;
+  const Vec3 sun = s_.sun.value_or(Vec3{0, 0, 0});
+  const std::vector<double> key = {static_cast<double>(s_.model),
+                                   static_cast<double>(s_.cie_type),
+                                   s_.sun ? 1.0 : 0.0,
+                                   sun.x,
+                                   sun.y,
+                                   sun.z,
+                                   s_.up.x,
+                                   s_.up.y,
+                                   s_.up.z};
+  {
+    const std::lock_guard<std::mutex> hold(lock);
+    shape_ = shapes[key].lock();
+  }
+  if (!shape_) {
+    shape_ = make_shape();
+    const std::lock_guard<std::mutex> hold(lock);
+    shapes[key] = shape_;
+    for (auto it = shapes.begin(); it != shapes.end();)
+      it = it->second.expired() ? shapes.erase(it) : std::next(it);
+  }
+  integral_ = shape_->integral;
+  horizontal_ = shape_->horizontal;
+  table_ = &shape_->table;
+}
+
+std::shared_ptr<const Sky::Shape> Sky::make_shape() const {
+  auto shape = std::make_shared<Shape>();
   std::vector<double> cells(static_cast<std::size_t>(kAzimuths) * kHeights);
   double sum = 0, sum_cos = 0;
   for (int y = 0; y < kHeights; ++y)
@@ -63,9 +98,10 @@ Sky::Sky(const SkySettings& s) : s_(s) {
     }
   // Each sub-cell spans 2 pi / (kAzimuths kHeights kSub^2) sr.
   const double cell = 2 * kPi / (static_cast<double>(kAzimuths) * kHeights * kSub * kSub);
-  integral_ = sum * cell;
-  horizontal_ = sum_cos * cell;
-  table_ = Distribution2D(std::move(cells), kAzimuths, kHeights);
+  shape->integral = sum * cell;
+  shape->horizontal = sum_cos * cell;
+  shape->table = Distribution2D(std::move(cells), kAzimuths, kHeights);
+  return shape;
 }
 
 Vec3 Sky::direction(double x, double y) const {
@@ -110,7 +146,7 @@ Stokes Sky::stokes(const Vec3& w, double amount) const {
 
 Vec3 Sky::sample(double u1, double u2, double& pdf) const {
   double x, y, p;
-  table_.sample(u1, u2, x, y, p);
+  table_->sample(u1, u2, x, y, p);
   pdf = p / (2 * kPi);  // the square's unit area spans 2 pi sr
   return direction(x, y);
 }
@@ -120,7 +156,7 @@ double Sky::pdf(const Vec3& w) const {
   if (!(cz > 0)) return 0;
   double phi = std::atan2(dot(w, north_), dot(w, east_));
   if (phi < 0) phi += 2 * kPi;
-  return table_.pdf(phi / (2 * kPi), cz) / (2 * kPi);
+  return table_->pdf(phi / (2 * kPi), cz) / (2 * kPi);
 }
 
 }  // namespace stokeslux

@@ -68,6 +68,8 @@ class Sky {
   // cells), and its density per steradian; pdf(w) for any w (0 below the horizon).
   Vec3 sample(double u1, double u2, double& pdf) const;
   double pdf(const Vec3& w) const;
+  // Whether the two share their sampling table (skies of one shape do: see Shape below).
+  bool shares_table_with(const Sky& o) const { return shape_ == o.shape_; }
 
  private:
   Vec3 direction(double x, double y) const;  // cell coordinates -> w
@@ -75,8 +77,17 @@ class Sky {
   Vec3 east_, north_;  // a basis of the horizon: the table's azimuth 0 is east_
   CieSkyParameters p_{};
   double norm_ = 1;  // f(Z_s) phi(0) for cie_general
+  // What depends on the sky's shape alone (model, type, sun, up), not on its luminance:
+  // shared by every Sky of that shape alive (a table is 0.5 MB and 20 ms to make; a scene
+  // of 2,000 skies, or a sky read twice to scale it, makes it once).
+  struct Shape {
+    Distribution2D table;
+    double integral = 0, horizontal = 0;
+  };
+  std::shared_ptr<const Shape> shape_;
   double integral_ = 0, horizontal_ = 0;
-  Distribution2D table_;
+  const Distribution2D* table_ = nullptr;
+  std::shared_ptr<const Shape> make_shape() const;
 };
 
 }  // namespace stokeslux

@@ -40,6 +40,28 @@ TEST(Sky, HorizontalIlluminanceOverZenithLuminance) {
   EXPECT_NEAR(Sky(s).relative_horizontal_illuminance(), kPi, 1e-4);
 }
 
+// Skies of one shape (model, type, sun, up) share their table whatever their luminance: a
+// scene of 2,000 skies made 2,000 tables (1 GB, 72 s to check) before.
+TEST(Sky, SkiesOfOneShapeShareTheirTable) {
+  SkySettings s;
+  s.model = SkyModel::cie_general;
+  s.cie_type = 12;
+  s.sun = towards(180, 30);
+  s.zenith_luminance = 1;
+  const Sky a(s);
+  s.zenith_luminance = 5000;
+  const Sky b(s);
+  EXPECT_TRUE(a.shares_table_with(b));
+  EXPECT_EQ(a.relative_horizontal_illuminance(), b.relative_horizontal_illuminance());
+  EXPECT_EQ(a.pdf(towards(170, 40)), b.pdf(towards(170, 40)));
+  s.sun = towards(180, 31);
+  const Sky c(s);
+  EXPECT_FALSE(a.shares_table_with(c));
+  const Sky copy = a;
+  EXPECT_TRUE(copy.shares_table_with(a));
+  EXPECT_EQ(copy.pdf(towards(10, 60)), a.pdf(towards(10, 60)));
+}
+
 TEST(Sky, RayleighPolarizationInTheFrameOfTheVertical) {
   SkySettings s;
   s.zenith_luminance = 1;
