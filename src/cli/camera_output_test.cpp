@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -58,6 +59,39 @@ simulation: {polarization: both, estimator: backward}
   for (const char* p : {"luminance", "tonemapped", "dolp", "aolp", "rel_diff"})
     EXPECT_TRUE(fs::exists(dir / ("out_view_" + std::string(p) + ".png"))) << p;
   EXPECT_FALSE(fs::exists(dir / "out_view.planes.npy"));  // the plotting tool's, removed
+  fs::remove_all(dir);
+}
+
+// One sample per pixel says nothing of its spread: "± unknown" on the console, null in the
+// JSON, NaN in the EXR's error planes; the values are there.
+TEST(CameraOutput, OneSamplePerPixelHasAnUnknownErrorNotZero) {
+  const fs::path dir = fs::temp_directory_path() / "stokeslux_camera_one_sample";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "room.yaml") << R"(
+materials: {wall: {type: lambert, reflectance: 0.5}}
+surfaces: [{type: box, min: [0, 0, 0], max: [1, 1, 1], material: wall, facing: inward}]
+lights: [{type: disc, center: [0.5, 0.5, 0.9999], normal: [0, 0, -1], radius: 0.05, flux: 1000}]
+detectors:
+  - {type: camera, name: view, position: [0.1, 0.1, 0.1], look_at: [0.6, 0.6, 0.5], fov: 70,
+     width: 6, height: 4, samples: 1}
+simulation: {estimator: backward}
+)";
+  const auto r = run_stokeslux("run " + (dir / "room.yaml").string() + " --out " +
+                               (dir / "out.json").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("± unknown"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("± 0 "), std::string::npos) << r.output;
+  std::ifstream json(dir / "out.json");
+  const std::string text((std::istreambuf_iterator<char>(json)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"mean_luminance_err\": null"), std::string::npos);
+  int width = 0, height = 0;
+  const auto planes = read_exr((dir / "out_view.exr").string(), width, height);
+  ASSERT_TRUE(planes.count("S0") && planes.count("S0_err"));
+  for (std::size_t p = 0; p < planes.at("S0").size(); ++p) {
+    EXPECT_TRUE(std::isfinite(planes.at("S0")[p])) << p;
+    EXPECT_TRUE(std::isnan(planes.at("S0_err")[p])) << p;
+  }
   fs::remove_all(dir);
 }
 

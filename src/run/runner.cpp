@@ -311,8 +311,12 @@ void check_results_finite(const Scene& scene, const RunResult& r) {
   for (const CameraResult& c : r.cameras)
     for (const std::vector<Estimate>* image :
          {&c.stokes[0], &c.stokes[1], &c.stokes[2], &c.stokes[3], &c.scalar, &c.diff})
-      for (std::size_t p = 0; p < image->size(); ++p)
-        if (bad((*image)[p])) throw NonFiniteScore(fmt::format("camera {}'s pixel {}", c.name, p));
+      for (std::size_t p = 0; p < image->size(); ++p) {
+        // One sample per pixel: the error is unknown (NaN) by design, the value is not.
+        const Estimate& e = (*image)[p];
+        if (c.samples < 2 ? !std::isfinite(e.mean) : bad(e))
+          throw NonFiniteScore(fmt::format("camera {}'s pixel {}", c.name, p));
+      }
 }
 
 int run_threads(const RunSettings& settings, const Team& team) {

@@ -100,6 +100,32 @@ def main():
         text = re.sub(r"file: [\w.-]+\.obj", "file: mesh.obj", text)
         text = re.sub(r"file: [\w.-]+\.ies", "file: light.ies", text)
         write(corpus / "scene" / path.name, text)
+    # Every hostile input the bad-input cases hold (tests/bad_inputs): each reader starts
+    # from what was once mishandled.
+    bad = ROOT / "tests" / "bad_inputs"
+    for kind, suffix in [("scene", ".yaml"), ("obj", ".obj"), ("ies", ".ies"), ("ldt", ".ldt")]:
+        for path in sorted(bad.glob("*" + suffix)):
+            (corpus / kind).mkdir(parents=True, exist_ok=True)
+            (corpus / kind / ("bad_" + path.name)).write_bytes(path.read_bytes())
+    # A face of more corners than the limit, a NUL inside a face, and skies sharing a table.
+    write(corpus / "obj" / "many_corners.obj",
+          "".join(f"v {i} {i * i % 7} 0\n" for i in range(1100)) +
+          "f " + " ".join(str(i + 1) for i in range(1100)) + "\n")
+    (corpus / "obj" / "nul_face.obj").write_bytes(b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\x003\n")
+    write(corpus / "scene" / "skies.yaml", """\
+materials: {wall: {type: lambert, reflectance: 0.5}}
+surfaces: [{type: rect, center: [0, 0, 0], u: [1, 0, 0], v: [0, 1, 0], material: wall}]
+lights:
+  - {type: sky, model: cie_general, cie_type: 12, diffuse_horizontal_illuminance: 10000,
+     sun: {latitude: 52.5, longitude: 13.4, date: 2026-06-21, time: "12:00", timezone: "+01:00"}}
+  - {type: sky, model: cie_general, cie_type: 12, zenith_luminance: 3000,
+     sun: {latitude: 52.5, longitude: 13.4, date: 2026-06-21, time: "12:00", timezone: "+01:00"}}
+detectors:
+  - {name: p, position: [0, 0, 0.5], normal: [0, 0, 1]}
+  - {type: camera, name: c, position: [0, -2, 1], look_at: [0, 0, 0], width: 4, height: 3,
+     samples: 1}
+simulation: {histories: 100}
+""")
     # Found by fuzzing: yaml-cpp 0.7's LoadAll looped for ever on a ',' it could not place.
     write(corpus / "scene" / "comma_loop.yaml", ", normal: [0, 0, -1]\nlights: []\n")
     write(corpus / "scene" / "ldt_light.yaml", """\

@@ -1,0 +1,11 @@
+materials:
+  wall: {type: lambert, reflectance: 0.5}
+surfaces:
+  - {type: box, min: [0, 0, 0], max: [2, 2, 2], material: wall, facing: inward}
+lights:
+  - {type: point, position: [1, 1, 1.9], flux: 1000}
+detectors:
+  - {name: floor, position: [1, 1, 0], normal: [0, 0, 1]}
+  - {type: camera, name: c, position: [1, 1, 1], look_at: [0, 0, 0], width: 2048, height: 2048}
+  - {type: camera, name: d, position: [1, 1, 1], look_at: [0, 0, 0], width: 2048, height: 2048}
+simulation: {histories: 1000, seed: 1}

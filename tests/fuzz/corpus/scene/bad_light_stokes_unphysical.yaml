@@ -1,0 +1,9 @@
+materials:
+  wall: {type: lambert, reflectance: 0.5}
+surfaces:
+  - {type: box, min: [0, 0, 0], max: [2, 2, 2], material: wall, facing: inward}
+lights:
+  - {type: disc, center: [1, 1, 1.9], normal: [0, 0, -1], radius: 0.05, flux: 100, polarization: {stokes: [1, 1, 1, 0], axis: [1, 0, 0]}}
+detectors:
+  - {name: floor, position: [1, 1, 0], normal: [0, 0, 1]}
+simulation: {histories: 1000, seed: 1}

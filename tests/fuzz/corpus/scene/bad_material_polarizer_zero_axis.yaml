@@ -1,0 +1,9 @@
+materials:
+  wall: {type: polarizer, axis: [0, 0, 0], transmittance: 0.9, extinction: 0.001}
+surfaces:
+  - {type: box, min: [0, 0, 0], max: [2, 2, 2], material: wall, facing: inward}
+lights:
+  - {type: point, position: [1, 1, 1.9], flux: 1000}
+detectors:
+  - {name: floor, position: [1, 1, 0], normal: [0, 0, 1]}
+simulation: {histories: 1000, seed: 1}

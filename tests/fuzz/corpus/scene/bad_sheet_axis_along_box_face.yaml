@@ -1,0 +1,11 @@
+materials:
+  wall: {type: lambert, reflectance: 0.5}
+  plate: {type: retarder, axis: [1, 0, 0], retardance: 90}
+surfaces:
+  - {type: box, min: [0, 0, 0], max: [2, 2, 2], material: wall, facing: inward}
+  - {type: box, min: [0.5, 0.5, 0.5], max: [1, 1, 1], material: plate, facing: outward}
+lights:
+  - {type: point, position: [1, 1, 1.9], flux: 1000}
+detectors:
+  - {name: floor, position: [1, 1, 0], normal: [0, 0, 1]}
+simulation: {histories: 1000, seed: 1}

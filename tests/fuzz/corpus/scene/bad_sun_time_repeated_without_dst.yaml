@@ -1,0 +1,9 @@
+materials:
+  wall: {type: lambert, reflectance: 0.5}
+surfaces:
+  - {type: rect, center: [0, 0, 0], u: [1, 0, 0], v: [0, 1, 0], material: wall}
+lights:
+  - {type: sun, position: {latitude: 52, longitude: 13, date: 2026-10-25, time: "02:30", timezone: Europe/Berlin}, direct_normal_illuminance: 80000}
+detectors:
+  - {name: floor, position: [0, 0, 0], normal: [0, 0, 1]}
+simulation: {histories: 1000, seed: 1}

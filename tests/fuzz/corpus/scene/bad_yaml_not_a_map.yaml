@@ -1,0 +1,2 @@
+- lights
+- detectors
