@@ -191,6 +191,20 @@ TEST(SceneFile, MeshLimitsCountTrianglesOfAllMeshesAndRefuseEndlessLines) {
   fs::remove_all(dir);
 }
 
+// A text read again (a sweep's next value) is checked once, but its errors still name the
+// line and column: 2:21 is specular_fraction in `wall`, which `lambert` does not know.
+TEST(SceneFile, ATextReadAgainKeepsItsLinesAndColumns) {
+  std::string first, again;
+  for (std::string* message : {&first, &again})
+    try {
+      load_scene_text(kGood, "good.yaml", {{"materials.wall.type", "lambert"}});
+    } catch (const InputError& e) {
+      *message = e.what();
+    }
+  EXPECT_NE(first.find("good.yaml:2:21"), std::string::npos) << first;
+  EXPECT_EQ(first, again);
+}
+
 TEST(SceneFile, InwardBoxFacesPointIntoTheBox) {
   const SceneFile f = load_scene_text(kGood, "good.yaml");
   const Vec3 centre{0.5, 0.5, 0.5};

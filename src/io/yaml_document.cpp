@@ -33,35 +33,60 @@ struct DocumentStarts : YAML::EventHandler {
   void OnMapEnd() override {}
 };
 
-// The document, parsed (two passes: one for the documents' starts, one for the nodes).
-YAML::Node parse_one_document(const std::string& text, const std::string& name) {
+// Throws InputError unless the text is one YAML document (a pass of the parser over its
+// events, before the nodes are built).
+void check_one_document(const std::string& text, const std::string& name) {
   if (const std::size_t nul = text.find('\0'); nul != std::string::npos) {
     const std::size_t line_start = text.rfind('\n', nul);
     const std::size_t column = line_start == std::string::npos ? nul + 1 : nul - line_start;
     throw InputError(fmt::format("{}:{}:{}: a NUL byte: this is a binary file, not YAML text", name,
                                  std::count(text.begin(), text.begin() + nul, '\n') + 1, column));
   }
+  // Two documents at most are parsed, so a token the parser never consumes cannot loop.
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts starts;
+  parser.HandleNextDocument(starts);
+  if (parser.HandleNextDocument(starts)) {
+    const YAML::Mark& m = starts.last;
+    const std::string_view rest = std::string_view(text).substr(
+        m.pos >= 0 && static_cast<std::size_t>(m.pos) < text.size() ? m.pos : text.size());
+    std::string_view before = std::string_view(text).substr(0, text.size() - rest.size());
+    while (!before.empty() && std::isspace(static_cast<unsigned char>(before.back())))
+      before.remove_suffix(1);
+    const bool ended = before.size() >= 3 && before.substr(before.size() - 3) == "...";
+    if (rest.substr(0, 3) == "---" || rest.empty() || ended)
+      throw InputError(
+          fmt::format("{}:{}:{}: a scene file holds one YAML document, and a "
+                      "second starts here ('---' separates documents)",
+                      name, m.line + 1, m.column + 1));
+    throw InputError(fmt::format("{}:{}:{}: YAML syntax error: '{}' cannot stand here", name,
+                                 m.line + 1, m.column + 1, rest.substr(0, 1)));
+  }
+}
+
+}  // namespace
+
+YAML::Node load_one_document(const std::string& text, const std::string& name) {
+  // The last small text that passed the check is remembered: a sweep reads the same file
+  // once per value, and the check is half of the time parsing takes. (The nodes are built
+  // anew each time: a copy of yaml-cpp nodes loses their lines and columns.)
+  constexpr std::size_t kKeptBytes = 1 << 20;
+  static std::mutex lock;
+  static std::string checked_text, checked_name;
   try {
-    // Two documents at most are parsed, so a token the parser never consumes cannot loop.
-    std::istringstream in(text);
-    YAML::Parser parser(in);
-    DocumentStarts starts;
-    parser.HandleNextDocument(starts);
-    if (parser.HandleNextDocument(starts)) {
-      const YAML::Mark& m = starts.last;
-      const std::string_view rest = std::string_view(text).substr(
-          m.pos >= 0 && static_cast<std::size_t>(m.pos) < text.size() ? m.pos : text.size());
-      std::string_view before = std::string_view(text).substr(0, text.size() - rest.size());
-      while (!before.empty() && std::isspace(static_cast<unsigned char>(before.back())))
-        before.remove_suffix(1);
-      const bool ended = before.size() >= 3 && before.substr(before.size() - 3) == "...";
-      if (rest.substr(0, 3) == "---" || rest.empty() || ended)
-        throw InputError(
-            fmt::format("{}:{}:{}: a scene file holds one YAML document, and a "
-                        "second starts here ('---' separates documents)",
-                        name, m.line + 1, m.column + 1));
-      throw InputError(fmt::format("{}:{}:{}: YAML syntax error: '{}' cannot stand here", name,
-                                   m.line + 1, m.column + 1, rest.substr(0, 1)));
+    bool checked = false;
+    {
+      const std::lock_guard<std::mutex> hold(lock);
+      checked = !checked_text.empty() && text == checked_text && name == checked_name;
+    }
+    if (!checked) {
+      check_one_document(text, name);
+      if (text.size() <= kKeptBytes) {
+        const std::lock_guard<std::mutex> hold(lock);
+        checked_text = text;
+        checked_name = name;
+      }
     }
     return YAML::Load(text);
   } catch (const YAML::DeepRecursion& e) {
@@ -71,29 +96,6 @@ YAML::Node parse_one_document(const std::string& text, const std::string& name) 
     throw InputError(fmt::format("{}:{}:{}: YAML syntax error: {}", name, e.mark.line + 1,
                                  e.mark.column + 1, e.msg));
   }
-}
-
-}  // namespace
-
-YAML::Node load_one_document(const std::string& text, const std::string& name) {
-  // The last small document read is kept (a copy: callers change theirs): a sweep reads
-  // the same file once per value, and parsing is most of the time it takes.
-  constexpr std::size_t kKeptBytes = 1 << 20;
-  static std::mutex lock;
-  static std::string kept_text, kept_name;
-  static YAML::Node kept;
-  {
-    const std::lock_guard<std::mutex> hold(lock);
-    if (kept && text == kept_text && name == kept_name) return YAML::Clone(kept);
-  }
-  YAML::Node root = parse_one_document(text, name);
-  if (text.size() <= kKeptBytes) {
-    const std::lock_guard<std::mutex> hold(lock);
-    kept = YAML::Clone(root);
-    kept_text = text;
-    kept_name = name;
-  }
-  return root;
 }
 
 }  // namespace stokeslux
