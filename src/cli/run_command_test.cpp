@@ -482,4 +482,29 @@ TEST(RunCommand, ThreadsThatCannotStartAreRefusedNotFatal) {
 #endif
 }
 
+TEST(RunCommand, LinksAtTheOutputsAreReplacedNotWrittenThrough) {
+  // A link planted where the results and the checkpoint go (a shared folder): the files
+  // it names keep their contents; the run's files replace the links.
+  const fs::path dir = temp_path("links");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "victim") << "precious";
+  for (const char* name : {"r.json", "r.csv", "run.ckpt"})
+    fs::create_symlink(dir / "victim", dir / name);
+  const auto r =
+      run_stokeslux("run " + kExample + " --histories 1000 -q --out " + (dir / "r.json").string() +
+                    " --checkpoint " + (dir / "run.ckpt").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream victim(dir / "victim");
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(victim)), std::istreambuf_iterator<char>()),
+            "precious");
+  for (const char* name : {"r.json", "r.csv", "run.ckpt"}) {
+    EXPECT_FALSE(fs::is_symlink(dir / name)) << name;
+    EXPECT_GT(fs::file_size(dir / name), 8u) << name;
+  }
+  // Nothing but the outputs: no temporary file or staging folder is left.
+  EXPECT_EQ(entries(dir), (std::vector<std::string>{"r.csv", "r.json", "run.ckpt", "victim"}));
+  fs::remove_all(dir);
+}
+
 }  // namespace
