@@ -5,8 +5,11 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <filesystem>
 #include <optional>
+#include <system_error>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -121,9 +124,9 @@ int sweep(const SweepArgs& a) {
   Override param;
   const std::string out_dir =
       a.out.empty() ? (fs::path("results") / fs::path(a.scene).stem()).string() : a.out;
-  // Each value is loaded and checked up front, but only the first value's scene is kept
-  // (its tables are the sweep's): the others are loaded again, one at a time, when they
-  // run, so that memory does not grow with the values.
+  // Each value is loaded and checked up front (on every core), but only the first value's
+  // scene is kept (its tables are the sweep's): the others are loaded again, one at a
+  // time, when they run, so that memory does not grow with the values.
   std::optional<SceneFile> first;
   std::vector<std::vector<Override>> overrides;  // per value
   std::vector<SimulationSettings> settings_of;   // per value
@@ -133,18 +136,55 @@ int sweep(const SweepArgs& a) {
     const std::vector<Override> base = a.options.overrides();
     if (team.root() && fs::exists(out_dir) && !fs::is_directory(out_dir))
       throw UsageError(fmt::format("--out {}: exists and is not a folder", out_dir));
+    const std::size_t n = values.size();
+    for (const std::string& v : values) {
+      overrides.push_back(base);
+      overrides.back().push_back({param.key, v, "--param"});
+    }
+    settings_of.resize(n);
+    std::vector<std::vector<std::string>> warned(n);
+    try {
+      first = load_scene_file(a.scene, overrides[0]);
+    } catch (const InputError& e) {
+      throw UsageError(e.what());
+    }
+    settings_of[0] = first->settings;
+    warned[0] = first->warnings;
+    // The other values on every core (each load is independent); the error reported is the
+    // first value's that fails, whatever the order they finish in.
+    std::vector<std::string> errors(n);
+    std::atomic<std::size_t> next{1}, failed{n};
+    const auto check_values = [&] {
+      for (std::size_t i; (i = next++) < n && i < failed.load();) {
+        try {
+          const SceneFile f = load_scene_file(a.scene, overrides[i]);
+          settings_of[i] = f.settings;
+          warned[i] = f.warnings;
+        } catch (const InputError& e) {
+          errors[i] = e.what();
+          for (std::size_t at = failed.load(); i < at && !failed.compare_exchange_weak(at, i);) {
+          }
+        }
+      }
+    };
+    std::vector<std::thread> helpers;
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    const std::size_t workers = std::min<std::size_t>(
+        n - 1, a.options.threads > 0 ? static_cast<std::size_t>(a.options.threads) : cores);
+    try {
+      for (std::size_t w = 1; w < workers; ++w)
+        helpers.emplace_back(check_values);
+    } catch (const std::system_error&) {
+      // Fewer helpers: the values are checked all the same.
+    }
+    check_values();
+    for (std::thread& t : helpers)
+      t.join();
+    if (failed.load() < n) throw UsageError(errors[failed.load()]);
     // A warning is said once, with how many of the values it concerns.
     std::vector<std::pair<std::string, std::size_t>> warnings;
-    for (const std::string& v : values) {
-      std::vector<Override> o = base;
-      o.push_back({param.key, v, "--param"});
-      SceneFile f;
-      try {
-        f = load_scene_file(a.scene, o);
-      } catch (const InputError& e) {
-        throw UsageError(e.what());
-      }
-      for (const std::string& w : f.warnings) {
+    for (const std::vector<std::string>& ws : warned)
+      for (const std::string& w : ws) {
         auto it = std::find_if(warnings.begin(), warnings.end(),
                                [&](const auto& x) { return x.first == w; });
         if (it == warnings.end())
@@ -152,10 +192,6 @@ int sweep(const SweepArgs& a) {
         else
           ++it->second;
       }
-      overrides.push_back(std::move(o));
-      settings_of.push_back(f.settings);
-      if (!first) first = std::move(f);
-    }
     for (const auto& [w, n] : warnings)
       fmt::print(stderr, "stokeslux: warning: {}{}\n", w,
                  values.size() > 1 && n < values.size()

@@ -104,6 +104,17 @@ TEST(SweepCommand, ABadValueStopsEverythingBeforeAnyRun) {
   EXPECT_NE(r.output.find("--param materials.wall.specular_fraction=2"), std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(dir));
+  // The values are checked on every core: the first bad one is named, whichever ends first.
+  std::string many = "0";
+  for (int i = 0; i < 40; ++i)
+    many += i == 17 ? ",3" : i == 30 ? ",5" : ",0.5";
+  const auto first =
+      run_stokeslux("sweep " + kExample + " --param materials.wall.specular_fraction=" + many +
+                    " --threads 2 --out " + dir.string());
+  EXPECT_EQ(first.status, 2) << first.output;
+  EXPECT_NE(first.output.find("specular_fraction=3: "), std::string::npos) << first.output;
+  EXPECT_EQ(first.output.find("=5"), std::string::npos) << first.output;
+  EXPECT_FALSE(fs::exists(dir));
   const auto m = run_stokeslux("sweep " + kExample + " --param nokey --out " + dir.string());
   EXPECT_EQ(m.status, 2) << m.output;
   EXPECT_FALSE(fs::exists(dir));
