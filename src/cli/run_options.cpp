@@ -160,14 +160,9 @@ void check_output_folder(const std::string& path, const std::vector<std::string>
   // Writable: the results go to a temporary file in the folder, renamed at the end
   // (io/output_file.h); make one now (a new file of a random name) rather than find out
   // after the run.
-  try {
-    const PrivateFile probe = create_private_file(parent.string(), path);
-    ::close(probe.fd);
-    ::unlink(probe.path.c_str());
-  } catch (const OutputError&) {
+  if (!folder_takes_new_files(parent.string()))
     throw UsageError(
         fmt::format("{}: cannot write: folder {} is not writable", path, parent.string()));
-  }
 }
 
 void check_output_names(const std::string& folder, const std::vector<std::string>& inputs,

@@ -2,8 +2,6 @@
 
 #include "cli/interrupt.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
 #include <filesystem>
@@ -106,16 +104,9 @@ void check_sweep_folder(const std::string& out_dir) {
     at = at.parent_path();
   if (!fs::is_directory(at, ec))
     throw UsageError(fmt::format("--out {}: {} is not a folder", out_dir, at.string()));
-  // A file made there (and removed) says more than access(): root passes access() on a
-  // read-only file system's folder.
-  try {
-    const PrivateFile probe = create_private_file(at.string(), out_dir);
-    ::close(probe.fd);
-    ::unlink(probe.path.c_str());
-  } catch (const OutputError&) {
+  if (!folder_takes_new_files(at.string()))
     throw UsageError(
         fmt::format("--out {}: cannot write: folder {} is not writable", out_dir, at.string()));
-  }
 }
 
 int sweep(const SweepArgs& a) {

@@ -119,6 +119,17 @@ PrivateFile create_private_file(const std::string& folder, const std::string& sh
   return {fd, name};
 }
 
+bool folder_takes_new_files(const std::string& folder) {
+  try {
+    const PrivateFile probe = create_private_file(folder, folder);
+    ::close(probe.fd);
+    ::unlink(probe.path.c_str());
+    return true;
+  } catch (const OutputError&) {
+    return false;
+  }
+}
+
 void write_file_atomically(const std::string& path, const std::string& content) {
   write_file_atomically(path, [&](std::ostream& out) { out << content; });
 }

@@ -30,6 +30,9 @@ struct PrivateFile {
   std::string path;
 };
 PrivateFile create_private_file(const std::string& folder, const std::string& shown);
+// Whether a new file can be made in `folder` (one is made and removed): more than access()
+// says, which root passes on a read-only file system.
+bool folder_takes_new_files(const std::string& folder);
 // The mode a file the user creates gets (0666 less the umask), for a temporary file that
 // becomes an output.
 unsigned output_file_mode();

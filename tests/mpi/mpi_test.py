@@ -99,6 +99,18 @@ def case_sweep(tmp):
         same_json(os.path.join(a, "sweep.json"), os.path.join(b, "sweep.json"), "sweep")
 
 
+def ranks_of(p, n):
+    """The pids of mpirun p's n ranks (its children), once all run, a second later."""
+    deadline = time.time() + 60
+    ranks = []
+    while time.time() < deadline and len(ranks) < n:
+        time.sleep(0.2)
+        r = subprocess.run(["pgrep", "-P", str(p.pid)], capture_output=True, text=True)
+        ranks = sorted(int(x) for x in r.stdout.split())
+    time.sleep(1.0)
+    return ranks
+
+
 def case_sigterm(tmp):
     n = "150000"
     full = os.path.join(tmp, "full.json")
@@ -110,13 +122,7 @@ def case_sigterm(tmp):
     p = subprocess.Popen(cmd, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                          text=True)
     # The ranks are mpirun's children (one machine): a scheduler signals each.
-    deadline = time.time() + 60
-    ranks = []
-    while time.time() < deadline and len(ranks) < 2:
-        time.sleep(0.2)
-        r = subprocess.run(["pgrep", "-P", str(p.pid)], capture_output=True, text=True)
-        ranks = [int(x) for x in r.stdout.split()]
-    time.sleep(1.0)
+    ranks = ranks_of(p, 2)
     for pid in ranks:
         os.kill(pid, signal.SIGTERM)
     try:
@@ -152,13 +158,7 @@ def case_sigterm_one(tmp):
     for attempt in range(3):
         p = subprocess.Popen(cmd, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                              text=True)
-        deadline = time.time() + 60
-        ranks = []
-        while time.time() < deadline and len(ranks) < 3:
-            time.sleep(0.2)
-            r = subprocess.run(["pgrep", "-P", str(p.pid)], capture_output=True, text=True)
-            ranks = sorted(int(x) for x in r.stdout.split())
-        time.sleep(1.0)
+        ranks = ranks_of(p, 3)
         os.kill(ranks[-1], signal.SIGTERM)
         try:
             text, _ = p.communicate(timeout=120)
