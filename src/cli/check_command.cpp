@@ -86,6 +86,11 @@ int check(const CheckArgs& a) {
   const std::string prefix =
       (fs::path(dir.empty() ? "." : dir) / fs::path(a.scene).stem()).string();
   const std::string geometry = prefix + "_geometry.json";
+  // The views never replace the scene or a file it reads.
+  std::vector<std::string> inputs = file.inputs;
+  inputs.push_back(a.scene);
+  const std::string stem = fs::path(a.scene).stem().string();
+  check_output_names(dir, inputs, {stem + "_geometry.json", stem + "_top.png", stem + "_side.png"});
   try {
     if (!a.out.empty()) fs::create_directories(a.out);
     write_file_atomically(geometry, scene_geometry_json(scene).dump() + "\n");

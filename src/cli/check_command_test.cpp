@@ -94,4 +94,28 @@ TEST(CheckCommand, ThePaperRoomHasNothingToWarnOf) {
   fs::remove_all(dir);
 }
 
+TEST(CheckCommand, TheViewsNeverReplaceAnInput) {
+  const fs::path dir = fs::temp_directory_path() / "stokeslux_check_clash";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // A mesh named like the top view `check` draws.
+  const std::string mesh = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  std::ofstream(dir / "room_top.png") << mesh;
+  std::ofstream(dir / "room.yaml")
+      << "surfaces: [{type: mesh, file: room_top.png, material: m}]\n"
+         "materials: {m: {type: lambert, reflectance: 0.5}}\n"
+         "lights: [{type: point, position: [0.2, 0.2, 1], flux: 100}]\n"
+         "detectors: [{name: p, position: [0.2, 0.2, 0.5], normal: [0, 0, -1]}]\n";
+  const auto r = run_stokeslux("check " + (dir / "room.yaml").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("room_top.png: cannot write the results over an input"),
+            std::string::npos)
+      << r.output;
+  std::ifstream kept(dir / "room_top.png");
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(kept)), std::istreambuf_iterator<char>()),
+            mesh);
+  EXPECT_FALSE(fs::exists(dir / "room_geometry.json"));
+  fs::remove_all(dir);
+}
+
 }  // namespace

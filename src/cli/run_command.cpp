@@ -216,8 +216,12 @@ int run(const RunArgs& a) {
           "--out {}: give the JSON's name (FILE.json): the table FILE.csv is written beside it",
           a.out));
     if (team.root() && !a.out.empty()) {
-      check_output_folder(a.out, inputs);
-      check_output_names(std::filesystem::absolute(a.out).parent_path().string(), inputs,
+      // The checkpoint resumed from is an input of the results too (it goes on being
+      // rewritten as the checkpoint, which is its own business).
+      std::vector<std::string> read = inputs;
+      if (!a.resume.empty()) read.push_back(a.resume);
+      check_output_folder(a.out, read);
+      check_output_names(std::filesystem::absolute(a.out).parent_path().string(), read,
                          run_output_names(a.out, loaded->scene));
     }
     if (team.root() && !checkpoint_path.empty()) {

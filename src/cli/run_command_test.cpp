@@ -507,4 +507,52 @@ TEST(RunCommand, LinksAtTheOutputsAreReplacedNotWrittenThrough) {
   fs::remove_all(dir);
 }
 
+TEST(RunCommand, ASecondSignalWhilePlottingQuitsAndTheNextRunCleansUp) {
+  const fs::path dir = temp_path("second_signal");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // A "python" that sends Ctrl-C twice while the pictures are drawn: the second quits at
+  // once (exit 130), leaving its staging folder, which the next run into the folder removes.
+  const fs::path python = dir / "int_twice.sh";
+  std::ofstream(python)
+      << "#!/bin/sh\nkill -INT $PPID\nsleep 0.3\nkill -INT $PPID\nexec sleep 5 >/dev/null 2>&1\n";
+  fs::permissions(python, fs::perms::owner_all);
+  setenv("STOKESLUX_PYTHON", python.c_str(), 1);
+  const std::string office = std::string(STOKESLUX_SOURCE_DIR) + "/examples/office/office.yaml";
+  const auto r = run_stokeslux("run " + office + " --histories 1000 -q --out " +
+                               (dir / "office.json").string());
+  unsetenv("STOKESLUX_PYTHON");
+  EXPECT_EQ(r.status, 130) << r.output;
+  std::vector<std::string> left = entries(dir);
+  EXPECT_EQ(std::count_if(left.begin(), left.end(),
+                          [](const std::string& n) { return n.rfind("office", 0) == 0; }),
+            0)
+      << r.output;
+  const auto next =
+      run_stokeslux("run " + kExample + " --histories 1000 -q --out " + (dir / "r.json").string());
+  EXPECT_EQ(next.status, 0) << next.output;
+  EXPECT_EQ(entries(dir), (std::vector<std::string>{"int_twice.sh", "r.csv", "r.json"}));
+  fs::remove_all(dir);
+}
+
+TEST(RunCommand, TheCheckpointResumedFromIsAnInputOfTheResults) {
+  const fs::path dir = temp_path("resume_clash");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto first = run_stokeslux("run " + kExample + " --histories 1024 -q --checkpoint " +
+                                   (dir / "r.csv").string());
+  ASSERT_EQ(first.status, 0) << first.output;
+  const auto size = fs::file_size(dir / "r.csv");
+  // --out r.json writes the table r.csv: the checkpoint it resumes from.
+  const auto again = run_stokeslux(
+      "run " + kExample + " --histories 2048 -q --resume " + (dir / "r.csv").string() +
+      " --checkpoint " + (dir / "next.ckpt").string() + " --out " + (dir / "r.json").string());
+  EXPECT_EQ(again.status, 2) << again.output;
+  EXPECT_NE(again.output.find("r.csv: cannot write the results over an input"), std::string::npos)
+      << again.output;
+  EXPECT_EQ(fs::file_size(dir / "r.csv"), size);
+  EXPECT_EQ(entries(dir), std::vector<std::string>{"r.csv"});
+  fs::remove_all(dir);
+}
+
 }  // namespace
