@@ -25,15 +25,46 @@ void for_each_surface_ball(const Scene& s, Visit&& visit) {
 
 }  // namespace
 
+void Scene::prepare_light_selection() {
+  // Summed in the lights' order, as the scans before did: the totals are the same doubles.
+  light_sums.clear();
+  area_light_sums.clear();
+  area_light_index.clear();
+  double sum = 0, area = 0;
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    sum += lights[i].flux;
+    light_sums.push_back(sum);
+    if (lights[i].has_area()) {
+      area += lights[i].flux;
+      area_light_sums.push_back(area);
+      area_light_index.push_back(static_cast<int>(i));
+    }
+  }
+}
+
 double Scene::total_flux() const {
+  if (!lights.empty() && light_sums.size() == lights.size()) return light_sums.back();
   double sum = 0;
   for (const Light& l : lights)
     sum += l.flux;
   return sum;
 }
 
+namespace {
+
+// The first index whose running sum exceeds target (the last one when rounding leaves
+// target at or past the total).
+int first_above(const std::vector<double>& sums, double target) {
+  const auto it = std::upper_bound(sums.begin(), sums.end(), target);
+  return static_cast<int>(
+      std::min<std::ptrdiff_t>(it - sums.begin(), static_cast<std::ptrdiff_t>(sums.size()) - 1));
+}
+
+}  // namespace
+
 int Scene::pick_light(double u) const {
   if (lights.size() == 1) return 0;
+  if (light_sums.size() == lights.size()) return first_above(light_sums, u * light_sums.back());
   double target = u * total_flux();
   for (std::size_t i = 0; i + 1 < lights.size(); ++i) {
     target -= lights[i].flux;
@@ -70,6 +101,8 @@ Vec3 Scene::infinite_emission_point(const Vec3& d, double u1, double u2) const {
 }
 
 double Scene::area_flux() const {
+  if (light_sums.size() == lights.size())
+    return area_light_sums.empty() ? 0.0 : area_light_sums.back();
   double sum = 0;
   for (const Light& l : lights)
     if (l.has_area()) sum += l.flux;
@@ -78,13 +111,17 @@ double Scene::area_flux() const {
 
 LightPoint Scene::sample_area_light_point(double u_light, double u1, double u2) const {
   const double total = area_flux();
-  double target = u_light * total;
   int pick = -1;
-  for (std::size_t i = 0; i < lights.size(); ++i) {
-    if (!lights[i].has_area()) continue;
-    pick = static_cast<int>(i);
-    target -= lights[i].flux;
-    if (target < 0) break;
+  if (light_sums.size() == lights.size()) {
+    pick = area_light_index[first_above(area_light_sums, u_light * total)];
+  } else {
+    double target = u_light * total;
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+      if (!lights[i].has_area()) continue;
+      pick = static_cast<int>(i);
+      target -= lights[i].flux;
+      if (target < 0) break;
+    }
   }
   LightPoint p;
   p.light = pick;
@@ -214,7 +251,10 @@ void Scene::bound_lights_at_infinity() {
   infinite_lights.clear();
   for (std::size_t i = 0; i < lights.size(); ++i)
     if (lights[i].at_infinity()) infinite_lights.push_back(static_cast<int>(i));
-  if (infinite_lights.empty()) return;
+  if (infinite_lights.empty()) {
+    prepare_light_selection();  // once every flux is known
+    return;
+  }
   // The bounding sphere: the centre of the box of everything, the farthest point's distance.
   // Everything: the surfaces, the detectors with their discs (the direct estimator's paths
   // cross them) and the point-like lights.
@@ -239,6 +279,7 @@ void Scene::bound_lights_at_infinity() {
   bound_radius = std::max(1e-3, r * (1 + 1e-6) + 1e-6);
   for (int i : infinite_lights)
     lights[i].flux = std::numbers::pi * bound_radius * bound_radius * lights[i].radiance_integral();
+  prepare_light_selection();
 }
 
 double Scene::mirror_distance(const MirrorPlane& f, const Ray& ray, double t_max,

@@ -74,6 +74,11 @@ struct Scene {
   // start their histories on its disc, and their shadow rays end beyond it.
   Vec3 bound_center;
   double bound_radius = 1;
+  // prepare_light_selection(): running sums of the fluxes in the lights' order, and the
+  // area lights' with their indices. Empty (or of another size: lights added since) means
+  // the sums are taken light by light.
+  std::vector<double> light_sums, area_light_sums;
+  std::vector<int> area_light_index;
   std::vector<int> infinite_lights;  // the indices of the lights at infinity (build())
 
   // Distance along `ray` to mirror plane f within (0, t_max) where the plane's surface is
@@ -92,7 +97,9 @@ struct Scene {
   std::vector<Camera> cameras;
 
   double total_flux() const;
-  // Picks a light with probability proportional to its flux; u uniform in [0, 1).
+  // Picks a light with probability proportional to its flux; u uniform in [0, 1). A binary
+  // search of the fluxes' running sums (build()): a hall of 1,000 luminaires picks in ten
+  // steps, not a thousand.
   int pick_light(double u) const;
 
   // A light chosen in proportion to flux, then a uniform point on it.
@@ -117,6 +124,9 @@ struct Scene {
   // own light sampling.
   double area_flux() const;
   LightPoint sample_area_light_point(double u_light, double u1, double u2) const;
+  // The running sums of the lights' fluxes (all, and the area lights'), made by build()
+  // once every flux is known; what picks a light in proportion to its flux.
+  void prepare_light_selection();
 
   // Nearest hit along the ray beyond t_min, skipping primitive `skip` (the planar
   // primitive or triangle the ray leaves, which it cannot hit again; -1 for none).

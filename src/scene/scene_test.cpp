@@ -1,5 +1,6 @@
 #include "scene/scene.h"
 
+#include <cmath>
 #include <numbers>
 
 #include "core/rng.h"
@@ -177,6 +178,57 @@ TEST(Photometry, ForwardSamplingDeliversTheKernelsIntegralAtASharpCutOff) {
   const double mean = sum / n, err = std::sqrt((sum2 / n - mean * mean) / (n - 1));
   EXPECT_NEAR(mean, integral, 4 * err + 1e-9);
   EXPECT_LT(err, 0.01 * integral);  // sharp enough to see a tenth missing
+}
+
+// Light selection by binary search of the running sums: over 1,000 lights of fluxes that
+// span three decades, 2 million picks follow the pmf flux / total (chi-square, 999 degrees
+// of freedom: mean 999, standard deviation 45; a fixed seed), and pick what the scan
+// light by light picks; area lights alone likewise, with their densities.
+TEST(Scene, LightSelectionFollowsTheFluxesOverAThousandLights) {
+  Scene scene;
+  Rng rng(11, 0);
+  for (int i = 0; i < 1000; ++i) {
+    const double flux = std::pow(10.0, 3 * rng.uniform());
+    if (i % 3 == 0)
+      scene.lights.push_back(Light::disc({i * 0.01, 0, 2}, {0, 0, -1}, 0.05, flux));
+    else
+      scene.lights.push_back(Light::point({i * 0.01, 0, 2}, flux));
+  }
+  scene.build();
+  double total = 0, area = 0;
+  for (const Light& l : scene.lights) {
+    total += l.flux;
+    if (l.has_area()) area += l.flux;
+  }
+  EXPECT_EQ(scene.total_flux(), total);  // the same sum, in the same order
+  EXPECT_EQ(scene.area_flux(), area);
+  std::vector<double> counts(scene.lights.size(), 0);
+  constexpr int kPicks = 2'000'000;
+  for (int k = 0; k < kPicks; ++k)
+    counts[scene.pick_light(rng.uniform())] += 1;
+  double chi2 = 0;
+  for (std::size_t i = 0; i < counts.size(); ++i) {
+    const double expected = kPicks * scene.lights[i].flux / total;
+    chi2 += (counts[i] - expected) * (counts[i] - expected) / expected;
+  }
+  EXPECT_LT(chi2, 999 + 6 * 44.7);
+  EXPECT_GT(chi2, 999 - 6 * 44.7);
+  // The scan light by light (lights added since build() are taken so) picks the same.
+  Scene scanned = scene;
+  scanned.light_sums.clear();
+  int differ = 0;
+  for (int k = 0; k < 100000; ++k) {
+    const double u = rng.uniform();
+    differ += scene.pick_light(u) != scanned.pick_light(u);
+    const double a = rng.uniform(), b = rng.uniform(), c = rng.uniform();
+    const LightPoint p = scene.sample_area_light_point(a, b, c);
+    const LightPoint q = scanned.sample_area_light_point(a, b, c);
+    differ += p.light != q.light || p.pdf_area != q.pdf_area;
+    ASSERT_TRUE(scene.lights[p.light].has_area());
+  }
+  EXPECT_EQ(differ, 0);
+  EXPECT_EQ(scene.pick_light(0.0), 0);
+  EXPECT_EQ(scene.pick_light(std::nextafter(1.0, 0.0)), 999);
 }
 
 }  // namespace
