@@ -9,7 +9,7 @@
 
 namespace stokeslux {
 
-void check_readable(const std::string& path, const char* what) {
+void check_readable(const std::string& path, const char* what, std::uintmax_t most_bytes) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
@@ -20,6 +20,10 @@ void check_readable(const std::string& path, const char* what) {
     reason = "it is a directory";
   } else if (!fs::is_regular_file(st)) {
     reason = "not a regular file";
+  } else if (const std::uintmax_t size = fs::file_size(path, ec);
+             most_bytes > 0 && !ec && size > most_bytes) {
+    reason =
+        fmt::format("{} MB, more than the {} MB a {} may have", size >> 20, most_bytes >> 20, what);
   } else {
     errno = 0;
     std::ifstream in(path, std::ios::binary);

@@ -22,7 +22,8 @@ namespace {
 constexpr long kMaxAngles = 100000;
 
 std::vector<std::string> read_lines(const std::string& path) {
-  check_readable(path, "photometric file");
+  // 100,000 angles and their values (the limits) are a few MB of text.
+  check_readable(path, "photometric file", std::uintmax_t(64) << 20);
   std::ifstream in(path, std::ios::binary);
   std::vector<std::string> lines;
   std::string line;

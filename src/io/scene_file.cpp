@@ -1180,7 +1180,8 @@ SceneFile load_scene_text(const std::string& text, const std::string& name,
 }
 
 SceneFile load_scene_file(const std::string& path, const std::vector<Override>& overrides) {
-  check_readable(path, "scene file");
+  // 1,000,000 surface entries and 100,000 lights (the limits) are about 100 MB of text.
+  check_readable(path, "scene file", std::uintmax_t(256) << 20);
   std::ifstream in(path, std::ios::binary);
   std::stringstream buf;
   buf << in.rdbuf();

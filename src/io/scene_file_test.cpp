@@ -205,6 +205,39 @@ TEST(SceneFile, ATextReadAgainKeepsItsLinesAndColumns) {
   EXPECT_EQ(first, again);
 }
 
+// Files read whole are refused by their size before they are read: a sparse file of NULs
+// takes no memory and no time.
+TEST(SceneFile, FilesReadWholeAreRefusedByTheirSizeFirst) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "stokeslux_big_inputs";
+  fs::create_directories(dir);
+  const fs::path scene = dir / "big.yaml", ies = dir / "big.ies";
+  for (const fs::path& p : {scene, ies}) {
+    std::ofstream(p).close();
+    fs::resize_file(p, std::uintmax_t(300) << 20);
+  }
+  try {
+    load_scene_file(scene.string());
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("300 MB, more than the 256 MB a scene file may have"),
+              std::string::npos)
+        << e.what();
+  }
+  std::ofstream(dir / "room.yaml") << "lights: [{type: luminaire, file: big.ies, position: [0, 0, "
+                                      "1]}]\ndetectors: [{name: p, position: [0, 0, 0], normal: "
+                                      "[0, 0, 1]}]\n";
+  try {
+    load_scene_file((dir / "room.yaml").string());
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("more than the 64 MB a photometric file may have"),
+              std::string::npos)
+        << e.what();
+  }
+  fs::remove_all(dir);
+}
+
 TEST(SceneFile, InwardBoxFacesPointIntoTheBox) {
   const SceneFile f = load_scene_text(kGood, "good.yaml");
   const Vec3 centre{0.5, 0.5, 0.5};
