@@ -1,7 +1,8 @@
 # The office of office.yaml seen by a camera at eye height from the door corner, looking
 # across the glossy floor towards the window: the luminaires' light pools, the floor's
-# polarized sheen and the window's reflection. The downlights are point-like (their IES
-# files have no area): a camera sees the light they put on surfaces, not the luminaires.
+# polarized sheen and the window's reflection. The downlights are point-like; a camera
+# sees the light they put on surfaces, and their luminous openings (0.2 m x 0.2 m, from the
+# IES files) where they are in view, directly or in the floor's and window's reflections.
 materials:
   floor:   {type: mix, specular_fraction: 0.3, ior: 1.5, diffuse_reflectance: 0.3}
   white:   {type: lambert, reflectance: 0.8}

@@ -74,6 +74,53 @@ TEST(Camera, ALambertianWallLitByADiscHasLuminanceRhoEOverPiAndNoPolarization) {
   EXPECT_NEAR(wall.pol.mean, e, 4 * wall.pol.err + 1e-3 * e);
 }
 
+// A point light's luminous opening (0.3 m along x, 0.2 m along y, 0.1 m of luminous
+// sides) is seen with the luminance its intensity implies, I / A_proj(w), A_proj(w) =
+// 0.06 |w_z| + 0.1 (0.2 |w_x| + 0.3 |w_y|) (the glare rating's): from below on its
+// bottom, from the side on its side, and in a mirror times the mirror's reflectance. The
+// views (0.02 degrees) are far narrower than the opening, so every sample of every pixel
+// ends on it along nearly the central direction.
+TEST(Camera, ALuminousOpeningIsSeenWithTheLuminanceItsIntensityImplies) {
+  const double intensity = 1000 / (4 * kPi);
+  const auto luminance = [&](const Vec3& w) {
+    return intensity /
+           (0.06 * std::fabs(w.z) + 0.1 * (0.2 * std::fabs(w.x) + 0.3 * std::fabs(w.y)));
+  };
+  const std::string scene = R"(
+materials: {mirror: {type: mirror, reflectance: 0.5}}
+surfaces: [{type: rect, center: [0, 0, 0], u: [1, 0, 0], v: [0, 1, 0], material: mirror}]
+lights:
+  - {type: point, position: [1, 0, 1], flux: 1000,
+     opening: {length: 0.3, width: 0.2, height: 0.1}}
+detectors:
+  - {type: camera, name: below, position: [1, 0, 0.2], look_at: [1, 0, 2], up: [0, 1, 0],
+     fov: 0.02, width: 3, height: 3, samples: 4}
+  - {type: camera, name: side, position: [4, 0, 1.05], look_at: [0, 0, 1.05], fov: 0.02,
+     width: 3, height: 3, samples: 4}
+  - {type: camera, name: mirror, position: [-1, 0, 1], look_at: [0, 0, 0], fov: 0.02,
+     width: 3, height: 3, samples: 4}
+simulation: {seed: 3, polarization: both, estimator: backward}
+)";
+  const SceneFile f = load_scene_text(scene, "opening.yaml");
+  const RunResult r = run(f);
+  ASSERT_EQ(r.cameras.size(), 3u);
+  const double expected[3] = {luminance({0, 0, -1}), luminance({1, 0, 0}),
+                              0.5 * luminance({-std::sqrt(0.5), 0, -std::sqrt(0.5)})};
+  for (int c = 0; c < 3; ++c)
+    for (std::size_t k = 0; k < r.cameras[c].stokes[0].size(); ++k) {
+      EXPECT_NEAR(r.cameras[c].stokes[0][k].mean, expected[c], 1e-3 * expected[c])
+          << r.cameras[c].name << " pixel " << k;
+      EXPECT_NEAR(r.cameras[c].scalar[k].mean, expected[c], 1e-3 * expected[c]);
+    }
+  // Without an opening the light is a point no pixel sees.
+  std::string without = scene;
+  const std::string opening = ",\n     opening: {length: 0.3, width: 0.2, height: 0.1}";
+  without.erase(without.find(opening), opening.size());
+  const SceneFile bare = load_scene_text(without, "point.yaml");
+  const RunResult dark = run(bare);
+  EXPECT_EQ(dark.cameras[0].stokes[0][4].mean, 0);
+}
+
 // The Brewster scene: a glass plate (Fresnel reflection, n = 1.5) at z = 0, a small disc
 // light and a camera on either side of its normal at Brewster's angle, the plane of
 // incidence x-z vertical in the image. `extra`: more surfaces (a polarizer in front of

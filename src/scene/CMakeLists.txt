@@ -1,4 +1,4 @@
-add_library(stokeslux_scene STATIC shapes.cpp scene.cpp detectors.cpp lights.cpp photometry.cpp
+add_library(stokeslux_scene STATIC shapes.cpp scene.cpp luminous_openings.cpp detectors.cpp lights.cpp photometry.cpp
                                   mesh.cpp mesh_accelerator.cpp mirror_plane.cpp
                                   mirror_tree.cpp candidate_grid.cpp
                                   reweighted_model.cpp mirror_model.cpp

@@ -224,6 +224,10 @@ void Scene::build() {
   // Point-like lights do not move: their reflected-direction cones are prepared once.
   std::vector<Vec3> fixed;
   mirror_point_slot.assign(lights.size(), -1);
+  opening_lights.clear();
+  for (std::size_t i = 0; i < lights.size(); ++i)
+    if (lights[i].point_like() && !lights[i].opening.empty())
+      opening_lights.push_back(static_cast<int>(i));
   for (std::size_t i = 0; i < lights.size(); ++i)
     if (lights[i].point_like()) {
       mirror_point_slot[i] = static_cast<int>(fixed.size());

@@ -80,6 +80,9 @@ struct Scene {
   std::vector<double> light_sums, area_light_sums;
   std::vector<int> area_light_index;
   std::vector<int> infinite_lights;  // the indices of the lights at infinity (build())
+  // The point-like lights with a luminous opening, which cameras see (build();
+  // scene/luminous_openings.h).
+  std::vector<int> opening_lights;
 
   // Distance along `ray` to mirror plane f within (0, t_max) where the plane's surface is
   // (inside its rect or disc, or in one of its triangles), kInfinity if none; `primitive`

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "scene/luminous_openings.h"
 #include "transport/path_log.h"
 
 namespace stokeslux {
@@ -18,6 +20,25 @@ void BackwardWalker::walk(WalkStateT<I> s, Rng& rng, WalkScore& score,
                  s.scalar);
   for (int bounce = 0; bounce < options_.max_bounces; ++bounce) {
     const Hit hit = scene_.intersect({s.origin, s.dir}, s.primitive);
+    if (s.sees_openings && !scene_.opening_lights.empty()) {
+      // A luminaire's opening in front of the surface hit: its luminance, and the path
+      // ends there (the opening hides what is behind it).
+      const OpeningHit seen = hit_opening(
+          scene_, s.origin, s.dir, hit.found() ? hit.t : std::numeric_limits<double>::infinity());
+      if (seen.light >= 0) {
+        const Light& light = scene_.lights[seen.light];
+        const double l = opening_luminance(light, -s.dir);
+        const double pol = pol_on ? score.add_reading(s.pol, light.emitted(-s.dir, l), 1.0) : 0;
+        const double scalar = scalar_on ? s.scalar * l : 0;
+        score.scalar += scalar;
+        score.reweighted += scalar * s.reweight;
+        score.credit(seen.light, pol_on ? pol : scalar);
+        ++counters.contributions;
+        if (s.from_detector) score.direct += pol_on ? pol : scalar;
+        log_path_event("saw a luminous opening (camera walk)", s.origin + seen.t * s.dir);
+        return;
+      }
+    }
     if (!hit.found()) {
       ++counters.leaked;
       log_path_event("left the scene (detector walk)", s.origin + s.dir);
@@ -79,6 +100,7 @@ void BackwardWalker::walk(WalkStateT<I> s, Rng& rng, WalkScore& score,
       // (direct or not) stay those of the last real vertex.
       s.travelled += hit.t;
     } else {
+      if (!smp.delta()) s.sees_openings = false;
       if (!smp.delta())
         s.chain = 0;  // this vertex connected by images itself
       else if (s.chain >= 0 && smp.flags & kReflection && scene_.planar(hit.primitive))
@@ -110,8 +132,9 @@ void BackwardWalker::walk(WalkStateT<I> s, Rng& rng, WalkScore& score,
 
 template <class I>
 void BackwardWalker::look_from(const Vec3& origin, const Vec3& dir, const I& importance, Rng& rng,
-                               WalkScore& score, PathCounters& counters) const {
+                               WalkScore& score, PathCounters& counters, bool sees_openings) const {
   WalkStateT<I> s;
+  s.sees_openings = sees_openings;
   s.origin = origin;
   s.dir = dir;
   s.pol = importance;
@@ -137,7 +160,7 @@ void BackwardWalker::look_pixel(const Vec3& origin, const Vec3& dir, const Frame
   identity.frame = frame;
   for (int i = 0; i < 4; ++i)
     identity.rows[i][i] = 1;
-  look_from(origin, dir, identity, rng, score, counters);
+  look_from(origin, dir, identity, rng, score, counters, /*sees_openings=*/true);
 }
 
 template void BackwardWalker::walk(WalkStateT<Importance>, Rng&, WalkScore&, PathCounters&) const;

@@ -36,6 +36,9 @@ struct WalkStateT {
   // images counted that path.
   int chain = -1;
   double reweight = 0;  // the reweighted model's importance / the scalar one (0: off)
+  // A camera's walk that has met only delta lobes: it sees point-like lights' luminous
+  // openings (scene/luminous_openings.h), which no other path may count.
+  bool sees_openings = false;
 };
 using WalkState = WalkStateT<Importance>;
 
@@ -161,10 +164,11 @@ class BackwardWalker {
     int light = -1;
     double pdf_area = 0;  // area lights: the density of the sampled point
   };
-  // A pinhole's walk: from `origin` along `dir` with `importance`, the direction a delta.
+  // A pinhole's walk: from `origin` along `dir` with `importance`, the direction a delta;
+  // a camera's sees luminous openings.
   template <class I>
   void look_from(const Vec3& origin, const Vec3& dir, const I& importance, Rng& rng,
-                 WalkScore& score, PathCounters& counters) const;
+                 WalkScore& score, PathCounters& counters, bool sees_openings = false) const;
   template <class Visit>
   void for_each_chain(int k, int primitive, Visit&& visit) const;
   template <class I, class Response>
