@@ -24,6 +24,24 @@ fs::path temp_path(const std::string& name) {
   return fs::temp_directory_path() / ("stokeslux_run_test_" + name);
 }
 
+// `run` of the office example (a grid: its pictures are drawn) into a fresh folder `dir`,
+// with STOKESLUX_PYTHON a shell script `script` written there as `name`.
+stokeslux::testing::CommandResult run_office_with_python(const fs::path& dir,
+                                                         const std::string& name,
+                                                         const std::string& script, int histories) {
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path python = dir / name;
+  std::ofstream(python) << script;
+  fs::permissions(python, fs::perms::owner_all);
+  setenv("STOKESLUX_PYTHON", python.c_str(), 1);
+  const std::string office = std::string(STOKESLUX_SOURCE_DIR) + "/examples/office/office.yaml";
+  const auto r = run_stokeslux("run " + office + " --histories " + std::to_string(histories) +
+                               " -q --out " + (dir / "office.json").string());
+  unsetenv("STOKESLUX_PYTHON");
+  return r;
+}
+
 TEST(RunCommand, PrintsTheTableAndWritesTheResultsJson) {
   const fs::path out = temp_path("ok.json");
   fs::remove(out);
@@ -128,20 +146,9 @@ TEST(RunCommand, OfficeExampleWritesGridPictures) {
 // pictures drawn before it failed, nor the staging folder they were drawn in.
 TEST(RunCommand, GridPicturesAppearAllOrNone) {
   const fs::path dir = temp_path("pictures_all_or_none");
-  fs::remove_all(dir);
-  fs::create_directories(dir);
   // A "python" that draws every picture and then fails.
-  const fs::path python = dir / "python_then_fail.sh";
-  {
-    std::ofstream sh(python);
-    sh << "#!/bin/sh\n/usr/bin/python3 \"$@\"\nexit 1\n";
-  }
-  fs::permissions(python, fs::perms::owner_all);
-  setenv("STOKESLUX_PYTHON", python.c_str(), 1);
-  const std::string office = std::string(STOKESLUX_SOURCE_DIR) + "/examples/office/office.yaml";
-  const auto r = run_stokeslux("run " + office + " --histories 2000 -q --out " +
-                               (dir / "office.json").string());
-  unsetenv("STOKESLUX_PYTHON");
+  const auto r = run_office_with_python(dir, "python_then_fail.sh",
+                                        "#!/bin/sh\n/usr/bin/python3 \"$@\"\nexit 1\n", 2000);
   EXPECT_EQ(r.status, 1) << r.output;
   std::vector<std::string> left;
   for (const auto& e : fs::directory_iterator(dir))
@@ -446,17 +453,9 @@ TEST(RunCommand, OutputsThatCannotBePublishedAreRefusedBeforeTheRun) {
 
 TEST(RunCommand, ASignalWhileWritingPublishesNothing) {
   const fs::path dir = temp_path("signal_writing");
-  fs::remove_all(dir);
-  fs::create_directories(dir);
   // A "python" that sends SIGTERM to stokeslux while the grid's pictures are drawn.
-  const fs::path python = dir / "term_parent.sh";
-  std::ofstream(python) << "#!/bin/sh\nkill -TERM $PPID\nexec sleep 20\n";
-  fs::permissions(python, fs::perms::owner_all);
-  setenv("STOKESLUX_PYTHON", python.c_str(), 1);
-  const std::string office = std::string(STOKESLUX_SOURCE_DIR) + "/examples/office/office.yaml";
-  const auto r = run_stokeslux("run " + office + " --histories 1000 -q --out " +
-                               (dir / "office.json").string());
-  unsetenv("STOKESLUX_PYTHON");
+  const auto r = run_office_with_python(dir, "term_parent.sh",
+                                        "#!/bin/sh\nkill -TERM $PPID\nexec sleep 20\n", 1000);
   EXPECT_EQ(r.status, 143) << r.output;
   EXPECT_NE(r.output.find("nothing written"), std::string::npos) << r.output;
   EXPECT_EQ(entries(dir), std::vector<std::string>{"term_parent.sh"}) << r.output;
@@ -509,19 +508,12 @@ TEST(RunCommand, LinksAtTheOutputsAreReplacedNotWrittenThrough) {
 
 TEST(RunCommand, ASecondSignalWhilePlottingQuitsAndTheNextRunCleansUp) {
   const fs::path dir = temp_path("second_signal");
-  fs::remove_all(dir);
-  fs::create_directories(dir);
   // A "python" that sends Ctrl-C twice while the pictures are drawn: the second quits at
   // once (exit 130), leaving its staging folder, which the next run into the folder removes.
-  const fs::path python = dir / "int_twice.sh";
-  std::ofstream(python)
-      << "#!/bin/sh\nkill -INT $PPID\nsleep 0.3\nkill -INT $PPID\nexec sleep 5 >/dev/null 2>&1\n";
-  fs::permissions(python, fs::perms::owner_all);
-  setenv("STOKESLUX_PYTHON", python.c_str(), 1);
-  const std::string office = std::string(STOKESLUX_SOURCE_DIR) + "/examples/office/office.yaml";
-  const auto r = run_stokeslux("run " + office + " --histories 1000 -q --out " +
-                               (dir / "office.json").string());
-  unsetenv("STOKESLUX_PYTHON");
+  const auto r = run_office_with_python(
+      dir, "int_twice.sh",
+      "#!/bin/sh\nkill -INT $PPID\nsleep 0.3\nkill -INT $PPID\nexec sleep 5 >/dev/null 2>&1\n",
+      1000);
   EXPECT_EQ(r.status, 130) << r.output;
   std::vector<std::string> left = entries(dir);
   EXPECT_EQ(std::count_if(left.begin(), left.end(),
