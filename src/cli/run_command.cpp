@@ -25,7 +25,6 @@
 #include "io/results_csv.h"
 #include "io/results_json.h"
 #include "run/progress_reporter.h"
-#include "run/thread_start.h"
 #include "transport/path_log.h"
 
 namespace stokeslux {
@@ -231,11 +230,7 @@ int run(const RunArgs& a) {
       check_output_folder(checkpoint_path, inputs);
     }
     settings = a.options.run_settings(loaded->settings);
-    try {
-      check_threads_can_start(run_threads(settings, team));
-    } catch (const ThreadsUnavailable& e) {
-      throw UsageError(e.what());
-    }
+    check_run_threads(settings, team);
     // It reads every input file again: only for a run that checkpoints.
     if (!checkpoint_path.empty())
       identity = checkpoint_identity(*loaded, a.options.overrides(), settings.simulation);

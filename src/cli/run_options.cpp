@@ -15,6 +15,7 @@
 #include "core/hash.h"
 #include "io/output_file.h"
 #include "io/yaml_reader.h"
+#include "run/thread_start.h"
 
 namespace stokeslux {
 
@@ -130,6 +131,14 @@ std::vector<std::pair<std::string, std::string>> rank_fields(const CheckpointIde
           {"the target quantity", target_quantity_name(s.target_quantity)},
           {"the target detectors", targets.empty() ? "all" : targets},
           {"the time limit", fmt::format("{} s", s.time_limit)}};
+}
+
+void check_run_threads(const RunSettings& settings, const Team& team) {
+  try {
+    check_threads_can_start(run_threads(settings, team));
+  } catch (const ThreadsUnavailable& e) {
+    throw UsageError(e.what());
+  }
 }
 
 SceneFile load_scene_or_usage_error(const std::string& path, const std::vector<Override>& o) {

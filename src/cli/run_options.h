@@ -48,6 +48,10 @@ CheckpointIdentity checkpoint_identity(const SceneFile& file, const std::vector<
 std::vector<std::pair<std::string, std::string>> rank_fields(const CheckpointIdentity& id,
                                                              const SimulationSettings& s);
 
+// UsageError unless the run's threads (run_threads) can start on this machine
+// (run/thread_start.h): checked while the ranks still agree on errors, before the run.
+void check_run_threads(const RunSettings& settings, const Team& team);
+
 // Loads the scene with the overrides, turning input errors into UsageError.
 SceneFile load_scene_or_usage_error(const std::string& path, const std::vector<Override>& o);
 

@@ -19,7 +19,6 @@
 #include "io/sweep_output.h"
 #include "run/progress_reporter.h"
 #include "run/runner.h"
-#include "run/thread_start.h"
 
 namespace stokeslux {
 
@@ -191,11 +190,7 @@ int sweep(const SweepArgs& a) {
     // The sweep's files may not overwrite the scene or a file it reads.
     std::vector<std::string> inputs = first->inputs;
     inputs.push_back(a.scene);
-    try {
-      check_threads_can_start(run_threads(a.options.run_settings(first->settings), team));
-    } catch (const ThreadsUnavailable& e) {
-      throw UsageError(e.what());
-    }
+    check_run_threads(a.options.run_settings(first->settings), team);
     if (team.root()) {
       check_output_names(out_dir, inputs,
                          {"table.md", "sweep.csv", "sweep.json", "sweep.png", "models.png"});

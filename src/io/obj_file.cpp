@@ -87,13 +87,10 @@ void check_obj_text(const std::string& path, long most_triangles) {
       std::error_code ec;
       if (std::filesystem::exists(mtl, ec)) {
         try {
-          check_readable(mtl, "material library");
+          check_readable(mtl, "material library", kMaxMtlBytes);
         } catch (const InputError& e) {
           throw InputError(fmt::format("{}:{}: mtllib {}", path, number, e.what()));
         }
-        if (std::filesystem::file_size(mtl, ec) > kMaxMtlBytes)
-          throw InputError(fmt::format("{}:{}: mtllib {} is larger than {} MB", path, number, mtl,
-                                       kMaxMtlBytes >> 20));
       }
     } else if (key == "f") {
       std::string corner;

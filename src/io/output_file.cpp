@@ -78,7 +78,9 @@ unsigned output_file_mode() {
   return mode;
 }
 
-void remove_stale_temporaries(const std::string& folder) {
+// Removes the temporary files and staging folders that processes of this host, no longer
+// alive, left in `folder` (once per folder and process).
+static void remove_stale_temporaries(const std::string& folder) {
   static std::mutex lock;
   static std::set<std::string> done;
   std::error_code ec;
@@ -135,9 +137,10 @@ void write_file_atomically(const std::string& path, const std::string& content) 
 }
 
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write,
-                           const std::string& shown_name) {
+                           const std::string& shown_name, bool synced) {
   const std::string& shown = shown_name.empty() ? path : shown_name;
-  const PrivateFile tmp = create_private_file(fs::path(path).parent_path().string(), shown);
+  const std::string folder = fs::path(path).parent_path().string();
+  const PrivateFile tmp = create_private_file(folder, shown);
   const auto fail = [&](int e) {
     ::unlink(tmp.path.c_str());
     throw OutputError(e ? cannot_write(shown, e) : fmt::format("{}: cannot write", shown));
@@ -158,23 +161,18 @@ void write_file_atomically(const std::string& path, const std::function<void(std
       buffer.close();
       fail(e);
     }
-    if (::fchmod(tmp.fd, static_cast<mode_t>(output_file_mode())) != 0 || !buffer.close())
+    if (::fchmod(tmp.fd, static_cast<mode_t>(output_file_mode())) != 0 ||
+        (synced && ::fsync(tmp.fd) != 0) || !buffer.close())
       fail(errno);
   }
   if (std::rename(tmp.path.c_str(), path.c_str()) != 0) fail(errno);
-}
-
-void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files) {
-  if (files.empty()) return;
-  const std::string folder = fs::path(files.front().first).parent_path().string();
-  StagedFiles staged(folder);
-  std::vector<std::string> names;
-  for (const auto& [path, content] : files) {
-    if (fs::path(path).parent_path().string() != folder)
-      throw OutputError(fmt::format("{}: cannot write: not in {}", path, folder_or_dot(folder)));
-    staged.write(fs::path(path).filename().string(), content);
+  if (!synced) return;
+  // The rename itself survives a crash only once the folder is synced.
+  const int dir = ::open(folder_or_dot(folder).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir >= 0) {
+    ::fsync(dir);
+    ::close(dir);
   }
-  staged.commit();
 }
 
 StagedFiles::StagedFiles(const std::string& final_folder) : final_(folder_or_dot(final_folder)) {

@@ -11,7 +11,6 @@
 #include <ostream>
 #include <stdexcept>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace stokeslux {
@@ -23,8 +22,9 @@ struct OutputError : std::runtime_error {
 };
 
 // A new file of a random name in `folder` (empty: the working folder), created with
-// O_CREAT | O_EXCL | O_NOFOLLOW, mode 0600. The caller owns the descriptor and the file.
-// OutputError naming `shown` (the file the user asked for) if it cannot be made.
+// O_CREAT | O_EXCL (never an existing name, so never through a link), mode 0600. The caller owns
+// the descriptor and the file. OutputError naming `shown` (the file the user asked for) if it
+// cannot be made.
 struct PrivateFile {
   int fd = -1;
   std::string path;
@@ -36,19 +36,15 @@ bool folder_takes_new_files(const std::string& folder);
 // The mode a file the user creates gets (0666 less the umask), for a temporary file that
 // becomes an output.
 unsigned output_file_mode();
-// Removes the temporary files and staging folders that processes of this host, no longer
-// alive, left in `folder` (once per folder and process).
-void remove_stale_temporaries(const std::string& folder);
 
 // Throw OutputError naming the file if it cannot be written.
 void write_file_atomically(const std::string& path, const std::string& content);
 // The content written by `write` into the stream, without holding it all in memory. Errors
-// name `shown` (default: path).
+// name `shown` (default: path). `synced`: the file is synced to disk before the rename and
+// the folder after it, so that a crash at any moment leaves the old file or the new one
+// (a checkpoint).
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write,
-                           const std::string& shown = {});
-// Several files that belong together (a sweep's tables): all are written, then published
-// together (StagedFiles); a failure leaves none of them.
-void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files);
+                           const std::string& shown = {}, bool synced = false);
 
 // A set of files that must appear together or not at all (a run's results and pictures):
 // each is written into a private staging folder beside the final one (write, or path_for

@@ -21,15 +21,26 @@ TEST(OutputFile, FilesThatBelongTogetherAreWrittenAllOrNone) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string a = (dir / "a.md").string(), b = (dir / "b.csv").string();
-  write_files_atomically({{a, "A"}, {b, "B"}});
+  {
+    StagedFiles staged(dir.string());
+    staged.write("a.md", "A");
+    staged.write("b.csv", "B");
+    staged.commit();
+  }
   std::ifstream in(b);
   std::string text;
   std::getline(in, text);
   EXPECT_EQ(text, "B");
   EXPECT_TRUE(fs::exists(a));
   // The second cannot be written: the first is not written either, and no temporary stays.
-  const std::string c = (dir / "c.md").string(), bad = (dir / "missing" / "d.csv").string();
-  EXPECT_THROW(write_files_atomically({{c, "C"}, {bad, "D"}}), OutputError);
+  const std::string c = (dir / "c.md").string();
+  const auto both = [&] {
+    StagedFiles staged(dir.string());
+    staged.write("c.md", "C");
+    staged.write("d.csv", [](std::ostream& out) { out.setstate(std::ios::badbit); });
+    staged.commit();
+  };
+  EXPECT_THROW(both(), OutputError);
   EXPECT_FALSE(fs::exists(c));
   std::size_t files = 0;
   for (const auto& e : fs::directory_iterator(dir))

@@ -156,6 +156,18 @@ TEST(SceneFile, MaterialsFromTheMtlFile) {
   std::filesystem::remove_all(dir);
 }
 
+// The message of the InputError that f() throws (a failure, and "", if it throws none).
+template <class F>
+std::string input_error(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no error";
+  return "";
+}
+
 // The triangle limit is the scene's, over all its meshes, and counts what faces make; a file
 // of one endless line (a sparse gigabyte of NULs) is refused at its first megabyte.
 TEST(SceneFile, MeshLimitsCountTrianglesOfAllMeshesAndRefuseEndlessLines) {
@@ -168,39 +180,28 @@ TEST(SceneFile, MeshLimitsCountTrianglesOfAllMeshesAndRefuseEndlessLines) {
     return 0;
   };
   EXPECT_EQ(read_obj((dir / "quads.obj").string(), {}, material, 6).triangles.size(), 6u);
-  try {
-    read_obj((dir / "quads.obj").string(), {}, material, 5);
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(
-                  "quads.obj:7: more than 5 triangles (the limit, over all the scene's meshes)"),
-              std::string::npos)
-        << e.what();
-  }
+  const std::string over =
+      input_error([&] { read_obj((dir / "quads.obj").string(), {}, material, 5); });
+  EXPECT_NE(
+      over.find("quads.obj:7: more than 5 triangles (the limit, over all the scene's meshes)"),
+      std::string::npos)
+      << over;
   const fs::path sparse = dir / "sparse.obj";
   std::ofstream(sparse).close();
   fs::resize_file(sparse, std::uintmax_t(1) << 30);
-  try {
-    read_obj(sparse.string(), {}, material);
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("sparse.obj:1: a line longer than 1048576 bytes"),
-              std::string::npos)
-        << e.what();
-  }
+  const std::string endless = input_error([&] { read_obj(sparse.string(), {}, material); });
+  EXPECT_NE(endless.find("sparse.obj:1: a line longer than 1048576 bytes"), std::string::npos)
+      << endless;
   fs::remove_all(dir);
 }
 
 // A text read again (a sweep's next value) is checked once, but its errors still name the
 // line and column: 2:21 is specular_fraction in `wall`, which `lambert` does not know.
 TEST(SceneFile, ATextReadAgainKeepsItsLinesAndColumns) {
-  std::string first, again;
-  for (std::string* message : {&first, &again})
-    try {
-      load_scene_text(kGood, "good.yaml", {{"materials.wall.type", "lambert"}});
-    } catch (const InputError& e) {
-      *message = e.what();
-    }
+  const auto load = [] {
+    load_scene_text(kGood, "good.yaml", {{"materials.wall.type", "lambert"}});
+  };
+  const std::string first = input_error(load), again = input_error(load);
   EXPECT_NE(first.find("good.yaml:2:21"), std::string::npos) << first;
   EXPECT_EQ(first, again);
 }
@@ -216,25 +217,15 @@ TEST(SceneFile, FilesReadWholeAreRefusedByTheirSizeFirst) {
     std::ofstream(p).close();
     fs::resize_file(p, std::uintmax_t(300) << 20);
   }
-  try {
-    load_scene_file(scene.string());
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("300 MB, more than the 256 MB a scene file may have"),
-              std::string::npos)
-        << e.what();
-  }
+  const std::string big = input_error([&] { load_scene_file(scene.string()); });
+  EXPECT_NE(big.find("300 MB, more than the 256 MB a scene file may have"), std::string::npos)
+      << big;
   std::ofstream(dir / "room.yaml") << "lights: [{type: luminaire, file: big.ies, position: [0, 0, "
                                       "1]}]\ndetectors: [{name: p, position: [0, 0, 0], normal: "
                                       "[0, 0, 1]}]\n";
-  try {
-    load_scene_file((dir / "room.yaml").string());
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("more than the 64 MB a photometric file may have"),
-              std::string::npos)
-        << e.what();
-  }
+  const std::string table = input_error([&] { load_scene_file((dir / "room.yaml").string()); });
+  EXPECT_NE(table.find("more than the 64 MB a photometric file may have"), std::string::npos)
+      << table;
   fs::remove_all(dir);
 }
 

@@ -1,9 +1,5 @@
 #include "run/checkpoint.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
@@ -27,16 +23,6 @@ constexpr std::uint32_t kFormat = 1;
 constexpr std::uint32_t kByteOrder = 0x01020304;
 constexpr std::size_t kMostHeaderText = 256;
 
-void write_all(int fd, const std::uint8_t* p, std::size_t n, const std::string& path) {
-  while (n > 0) {
-    const ssize_t w = ::write(fd, p, n);
-    if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) throw OutputError(fmt::format("{}: cannot write: {}", path, std::strerror(errno)));
-    p += w;
-    n -= static_cast<std::size_t>(w);
-  }
-}
-
 }  // namespace
 
 std::string program_version() {
@@ -58,35 +44,16 @@ void write_checkpoint(const std::string& path, const CheckpointIdentity& id,
   head.put<std::uint64_t>(payload.bytes().size());
   head.put(Fnv1a().add(payload.bytes().data(), payload.bytes().size()).value());
 
-  // A new file of a random name (never one planted, nor through a link), renamed over the
-  // checkpoint once whole and synced.
-  const PrivateFile tmp =
-      create_private_file(std::filesystem::path(path).parent_path().string(), path);
-  const int fd = tmp.fd;
-  try {
-    write_all(fd, head.bytes().data(), head.bytes().size(), path);
-    write_all(fd, payload.bytes().data(), payload.bytes().size(), path);
-    if (::fchmod(fd, static_cast<mode_t>(output_file_mode())) != 0 || ::fsync(fd) != 0)
-      throw OutputError(fmt::format("{}: cannot write: {}", path, std::strerror(errno)));
-  } catch (...) {
-    ::close(fd);
-    ::unlink(tmp.path.c_str());
-    throw;
-  }
-  ::close(fd);
-  if (std::rename(tmp.path.c_str(), path.c_str()) != 0) {
-    const int e = errno;
-    ::unlink(tmp.path.c_str());
-    throw OutputError(fmt::format("{}: cannot write: {}", path, std::strerror(e)));
-  }
-  // The rename itself survives a crash only once the folder is synced.
-  std::filesystem::path folder = std::filesystem::path(path).parent_path();
-  if (folder.empty()) folder = std::filesystem::path(".");
-  const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dir >= 0) {
-    ::fsync(dir);
-    ::close(dir);
-  }
+  // Whole or not at all, synced: a kill at any moment leaves the last whole checkpoint.
+  write_file_atomically(
+      path,
+      [&](std::ostream& out) {
+        out.write(reinterpret_cast<const char*>(head.bytes().data()),
+                  static_cast<std::streamsize>(head.bytes().size()));
+        out.write(reinterpret_cast<const char*>(payload.bytes().data()),
+                  static_cast<std::streamsize>(payload.bytes().size()));
+      },
+      path, /*synced=*/true);
 }
 
 void read_checkpoint(const std::string& path, const CheckpointIdentity& id, RunState& state) {

@@ -1,5 +1,6 @@
 #include "run/thread_start.h"
 
+#include <atomic>
 #include <condition_variable>
 #include <mutex>
 #include <system_error>
@@ -11,6 +12,10 @@
 namespace stokeslux {
 
 void check_threads_can_start(int n) {
+  // A number that started once starts again (a sweep's runs, a camera after the histories):
+  // only a larger one is tried.
+  static std::atomic<int> known_to_start{1};
+  if (n <= known_to_start.load()) return;
   std::mutex lock;
   std::condition_variable released;
   bool go = false;
@@ -36,11 +41,16 @@ void check_threads_can_start(int n) {
   const int could = static_cast<int>(started.size()) + 1;
   for (std::thread& t : started)
     t.join();
-  if (!why.empty())
-    throw ThreadsUnavailable(fmt::format(
-        "{} worker threads cannot start here: only {} can ({}: the address-space or process "
-        "limits allow no more); ask for fewer (--threads)",
-        n, could, why));
+  if (why.empty()) {
+    for (int known = known_to_start.load();
+         n > known && !known_to_start.compare_exchange_weak(known, n);) {
+    }
+    return;
+  }
+  throw ThreadsUnavailable(fmt::format(
+      "{} worker threads cannot start here: only {} can ({}: the address-space or process "
+      "limits allow no more); ask for fewer (--threads)",
+      n, could, why));
 }
 
 }  // namespace stokeslux

@@ -14,7 +14,8 @@ struct ThreadsUnavailable : std::runtime_error {
 };
 
 // Throws ThreadsUnavailable (naming how many could start, and why not more) unless `n`
-// threads (this one and n - 1 more) can run at once.
+// threads (this one and n - 1 more) can run at once. Tried once per process for the
+// largest number that started.
 void check_threads_can_start(int n);
 
 }  // namespace stokeslux

@@ -249,16 +249,14 @@ void Scene::build() {
   if (!mirror_tree.prepare_points(fixed, 1000000, bounded ? &lo : nullptr, bounded ? &hi : nullptr))
     mirror_point_slot.assign(lights.size(), -1);
   bound_lights_at_infinity();
+  prepare_light_selection();  // once every flux is known (the lights at infinity's above)
 }
 
 void Scene::bound_lights_at_infinity() {
   infinite_lights.clear();
   for (std::size_t i = 0; i < lights.size(); ++i)
     if (lights[i].at_infinity()) infinite_lights.push_back(static_cast<int>(i));
-  if (infinite_lights.empty()) {
-    prepare_light_selection();  // once every flux is known
-    return;
-  }
+  if (infinite_lights.empty()) return;
   // The bounding sphere: the centre of the box of everything, the farthest point's distance.
   // Everything: the surfaces, the detectors with their discs (the direct estimator's paths
   // cross them) and the point-like lights.
@@ -283,7 +281,6 @@ void Scene::bound_lights_at_infinity() {
   bound_radius = std::max(1e-3, r * (1 + 1e-6) + 1e-6);
   for (int i : infinite_lights)
     lights[i].flux = std::numbers::pi * bound_radius * bound_radius * lights[i].radiance_integral();
-  prepare_light_selection();
 }
 
 double Scene::mirror_distance(const MirrorPlane& f, const Ray& ray, double t_max,

@@ -73,9 +73,6 @@ Sky::Sky(const SkySettings& s) : s_(s) {
     for (auto it = shapes.begin(); it != shapes.end();)
       it = it->second.expired() ? shapes.erase(it) : std::next(it);
   }
-  integral_ = shape_->integral;
-  horizontal_ = shape_->horizontal;
-  table_ = &shape_->table;
 }
 
 std::shared_ptr<const Sky::Shape> Sky::make_shape() const {
@@ -146,7 +143,7 @@ Stokes Sky::stokes(const Vec3& w, double amount) const {
 
 Vec3 Sky::sample(double u1, double u2, double& pdf) const {
   double x, y, p;
-  table_->sample(u1, u2, x, y, p);
+  shape_->table.sample(u1, u2, x, y, p);
   pdf = p / (2 * kPi);  // the square's unit area spans 2 pi sr
   return direction(x, y);
 }
@@ -156,7 +153,7 @@ double Sky::pdf(const Vec3& w) const {
   if (!(cz > 0)) return 0;
   double phi = std::atan2(dot(w, north_), dot(w, east_));
   if (phi < 0) phi += 2 * kPi;
-  return table_->pdf(phi / (2 * kPi), cz) / (2 * kPi);
+  return shape_->table.pdf(phi / (2 * kPi), cz) / (2 * kPi);
 }
 
 }  // namespace stokeslux

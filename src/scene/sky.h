@@ -60,9 +60,9 @@ class Sky {
   // Integrals over the upper hemisphere, per unit zenith luminance, by quadrature:
   // integral of L / L_z dw (the flux per unit area across a plane the light crosses
   // along every direction) and of L / L_z cos Z dw (horizontal illuminance / L_z).
-  double relative_integral() const { return integral_; }
-  double relative_horizontal_illuminance() const { return horizontal_; }
-  double horizontal_illuminance() const { return s_.zenith_luminance * horizontal_; }
+  double relative_integral() const { return shape_->integral; }
+  double relative_horizontal_illuminance() const { return shape_->horizontal; }
+  double horizontal_illuminance() const { return s_.zenith_luminance * shape_->horizontal; }
 
   // A direction towards the sky drawn from a table of the luminance (equal solid-angle
   // cells), and its density per steradian; pdf(w) for any w (0 below the horizon).
@@ -85,8 +85,6 @@ class Sky {
     double integral = 0, horizontal = 0;
   };
   std::shared_ptr<const Shape> shape_;
-  double integral_ = 0, horizontal_ = 0;
-  const Distribution2D* table_ = nullptr;
   std::shared_ptr<const Shape> make_shape() const;
 };
 

@@ -26,15 +26,8 @@ void BackwardWalker::walk(WalkStateT<I> s, Rng& rng, WalkScore& score,
       const OpeningHit seen = hit_opening(
           scene_, s.origin, s.dir, hit.found() ? hit.t : std::numeric_limits<double>::infinity());
       if (seen.light >= 0) {
-        const Light& light = scene_.lights[seen.light];
-        const double l = opening_luminance(light, -s.dir);
-        const double pol = pol_on ? score.add_reading(s.pol, light.emitted(-s.dir, l), 1.0) : 0;
-        const double scalar = scalar_on ? s.scalar * l : 0;
-        score.scalar += scalar;
-        score.reweighted += scalar * s.reweight;
-        score.credit(seen.light, pol_on ? pol : scalar);
-        ++counters.contributions;
-        if (s.from_detector) score.direct += pol_on ? pol : scalar;
+        add_seen_light(s, seen.light, opening_luminance(scene_.lights[seen.light], -s.dir), 1.0,
+                       score, counters);
         log_path_event("saw a luminous opening (camera walk)", s.origin + seen.t * s.dir);
         return;
       }
@@ -58,14 +51,7 @@ void BackwardWalker::walk(WalkStateT<I> s, Rng& rng, WalkScore& score,
       const double r = s.travelled + hit.t;
       const double pdf_light = scene_.light_pdf_area(hit.light) * r * r / cos_light;
       const double w = s.delta ? 1.0 : mis_weight(s.pdf, pdf_light);
-      const double pol =
-          pol_on ? score.add_reading(s.pol, light.emitted(-s.dir, light.radiance()), w) : 0;
-      const double scalar = scalar_on ? s.scalar * light.radiance() * w : 0;
-      score.scalar += scalar;
-      score.reweighted += scalar * s.reweight;
-      score.credit(hit.light, pol_on ? pol : scalar);
-      ++counters.contributions;
-      if (s.from_detector) score.direct += pol_on ? pol : scalar;
+      add_seen_light(s, hit.light, light.radiance(), w, score, counters);
     }
     if (scene_.absorbs(hit)) {
       log_path_event("absorbed (detector walk)", hit.point, hit.primitive, hit.material);
@@ -128,6 +114,20 @@ void BackwardWalker::walk(WalkStateT<I> s, Rng& rng, WalkScore& score,
     }
   }
   ++counters.truncated;
+}
+
+template <class I>
+void BackwardWalker::add_seen_light(const WalkStateT<I>& s, int light, double radiance, double w,
+                                    WalkScore& score, PathCounters& counters) const {
+  const bool pol_on = options_.polarized, scalar_on = options_.scalar;
+  const double pol =
+      pol_on ? score.add_reading(s.pol, scene_.lights[light].emitted(-s.dir, radiance), w) : 0;
+  const double scalar = scalar_on ? s.scalar * radiance * w : 0;
+  score.scalar += scalar;
+  score.reweighted += scalar * s.reweight;
+  score.credit(light, pol_on ? pol : scalar);
+  ++counters.contributions;
+  if (s.from_detector) score.direct += pol_on ? pol : scalar;
 }
 
 template <class I>

@@ -164,6 +164,12 @@ class BackwardWalker {
     int light = -1;
     double pdf_area = 0;  // area lights: the density of the sampled point
   };
+  // What the walk's state s adds, seeing light `light` along -s.dir with `radiance` and
+  // the MIS weight w (an area light hit, a luminous opening seen): credited to the light,
+  // and direct light on the detector's first segment.
+  template <class I>
+  void add_seen_light(const WalkStateT<I>& s, int light, double radiance, double w,
+                      WalkScore& score, PathCounters& counters) const;
   // A pinhole's walk: from `origin` along `dir` with `importance`, the direction a delta;
   // a camera's sees luminous openings.
   template <class I>
