@@ -137,6 +137,10 @@ class SceneBuilder {
     for (Light& l : out.scene.lights)
       if (!l.at_infinity()) l.flux *= out.settings.maintenance_factor;
     out.scene.build();
+    if (!out.scene.openings.empty() && out.scene.infinite_lights.empty())
+      warnings_.push_back(
+          "the openings (surfaces with portal: true and no material) serve only a sky or the "
+          "sun, and the scene has neither: they do nothing");
     leave_out_blocked_grid_points(out.scene, root["detectors"]);
     // Only a set sun can leave a scene without light (every other light has a flux > 0).
     if (!(out.scene.total_flux() > 0))
@@ -434,6 +438,17 @@ class SceneBuilder {
     return r_.in_range(n, path, kMinSize, kMaxCoordinate);
   }
 
+  // A surface's `portal` (scene/portals.h): -1 absent (a thin sheet is one), 0 false, 1 true.
+  signed char portal_flag(const YAML::Node& s, const std::string& path) const {
+    if (!s["portal"]) return -1;
+    return static_cast<signed char>(
+        r_.choice(s["portal"], join(path, "portal"), {"false", "true"}));
+  }
+  // A rect or disc with `portal: true` and no material is an opening: a portal, no surface.
+  static bool opening(const YAML::Node& s, signed char portal) {
+    return portal == 1 && !s["material"];
+  }
+
   void surfaces(const YAML::Node& node, Scene& scene) {
     r_.sequence(node, "surfaces");
     if (node.size() > kMaxSurfaces)
@@ -467,22 +482,36 @@ class SceneBuilder {
           break;
         }
         case 1: {
-          r_.check_map(s, path, {"type", "center", "u", "v", "material"});
+          r_.check_map(s, path, {"type", "center", "u", "v", "material", "portal"});
           const Vec3 c = point(s, path, "center"), u = point(s, path, "u"), v = point(s, path, "v");
           check_rect_axes(s, path, u, v);
-          const int mat = material_ref(s, path);
-          check_sheet_axis(mat, cross(u, v), path);
-          scene.primitives.push_back(make_rect(c, u, v, mat, true));
+          const signed char portal = portal_flag(s, path);
+          Primitive body = make_rect(c, u, v, -1, true);
+          if (opening(s, portal)) {
+            scene.openings.push_back(
+                Portal::rect(c, body.u_axis, body.v_axis, body.half_u, body.half_v));
+            continue;
+          }
+          body.material = material_ref(s, path);
+          body.portal = portal;
+          check_sheet_axis(body.material, cross(u, v), path);
+          scene.primitives.push_back(body);
           break;
         }
         case 2: {
-          r_.check_map(s, path, {"type", "center", "normal", "radius", "material"});
+          r_.check_map(s, path, {"type", "center", "normal", "radius", "material", "portal"});
           const Vec3 c = point(s, path, "center");
           const Vec3 n = r_.direction(r_.require(s, path, "normal"), join(path, "normal"));
           const double radius = size(r_.require(s, path, "radius"), join(path, "radius"));
+          const signed char portal = portal_flag(s, path);
+          if (opening(s, portal)) {
+            scene.openings.push_back(Portal::disc(c, n, radius));
+            continue;
+          }
           const int mat = material_ref(s, path);
           check_sheet_axis(mat, n, path);
           scene.primitives.push_back(make_disc(c, n, radius, mat));
+          scene.primitives.back().portal = portal;
           break;
         }
         default: {
@@ -525,9 +554,9 @@ class SceneBuilder {
 
   // {type: mesh, file, material | materials: {NAME: material} + default_material, transform}
   void mesh(const YAML::Node& s, const std::string& path, Scene& scene) {
-    r_.check_map(
-        s, path,
-        {"type", "file", "material", "materials", "default_material", "transform", "facing"});
+    r_.check_map(s, path,
+                 {"type", "file", "material", "materials", "default_material", "transform",
+                  "facing", "portal"});
     const YAML::Node file = r_.require(s, path, "file");
     const std::string full = (base_dir_ / r_.string(file, join(path, "file"))).string();
     inputs_.push_back(full);
@@ -604,6 +633,7 @@ class SceneBuilder {
                       "leave the scene (the run counts the rays that do)",
                       full, open));
     triangles_ += static_cast<long>(mesh.triangles.size());
+    mesh.portal = portal_flag(s, path);
     scene.meshes.push_back(std::move(mesh));
   }
 

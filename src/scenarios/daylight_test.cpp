@@ -201,15 +201,69 @@ double corner_factor(double a, double b, double h) {
   return (x / sx * std::atan(y / sx) + y / sy * std::atan(x / sy)) / (2 * kPi);
 }
 
+// The opening of box_with_opening(a, b, false) declared as a portal (scene/portals.h).
+std::string opening_portal(double a, double b) {
+  return fmt::format(
+      "  - {{type: rect, center: [1, 1, 1], u: [0, {}, 0], v: [{}, 0, 0], portal: true}}\n", b / 2,
+      a / 2);
+}
+
+std::string with_surfaces(std::string text, const std::string& more) {
+  return replaced(text, "lights:\n", more + "lights:\n");
+}
+
 TEST(Daylight, AnOpeningInABlackBoxGivesItsConfigurationFactor) {
+  // Without a portal (histories start on the whole bounding disc, next-event estimation
+  // draws from the whole sky) and with the opening declared one.
   const double a = 0.8, b = 0.5;
   const double expected = 1000 * kPi * 4 * corner_factor(a / 2, b / 2, 1);
-  const SceneFile f = load_scene_text(box_with_opening(a, b, false), "opening");
+  const SceneFile plain = load_scene_text(box_with_opening(a, b, false), "opening");
+  const SceneFile portal =
+      load_scene_text(with_surfaces(box_with_opening(a, b, false), opening_portal(a, b)), "portal");
+  ASSERT_TRUE(plain.scene.portals.empty());
+  ASSERT_EQ(portal.scene.portals.portals().size(), 1u);
   for (EstimatorKind k : kEstimators) {
-    const DetectorResult d = run(f, k, 20000).detectors[0];
-    EXPECT_NEAR(d.pol.mean, expected, 4 * d.pol.err) << estimator_name(k);
-    EXPECT_NEAR(d.pol.mean, expected, 0.05 * expected) << estimator_name(k);
-    EXPECT_EQ(d.diff.mean, 0) << estimator_name(k);  // unpolarized sky, nothing in the way
+    const DetectorResult d = run(plain, k, 20000).detectors[0];
+    const DetectorResult p = run(portal, k, 20000).detectors[0];
+    for (const DetectorResult* r : {&d, &p}) {
+      const std::string what =
+          std::string(estimator_name(k)) + (r == &p ? " with the portal" : " without");
+      EXPECT_NEAR(r->pol.mean, expected, 4 * r->pol.err) << what;
+      EXPECT_NEAR(r->pol.mean, expected, 0.05 * expected) << what;
+      EXPECT_EQ(r->diff.mean, 0) << what;  // unpolarized sky, nothing in the way
+    }
+    // The point of portals: the opening sees 7 % of the sky's weight, and every sample
+    // (but the portal-blind tenth) now goes through it.
+    EXPECT_LT(p.pol.err, 0.5 * d.pol.err) << estimator_name(k);
+  }
+}
+
+TEST(Daylight, AMisplacedPortalBiasesNothing) {
+  // Portals that let no light in (one on the floor, an opening in the middle of a black
+  // wall) and a detector outside on the roof, which sees the whole sky (E = pi L): the
+  // mixture with the portal-blind samples keeps every estimate right.
+  const double a = 0.8, b = 0.5;
+  const double expected = 1000 * kPi * 4 * corner_factor(a / 2, b / 2, 1);
+  std::string text = box_with_opening(
+      a, b, false, "  - {name: roof, position: [0.3, 0.3, 1.001], normal: [0, 0, 1]}\n");
+  text = with_surfaces(
+      text,
+      "  - {type: rect, center: [1, 1, 0.001], u: [0.3, 0, 0], v: [0, 0.3, 0], portal: true}\n"
+      "  - {type: rect, center: [0, 1, 0.5], u: [0, 0.2, 0], v: [0, 0, 0.2], portal: true}\n");
+  const SceneFile f = load_scene_text(text, "misplaced");
+  ASSERT_EQ(f.scene.portals.portals().size(), 2u);
+  for (EstimatorKind k : kEstimators) {
+    // Portals in the wrong place cost precision: only the portal-blind tenth of the samples
+    // finds the opening (the error is sqrt(10) times that without portals): more
+    // histories, and a wider sanity bound.
+    const RunResult r = run(f, k, 80000);
+    const DetectorResult& below = r.detectors[0];
+    const DetectorResult& roof = r.detectors[1];
+    EXPECT_NEAR(below.pol.mean, expected, 4 * below.pol.err) << estimator_name(k);
+    EXPECT_NEAR(below.pol.mean, expected, 0.25 * expected) << estimator_name(k);
+    if (k == EstimatorKind::direct) continue;  // its detectors have area: half of it overhangs
+    EXPECT_NEAR(roof.pol.mean, kPi * 1000, 4 * roof.pol.err) << estimator_name(k);
+    EXPECT_NEAR(roof.pol.mean, kPi * 1000, 0.05 * kPi * 1000) << estimator_name(k);
   }
 }
 
@@ -240,14 +294,23 @@ TEST(Daylight, APaneInTheOpeningPassesItsAngularTransmittance) {
   // An unpolarized sky through one pane: a polarization-blind program (its pane the M00 of
   // the pane's Mueller matrix, as Radiance's glass) computes the same, and dE is round-off.
   ASSERT_EQ(pol, scalar);
+  // The pane is a portal unless it says no (scene/portals.h): both give the integral.
   const SceneFile f = load_scene_text(box_with_opening(a, b, true), "pane");
-  for (EstimatorKind k : kEstimators) {
-    const DetectorResult d = run(f, k, 20000).detectors[0];
-    EXPECT_NEAR(d.pol.mean, pol, 4 * d.pol.err) << estimator_name(k);
-    EXPECT_NEAR(d.scalar.mean, scalar, 4 * d.scalar.err) << estimator_name(k);
-    EXPECT_NEAR(d.diff.mean, 0, 1e-9 * pol) << estimator_name(k);
-    EXPECT_NEAR(d.pol.mean, pol, 0.05 * pol) << estimator_name(k);
-  }
+  const SceneFile no = load_scene_text(
+      replaced(box_with_opening(a, b, true), "material: pane}", "material: pane, portal: false}"),
+      "pane without portal");
+  ASSERT_EQ(f.scene.portals.portals().size(), 1u);
+  ASSERT_TRUE(no.scene.portals.empty());
+  for (EstimatorKind k : kEstimators)
+    for (const SceneFile* s : {&f, &no}) {
+      const std::string what =
+          std::string(estimator_name(k)) + (s == &f ? " with the portal" : " without");
+      const DetectorResult d = run(*s, k, 20000).detectors[0];
+      EXPECT_NEAR(d.pol.mean, pol, 4 * d.pol.err) << what;
+      EXPECT_NEAR(d.scalar.mean, scalar, 4 * d.scalar.err) << what;
+      EXPECT_NEAR(d.diff.mean, 0, 1e-9 * pol) << what;
+      EXPECT_NEAR(d.pol.mean, pol, 0.05 * pol) << what;
+    }
 }
 
 TEST(Daylight, GridsUnderASkyAloneReportTheirDaylightFactors) {
@@ -297,8 +360,11 @@ TEST(Daylight, GridsUnderASkyAloneReportTheirDaylightFactors) {
 
 TEST(Daylight, APolarizedSkyAndTheSunThroughAPaneAgreeAcrossEstimators) {
   // The box's opening glazed, a clear sky (polarized) and the sun high in the south-east:
-  // the forward paths from the sky's disc, the local estimate's and the walks' connections,
-  // and the walks leaving through the pane must all count the same light.
+  // the forward paths from the sky's disc or through the pane (a portal), the local
+  // estimate's and the walks' connections, and the walks leaving through the pane must all
+  // count the same light. The local estimate alone misses what the pane reflects back into
+  // the box (it cannot connect through a mirror: 3 % under the opening); `complete` adds
+  // it, and its local part is the local estimate's own.
   std::string text = box_with_opening(1.2, 1.0, true,
                                       "  - {name: wall, position: [0, 1, 0.5], normal: [1, 0, 0]}\n"
                                       "  - {name: corner, position: [1.8, 1.8, 0], normal: [0, 0, "
@@ -313,8 +379,13 @@ TEST(Daylight, APolarizedSkyAndTheSunThroughAPaneAgreeAcrossEstimators) {
   const RunResult local = run(f, EstimatorKind::local, 40000);
   const RunResult complete = run(f, EstimatorKind::complete, 40000);
   const RunResult backward = run(f, EstimatorKind::backward, 40000);
-  expect_agreement(local, backward, "local and backward");
   expect_agreement(complete, backward, "complete and backward");
+  ASSERT_TRUE(complete.has_local_part);
+  for (std::size_t i = 0; i < local.detectors.size(); ++i) {
+    const DetectorResult& d = complete.detectors[i];
+    EXPECT_NEAR(local.detectors[i].pol.mean, d.local_pol.mean, 1e-9 * d.local_pol.mean) << i;
+    EXPECT_LT(d.local_pol.mean, d.pol.mean) << i;  // the pane's reflection, which it misses
+  }
   // The sky's polarization shows: dE is resolved at the detector under the opening.
   const Estimate& diff = backward.detectors[0].diff;
   EXPECT_GT(std::fabs(diff.mean), 4 * diff.err);

@@ -16,6 +16,8 @@ struct TriangleMesh {
   std::vector<std::array<unsigned, 3>> triangles;
   std::vector<int> materials;  // per triangle, index into Scene::materials
   std::vector<Vec3> normals;   // per triangle, unit
+  // Its triangles as portals (scene/portals.h): -1 those of thin sheets, 0 none, 1 all.
+  signed char portal = -1;
 
   // Edges used by exactly one triangle (vertices welded by position): a closed room has
   // none; a room with open edges may leak light (the run counts the rays that leave the

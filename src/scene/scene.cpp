@@ -100,6 +100,57 @@ Vec3 Scene::infinite_emission_point(const Vec3& d, double u1, double u2) const {
   return bound_center - bound_radius * d + bound_radius * (x * a + y * b);
 }
 
+void Scene::aim_through_portals(LightPoint& lp, const Vec3& x, double u1, double u2, double u3,
+                                double u4) const {
+  double pdf;
+  const Light& l = lights[lp.light];
+  lp.dir = portals.aim(l, x, lp.dir, u1, u2, u3, u4, pdf);
+  lp.pdf_dir = light_choice(lp.light) * pdf;
+}
+
+Vec3 Scene::infinite_start(const Vec3& d, double u1, double u2, double u3, double u4,
+                           double& weight) const {
+  weight = 1;
+  if (portals.empty()) return infinite_emission_point(d, u1, u2);
+  // The line's density per unit area of the disc: 1 / (pi R^2) from the disc, n / S
+  // through the portals (n of them crossed, S their area projected along d).
+  const double disc = std::numbers::pi * bound_radius * bound_radius;
+  const double s = portals.projected_area(d);
+  const double q = s > 0 ? kPortalFraction : 0.0;
+  Vec3 p, through;
+  if (u3 < q && portals.sample_line(d, u4, u1, u2, through))
+    p = through + (dot(bound_center - through, d) - bound_radius) * d;  // on the disc's plane
+  else
+    p = infinite_emission_point(d, u1, u2);
+  const int n = q > 0 ? portals.crossings(p, d) : 0;
+  weight = 1 / (q * n * disc / s + (1 - q));
+  return p;
+}
+
+void Scene::prepare_portals() {
+  portals.clear();
+  if (infinite_lights.empty()) return;
+  std::vector<Portal> candidates = openings;
+  const auto sheet = [&](int material) { return material >= 0 && materials[material].has_null(); };
+  for (const Primitive& p : primitives) {
+    if (p.light >= 0 || !p.planar()) continue;
+    if (p.portal == 0 || (p.portal < 0 && !sheet(p.material))) continue;
+    candidates.push_back(p.kind == ShapeKind::rect
+                             ? Portal::rect(p.center, p.u_axis, p.v_axis, p.half_u, p.half_v)
+                             : Portal::disc(p.center, p.normal, p.radius));
+  }
+  for (const TriangleMesh& m : meshes) {
+    if (m.portal == 0) continue;
+    for (std::size_t t = 0; t < m.triangles.size(); ++t)
+      if (m.portal > 0 || sheet(m.materials[t])) {
+        const auto& tri = m.triangles[t];
+        candidates.push_back(
+            Portal::triangle(m.vertices[tri[0]], m.vertices[tri[1]], m.vertices[tri[2]]));
+      }
+  }
+  portals.assign(std::move(candidates));
+}
+
 double Scene::area_flux() const {
   if (light_sums.size() == lights.size())
     return area_light_sums.empty() ? 0.0 : area_light_sums.back();
@@ -249,6 +300,7 @@ void Scene::build() {
   if (!mirror_tree.prepare_points(fixed, 1000000, bounded ? &lo : nullptr, bounded ? &hi : nullptr))
     mirror_point_slot.assign(lights.size(), -1);
   bound_lights_at_infinity();
+  prepare_portals();
   prepare_light_selection();  // once every flux is known (the lights at infinity's above)
 }
 
@@ -266,6 +318,8 @@ void Scene::bound_lights_at_infinity() {
       visit(d.position, d.radius);
     for (const Light& l : lights)
       if (l.point_like()) visit(l.center, 0.0);
+    for (const Portal& p : openings)  // a line through a portal starts outside the sphere
+      visit(p.center, p.reach());
   };
   Vec3 lo{kInfinity, kInfinity, kInfinity}, hi = -lo;
   each_ball([&](const Vec3& p, double r) {

@@ -17,6 +17,7 @@
 #include "scene/mesh_accelerator.h"
 #include "scene/mirror_plane.h"
 #include "scene/mirror_tree.h"
+#include "scene/portals.h"
 #include "scene/reweighted_model.h"
 #include "scene/segment_transmission.h"
 #include "scene/shapes.h"
@@ -83,6 +84,10 @@ struct Scene {
   // The point-like lights with a luminous opening, which cameras see (build();
   // scene/luminous_openings.h).
   std::vector<int> opening_lights;
+  // Windows as portals for the lights at infinity (scene/portals.h): the openings the scene
+  // declares (no surface), and the portals build() chooses among them and the thin sheets.
+  std::vector<Portal> openings;
+  PortalSet portals;
 
   // Distance along `ray` to mirror plane f within (0, t_max) where the plane's surface is
   // (inside its rect or disc, or in one of its triangles), kInfinity if none; `primitive`
@@ -112,9 +117,16 @@ struct Scene {
   double light_choice(int i) const { return lights[i].flux / total_flux(); }
   // Light i at infinity: the density per steradian with which sample_light_point() picks
   // it and then direction w (towards it).
-  double infinite_pdf(int i, const Vec3& w) const {
-    return light_choice(i) * lights[i].pdf_incoming(w);
+  // With portals (a sky), the density depends on the point x the direction leaves.
+  double infinite_pdf(int i, const Vec3& x, const Vec3& w) const {
+    const Light& l = lights[i];
+    return light_choice(i) * (portals.serve_from(l) ? portals.pdf(l, x, w) : l.pdf_incoming(w));
   }
+  // Next-event estimation of a light at infinity from x where the portals serve it
+  // (portals.serve_from): lp (from sample_light_point(), with u1, u2) aimed through them
+  // or kept, by u3 and u4 (scene/portals.h), with its mixture density.
+  void aim_through_portals(LightPoint& lp, const Vec3& x, double u1, double u2, double u3,
+                           double u4) const;
   // A point far along unit direction w from x, beyond every surface (a shadow ray's end).
   Vec3 far_point(const Vec3& x, const Vec3& w) const {
     return x + (2 * bound_radius + length(x - bound_center) + 1) * w;
@@ -122,6 +134,13 @@ struct Scene {
   // Where a history from a light at infinity starts, travelling along unit d: a uniform
   // point of the bounding sphere's disc facing the light (area pi R^2), outside the sphere.
   Vec3 infinite_emission_point(const Vec3& d, double u1, double u2) const;
+  // The same with portals (scene/portals.h): u3 chooses a line through a portal or the
+  // disc's; `weight` receives the factor on the history's flux (the disc's density over
+  // the mixture's), 1 without portals.
+  Vec3 infinite_start(const Vec3& d, double u1, double u2, double u3, double u4,
+                      double& weight) const;
+  // Chooses the portals among the openings and the thin sheets (in build()).
+  void prepare_portals();
   // The flux of the area lights alone, and a point on one of them chosen in proportion to
   // it (pdf_area per square metre, the choice included): the mirror-image connections'
   // own light sampling.

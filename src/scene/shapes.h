@@ -22,6 +22,9 @@ struct Primitive {
   bool two_sided = true;
   int material = -1;  // index into Scene::materials; -1 absorbs everything (black)
   int light = -1;     // index into Scene::lights when this primitive is an emitter's body
+  // As a portal for the lights at infinity (scene/portals.h): -1 if it is a thin sheet,
+  // 0 never, 1 always (the scene file's `portal`).
+  signed char portal = -1;
 
   bool planar() const { return kind != ShapeKind::sphere; }
 };

@@ -217,10 +217,14 @@ void BackwardWalker::connect_to_sampled_light(const Vec3& x, int primitive, cons
                                               PathCounters& counters, bool area_only) const {
   const auto [u1, u2] = draw2(rng);  // then the light's choice (draw2: sequenced)
   const double u_light = scene_.lights.size() > 1 ? rng.uniform() : 0.0;
-  const LightPoint lp = scene_.sample_light_point(u_light, u1, u2);
+  LightPoint lp = scene_.sample_light_point(u_light, u1, u2);
   if (area_only && lp.delta) return;
   const Light& light = scene_.lights[lp.light];
   if (lp.infinite) {
+    if (scene_.portals.serve_from(light)) {  // a sky seen through windows
+      const auto [u3, u4] = draw2(rng);
+      scene_.aim_through_portals(lp, x, u1, u2, u3, u4);
+    }
     connect_to_infinite_light<I>(x, primitive, n, response, pdf_of, lp, score, reweight, counters);
     return;
   }
@@ -290,11 +294,14 @@ void BackwardWalker::connect_to_infinite_light(const Vec3& x, int primitive, con
 template <class I>
 void BackwardWalker::add_escape(const WalkStateT<I>& s, WalkScore& score,
                                 PathCounters& counters) const {
+  // Next-event estimation would have aimed from the last vertex that was not a thin sheet
+  // (the portals' density depends on it).
+  const Vec3 vertex = s.origin - s.travelled * s.dir;
   for (int j : scene_.infinite_lights) {
     const Light& light = scene_.lights[j];
     const double radiance = light.radiance_from(s.dir);
     if (!(radiance > 0)) continue;
-    const double w = s.delta ? 1.0 : mis_weight(s.pdf, scene_.infinite_pdf(j, s.dir));
+    const double w = s.delta ? 1.0 : mis_weight(s.pdf, scene_.infinite_pdf(j, vertex, s.dir));
     const double pol =
         options_.polarized ? score.add_reading(s.pol, light.emitted(-s.dir, radiance), w) : 0;
     const double scalar = options_.scalar ? s.scalar * radiance * w : 0;

@@ -43,8 +43,18 @@ void forward_walk_from(const Scene& scene, const TransportOptions& options,
   double emission_weight;
   const auto [u3, u4] = draw2(rng);
   const Vec3 d0 = light.sample_direction(u3, u4, emission_weight);
-  // A light at infinity: a point of the disc facing it across the scene's bounding sphere.
-  if (light.at_infinity()) p0 = scene.infinite_emission_point(d0, u1, u2);
+  // A light at infinity: a point of the disc facing it across the scene's bounding sphere,
+  // or of a line through a portal (scene/portals.h), which reweighs the history.
+  if (light.at_infinity()) {
+    if (scene.portals.empty()) {
+      p0 = scene.infinite_emission_point(d0, u1, u2);
+    } else {
+      const auto [u5, u6] = draw2(rng);
+      double portal_weight;
+      p0 = scene.infinite_start(d0, u1, u2, u5, u6, portal_weight);
+      emission_weight *= portal_weight;
+    }
+  }
   int prim = light_primitive[light_index];
   on_emission(p0, prim, light);
   log_path_event("emitted", p0, prim, -1, -1, flux * emission_weight, flux * emission_weight);

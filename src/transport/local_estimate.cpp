@@ -118,7 +118,11 @@ void LocalEstimator::score_direct_from_infinity(Rng& rng, HistoryScores& scores,
       const Light& light = scene_.lights[j];
       const auto [u1, u2] = draw2(rng);
       double pdf;
-      const Vec3 w = light.sample_incoming(u1, u2, pdf);
+      Vec3 w = light.sample_incoming(u1, u2, pdf);
+      if (scene_.portals.serve_from(light)) {  // a sky seen through windows
+        const auto [u3, u4] = draw2(rng);
+        w = scene_.portals.aim(light, det.position, w, u1, u2, u3, u4, pdf);
+      }
       const double cos_det = dot(w, det.normal);
       if (!(cos_det > 0) || !(pdf > 0)) continue;
       const double radiance = light.radiance_from(w);
