@@ -65,8 +65,8 @@ def room():
             lines.append(f"  - {{type: luminaire, file: t5_linear.ies, position: [{x:.6g}, {y:g}, "
                          "2.98], flux: 4300}")
     lines += ["detectors:",
-              "  - {type: grid, name: workplane, corner: [0.2, 0.2, 0.8], u: [7.6, 0, 0], "
-              "v: [0, 5.6, 0], nx: 20, ny: 15}",
+              "  - {type: grid, name: workplane, corner: [0, 0, 0.8], u: [8, 0, 0], "
+              "v: [0, 6, 0], nx: 20, ny: 15}",
               "simulation: {histories: 20000, seed: 1}", ""]
     return "\n".join(lines)
 

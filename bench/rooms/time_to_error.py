@@ -2,7 +2,8 @@
 """Time to a given RMS error over a scene's grid points, per estimator.
 
 Runs `stokeslux run SCENE` with each estimator, reads the results JSON, and takes the RMS
-over the grid's points of the relative standard error (err / E, polarized) that the run
+over the grid's points (without a grid: over every illuminance detector) of the relative
+standard error (err / E, polarized) that the run
 itself reports. Monte Carlo error falls as 1 / sqrt(work), so the CPU time to an RMS error
 e is t (rms / e)^2; runs long enough to be past the start-up cost give a fair figure (the
 table prints the rms actually reached). CPU seconds are the run's own seconds (the
@@ -39,15 +40,19 @@ def one_run(binary, scene, estimator, histories, threads, sets, grid):
         j = json.loads(out.read_text())
     cpu = j["seconds"] * j["threads"]  # the simulation's own time, pictures left out
     grids = j["grids"]
-    if not grids:
-        sys.exit(f"{scene} has no grid")
-    g = next((g for g in grids if g["name"] == grid), None) if grid else grids[0]
-    if g is None:
-        sys.exit(f"{scene} has no grid {grid}")
-    points = j["detectors"][g["first_detector"]:g["first_detector"] + g["nx"] * g["ny"]]
+    if grids:
+        g = next((g for g in grids if g["name"] == grid), None) if grid else grids[0]
+        if g is None:
+            sys.exit(f"{scene} has no grid {grid}")
+        points = j["detectors"][g["first_detector"]:g["first_detector"] + g["nx"] * g["ny"]]
+        avg, avg_err = g["E_avg_pol"], g["E_avg_pol_err"]
+    else:  # no grid: every illuminance detector, and their mean
+        points = [d for d in j["detectors"] if "E_pol_err" in d]
+        avg = sum(d["E_pol"] for d in points) / len(points)
+        avg_err = math.sqrt(sum(d["E_pol_err"] ** 2 for d in points)) / len(points)
     rel = [d["E_pol_err"] / d["E_pol"] for d in points if d["E_pol"] > 0]
     rms = math.sqrt(sum(r * r for r in rel) / len(rel))
-    return cpu, j["seconds"], rms, g["E_avg_pol"], g["E_avg_pol_err"]
+    return cpu, j["seconds"], rms, avg, avg_err
 
 
 def main():

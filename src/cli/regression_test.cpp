@@ -8,6 +8,8 @@
 // inside the pilot, which no longer balances `complete`'s split where a run stops (only at
 // the pilot's end): its specular_split is 1 everywhere, the numbers unchanged. Left out: times and
 // what follows from them (seconds, histories/s, FOM), and the error of dE / E_scalar.
+// `complete`'s near fields (on by default since) are turned off here: the files hold the
+// estimate without them, history by history (CrossValidation.NearFields* checks them).
 
 #include <gtest/gtest.h>
 
@@ -116,10 +118,11 @@ void expect_contains(const nlohmann::json& old, const nlohmann::json& now,
 
 TEST(Regression, RunJsonAndTableKeepEveryResult) {
   const fs::path out = fs::temp_directory_path() / "stokeslux_regression_run.json";
-  const auto r = run_stokeslux("run " + kSource +
-                               "/examples/paper_room.yaml --histories 4096 --threads 1 --set "
-                               "simulation.compare_mirror=0.5 --columns all --out " +
-                               out.string());
+  const auto r = run_stokeslux(
+      "run " + kSource +
+      "/examples/paper_room.yaml --histories 4096 --threads 1 --set "
+      "simulation.compare_mirror=0.5 --set simulation.near_field=off --columns all --out " +
+      out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   expect_contains(nlohmann::json::parse(read(kGolden / "run.json")),
                   nlohmann::json::parse(read(out)), "");
@@ -172,7 +175,7 @@ TEST(Regression, SweepCsvAndMarkdownKeepEveryResult) {
   const auto r = run_stokeslux("sweep " + kSource +
                                "/examples/paper_room.yaml --param "
                                "materials.wall.specular_fraction=0,1 --histories 2048 "
-                               "--threads 1 --out " +
+                               "--threads 1 --set simulation.near_field=off --out " +
                                dir.string());
   ASSERT_EQ(r.status, 0) << r.output;
   const std::vector<std::string> old_rows = split(read(kGolden / "sweep.csv"), '\n');

@@ -1084,7 +1084,7 @@ class SceneBuilder {
                  {"histories", "seed", "polarization", "estimator", "roulette_threshold",
                   "roulette_depth", "specular_chain_depth", "specular_split", "max_bounces",
                   "target_rel_error", "target_quantity", "target_detectors", "time_limit",
-                  "compare_mirror", "maintenance_factor"});
+                  "compare_mirror", "maintenance_factor", "near_field"});
     if (s["maintenance_factor"])
       rs.maintenance_factor =
           r_.in_range(s["maintenance_factor"], join(path, "maintenance_factor"), 1e-6, 1);
@@ -1127,6 +1127,13 @@ class SceneBuilder {
       const bool is_auto = n.IsScalar() && n.Scalar() == "auto";
       rs.transport.specular_split =
           is_auto ? 0 : r_.in_range(n, join(path, "specular_split"), 1.0 / 64, 64);
+    }
+    if (s["near_field"]) {
+      const YAML::Node& n = s["near_field"];
+      if (n.IsScalar() && (n.Scalar() == "auto" || n.Scalar() == "off"))
+        rs.transport.near_field_radius = n.Scalar() == "auto" ? -1 : 0;
+      else
+        rs.transport.near_field_radius = r_.in_range(n, join(path, "near_field"), 1e-9, 1e6);
     }
     if (s["max_bounces"])
       rs.transport.max_bounces =

@@ -42,6 +42,10 @@ struct TransportOptions {
   // 1 / split of its result; a fraction is a probability. 0: balanced per detector from the
   // pilot round's variances and costs (CompleteEstimator::balance).
   double specular_split = 0;
+  // complete: the radius (m) of every detector's near field, whose last reflections the
+  // near passes count instead of the local estimate (CompleteEstimator); 0: none; below 0
+  // (auto, the default): per detector, from the distances it sees (near_field_radii()).
+  double near_field_radius = -1;
   int max_bounces = 1000;  // safety stop for lossless scenes; counted as `truncated`
   // A third, scalar model on the scalar paths, by per-lobe reweighting (Scene::reweighted):
   // the constant mirror of compare_mirror, the "standard modelling" the paper may have

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "scenarios/test_scenes.h"
+#include "transport/complete.h"
 
 namespace stokeslux {
 namespace {
@@ -54,11 +55,16 @@ TEST(CrossValidation, AllThreeAgreeWithoutSpecularPart) {
   const SceneFile f = paper_room({{"materials.wall.specular_fraction", "0"}});
   const RunResult local = run(f, EstimatorKind::local, 100000);
   const RunResult complete = run(f, EstimatorKind::complete, 100000);
+  const RunResult plain =
+      run(paper_room({{"materials.wall.specular_fraction", "0"}, {"simulation.near_field", "off"}}),
+          EstimatorKind::complete, 100000);
   const RunResult backward = run(f, EstimatorKind::backward, 60000);
+  testing::expect_agreement(complete, local, "complete (near fields) and local");
   for (std::size_t i = 0; i < local.detectors.size(); ++i) {
-    // Nothing specular to add: complete is the local estimate, history by history.
-    EXPECT_EQ(complete.detectors[i].pol.mean, local.detectors[i].pol.mean);
-    EXPECT_EQ(complete.detectors[i].local_pol.mean, local.detectors[i].pol.mean);
+    // Nothing specular to add and no near fields: complete is the local estimate, history
+    // by history.
+    EXPECT_EQ(plain.detectors[i].pol.mean, local.detectors[i].pol.mean);
+    EXPECT_EQ(plain.detectors[i].local_pol.mean, local.detectors[i].pol.mean);
     expect_agree(local.detectors[i].pol, backward.detectors[i].pol, f.scene.detectors[i].name);
     expect_agree(local.detectors[i].scalar, backward.detectors[i].scalar,
                  f.scene.detectors[i].name);
@@ -160,6 +166,49 @@ TEST(CrossValidation, BalancedSplitFollowsWhereTheVarianceIs) {
     EXPECT_GE(s, 0.45);
   // The paper's diffuse room has no specular part to balance (and none to report).
   EXPECT_TRUE(balanced("0", "both").empty());
+}
+
+}  // namespace
+}  // namespace stokeslux
+
+namespace stokeslux {
+namespace {
+
+// The paper room with detectors close to its walls, one behind a thin pane, and one in
+// a corner: complete's near fields (their last reflections counted by near passes, not by
+// the local estimate) of any radius give what the local estimate alone gives and what the
+// backward walks give, polarized, scalar and dE, and the auto radius gives the detectors
+// near a wall a near field.
+TEST(CrossValidation, NearFieldsCountWhatTheLocalEstimateLeavesOut) {
+  std::string text =
+      testing::replaced(testing::kPaperRoom, "simulation:",
+                        "  - {name: wall, position: [0.03, 0.5, 0.4], normal: [0, 1, 0]}\n"
+                        "  - {name: corner, position: [0.04, 0.03, 0.02], normal: [0, 0, 1]}\n"
+                        "  - {name: glazed, position: [0.5, 0.97, 0.5], normal: [0, -1, 0]}\n"
+                        "simulation:");
+  text = testing::replaced(text, "  black:", "  pane: {type: thin_dielectric, ior: 1.5}\n  black:");
+  text = testing::replaced(
+      text, "lights:",
+      "  - {type: rect, center: [0.5, 0.94, 0.5], u: [0.2, 0, 0], v: [0, 0, 0.2], material: pane}\n"
+      "lights:");
+  std::vector<RunResult> results;
+  for (const char* near : {"off", "0.3", "auto"})
+    results.push_back(run(load_scene_text(text, "near", {{"simulation.near_field", near}}),
+                          EstimatorKind::complete, 40000));
+  const RunResult backward = run(load_scene_text(text, "near"), EstimatorKind::backward, 40000);
+  for (std::size_t x = 1; x < results.size(); ++x)
+    testing::expect_agreement(results[0], results[x], "near field run " + std::to_string(x));
+  testing::expect_agreement(results[1], backward, "near field 0.3 and backward");
+  const SceneFile f = load_scene_text(text, "near");
+  const std::vector<double> radius = near_field_radii(f.scene, -1);
+  ASSERT_EQ(radius.size(), 12u);
+  EXPECT_GT(radius[9], 0.03);   // 3 cm from the wall beside it
+  EXPECT_GT(radius[10], 0.02);  // the corner
+  // Fixed: every detector's; off: none.
+  EXPECT_EQ(near_field_radii(f.scene, 0.3), std::vector<double>(12, 0.3));
+  EXPECT_EQ(near_field_radii(f.scene, 0), std::vector<double>(12, 0.0));
+  // The near passes found light (the corner's near field holds three walls).
+  EXPECT_NE(results[1].detectors[10].pol.mean, results[0].detectors[10].pol.mean);
 }
 
 }  // namespace

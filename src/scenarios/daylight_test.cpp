@@ -364,7 +364,8 @@ TEST(Daylight, APolarizedSkyAndTheSunThroughAPaneAgreeAcrossEstimators) {
   // estimate's and the walks' connections, and the walks leaving through the pane must all
   // count the same light. The local estimate alone misses what the pane reflects back into
   // the box (it cannot connect through a mirror: 3 % under the opening); `complete` adds
-  // it, and its local part is the local estimate's own.
+  // it, and its local part is what the local estimate counts (by near passes, within a
+  // near field of a detector).
   std::string text = box_with_opening(1.2, 1.0, true,
                                       "  - {name: wall, position: [0, 1, 0.5], normal: [1, 0, 0]}\n"
                                       "  - {name: corner, position: [1.8, 1.8, 0], normal: [0, 0, "
@@ -383,7 +384,8 @@ TEST(Daylight, APolarizedSkyAndTheSunThroughAPaneAgreeAcrossEstimators) {
   ASSERT_TRUE(complete.has_local_part);
   for (std::size_t i = 0; i < local.detectors.size(); ++i) {
     const DetectorResult& d = complete.detectors[i];
-    EXPECT_NEAR(local.detectors[i].pol.mean, d.local_pol.mean, 1e-9 * d.local_pol.mean) << i;
+    const Estimate& alone = local.detectors[i].pol;
+    EXPECT_NEAR(alone.mean, d.local_pol.mean, 4 * std::hypot(alone.err, d.local_pol.err)) << i;
     EXPECT_LT(d.local_pol.mean, d.pol.mean) << i;  // the pane's reflection, which it misses
   }
   // The sky's polarization shows: dE is resolved at the detector under the opening.

@@ -77,6 +77,30 @@ bool has_specular_surface(const Scene& scene) {
 
 }  // namespace
 
+std::vector<double> near_field_radii(const Scene& scene, double setting) {
+  std::vector<double> radius(scene.detectors.size(), setting > 0 ? setting : 0.0);
+  if (setting >= 0) return radius;
+  // 64 cosine-distributed directions on an 8 x 8 grid of strata: the distances to the
+  // first surface the detector sees. Any radius is unbiased; this one aims at where the
+  // local estimate's 1 / r^2 hurts: surfaces far nearer than most of what it sees.
+  constexpr int kSide = 8;
+  for (std::size_t k = 0; k < scene.detectors.size(); ++k) {
+    const PointDetector& det = scene.detectors[k];
+    if (det.luminance()) continue;
+    std::vector<double> d;
+    for (int i = 0; i < kSide; ++i)
+      for (int j = 0; j < kSide; ++j) {
+        const Vec3 dir = sample_cosine_hemisphere(det.normal, (i + 0.5) / kSide, (j + 0.5) / kSide);
+        const Hit hit = scene.intersect({det.position, dir}, -1);
+        d.push_back(hit.found() ? hit.t : kInfinity);
+      }
+    std::sort(d.begin(), d.end());
+    const double r = kNearFieldShare * d[d.size() / 2];
+    if (std::isfinite(r) && d.front() < r) radius[k] = r;
+  }
+  return radius;
+}
+
 CompleteEstimator::CompleteEstimator(const Scene& scene, const TransportOptions& options)
     : scene_(scene),
       options_(options),
@@ -86,6 +110,10 @@ CompleteEstimator::CompleteEstimator(const Scene& scene, const TransportOptions&
       stream_keys_(detector_stream_keys(scene.detectors)),
       specular_part_(has_specular_surface(scene)),
       point_images_(scene.detectors.size()) {
+  near_radius_ = near_field_radii(scene, options.near_field_radius);
+  for (std::size_t k = 0; k < scene.detectors.size(); ++k)
+    if (scene.detectors[k].luminance()) near_radius_[k] = 0;
+  local_.leave_out_near_fields(near_radius_);
   if (!walker_.uses_images()) return;
   Rng unused(0, 0);
   PathCounters counters;
@@ -114,6 +142,13 @@ void CompleteEstimator::trace(Rng& history_rng, HistoryScores& scores,
   local_.trace(history_rng, scores, counters);
   scores.local_pol = scores.pol;
   scores.local_scalar = scores.scalar;
+  // The near fields' light belongs to the local part (the local estimate counts it where
+  // it runs alone): a walk of its own per detector, on a stream of its own.
+  for (std::size_t k = 0; k < scene_.detectors.size(); ++k)
+    if (near_radius_[k] > 0) {
+      Rng rng = history_start.derived(stream_keys_[k] ^ 0x6e656172ULL);  // "near"
+      near_pass(k, rng, scores, counters);
+    }
   std::fill(scores.split_pol.begin(), scores.split_pol.end(), 0.0);
   std::fill(scores.split_scalar.begin(), scores.split_scalar.end(), 0.0);
   for (std::size_t k = 0; k < scene_.detectors.size(); ++k) {
@@ -213,6 +248,75 @@ void CompleteEstimator::specular_pass(std::size_t k, double weight, Rng& rng, Hi
     imp_scalar *= through.scalar;
     origin = hit.point;
     prim = hit.primitive;
+  }
+}
+
+void CompleteEstimator::near_pass(std::size_t k, Rng& rng, HistoryScores& scores,
+                                  PathCounters& counters) const {
+  constexpr double kPi = std::numbers::pi;
+  const bool pol_on = options_.polarized, scalar_on = options_.scalar;
+  const PointDetector& det = scene_.detectors[k];
+  const auto [u1, u2] = draw2(rng);
+  const Vec3 dir = sample_cosine_hemisphere(det.normal, u1, u2);
+  // The detector's importance for light arriving along -dir; cos / pdf = pi.
+  Importance imp{{kPi, 0, 0, 0}, make_frame(-dir, det.normal)};
+  double imp_scalar = kPi;
+  Vec3 origin = det.position;
+  int prim = -1;
+  double travelled = 0;
+  // Thin sheets are passed with their matrices, as the local estimate's shadow rays pass
+  // them; the first other surface is the last vertex, if it lies in the near field.
+  for (int crossing = 0; crossing < 64; ++crossing) {
+    const Hit hit = scene_.intersect({origin, dir}, prim);
+    if (!hit.found() || travelled + hit.t >= near_radius_[k] || scene_.absorbs(hit)) return;
+    const Material& m = scene_.materials[hit.material];
+    const SurfaceFrame sf = hit.surface();
+    ++counters.collisions;
+    if (!m.has_nondelta()) {
+      if (!m.has_null()) return;
+      const LobeValue through = m.null_transmission(sf, -dir);
+      if (pol_on) imp = interact_adjoint(imp, sf, -dir, through.m);
+      imp_scalar *= through.scalar;
+      origin = hit.point;
+      prim = hit.primitive;
+      travelled += hit.t;
+      continue;
+    }
+    // What the local estimate would have scored from this vertex: its non-delta lobes'
+    // light, by next-event estimation and a walk on from a non-delta direction (a delta
+    // one belongs to the specular pass).
+    const double reweight = options_.reweighted ? 1.0 : 0.0;
+    const Vec3 d_out = -dir;
+    WalkScore score;
+    score.by_light = scores.light_row(k);
+    walker_.connect_to_light<Importance>(
+        hit.point, hit.primitive, sf.n,
+        [&](const Vec3& d_in, Importance& i, double& sc) {
+          const LobeValue f = m.eval(sf, d_in, d_out);
+          if (pol_on) i = interact_adjoint(imp, sf, d_in, f.m);
+          if (scalar_on) sc = imp_scalar * f.scalar;
+        },
+        [&](const Vec3& d_in) { return m.pdf(sf, dir, -d_in); }, rng, score, reweight, counters);
+    const auto [v1, v2, v3] = draw3(rng);
+    const BxdfSample smp = m.sample(sf, dir, v1, v2, v3, TransportMode::radiance);
+    if (smp.valid && !smp.delta() && !(smp.flags & kNull)) {
+      WalkState s;
+      s.origin = hit.point;
+      s.primitive = hit.primitive;
+      s.dir = smp.direction;
+      if (pol_on) s.pol = interact_adjoint(imp, sf, -smp.direction, smp.weight);
+      s.scalar = imp_scalar * smp.scalar_weight;
+      s.pdf = m.pdf(sf, dir, smp.direction);
+      s.chain = 0;  // this vertex connected by mirror images itself
+      s.reweight = reweight;
+      walker_.walk(s, rng, score, counters);
+    }
+    for (auto* e : {&scores.pol, &scores.local_pol})
+      (*e)[k] += score.pol;
+    for (auto* e : {&scores.scalar, &scores.local_scalar})
+      (*e)[k] += score.scalar;
+    scores.reweighted[k] += score.reweighted;
+    return;
   }
 }
 

@@ -15,6 +15,13 @@
 // whose first hit is a light or a surface without a delta lobe adds nothing: those paths
 // belong to the local estimate.
 //
+// Near fields: within radius R_k of detector k (near_field_radii) a collision does not
+// score k in the local estimate; a near pass per history walks from the detector instead
+// and, where its first surface (past thin sheets) lies within R_k, counts that vertex's
+// non-delta light (next-event estimation, and a walk on from a non-delta direction). A
+// path's last vertex lies inside or outside, so it is counted once; the pass's light is
+// the local part's. It removes the local estimate's 1 / r^2 noise near walls.
+//
 // Balance: the specular part costs far more per history than the local part where walls
 // are glossy (a walk per detector and lobe), while its variance is often the smaller. Per
 // detector k it is made split_k times per history (a fraction: with that probability),
@@ -31,6 +38,12 @@
 #include "transport/local_estimate.h"
 
 namespace stokeslux {
+
+// The near fields' radii per detector for simulation.near_field (`setting`: > 0 that
+// radius for every detector, 0 none, < 0 auto: kNearFieldShare of the median distance to
+// the surfaces the detector sees, where some surface is nearer than that; 0 where none is).
+constexpr double kNearFieldShare = 0.4;
+std::vector<double> near_field_radii(const Scene& scene, double setting);
 
 class CompleteEstimator : public Estimator {
  public:
@@ -50,12 +63,16 @@ class CompleteEstimator : public Estimator {
   // The forced walks of one pass for detector k, added to scores with factor `weight`.
   void specular_pass(std::size_t k, double weight, Rng& rng, HistoryScores& scores,
                      PathCounters& counters) const;
+  // The near pass of detector k: light whose last diffuse reflection lies within the
+  // detector's near field, by a backward walk, added to scores (and its local part).
+  void near_pass(std::size_t k, Rng& rng, HistoryScores& scores, PathCounters& counters) const;
 
   const Scene& scene_;
   TransportOptions options_;
   LocalEstimator local_;
   BackwardWalker walker_;
   std::vector<double> split_;               // passes per history, per detector
+  std::vector<double> near_radius_;         // per detector, its near field's (0: none)
   std::vector<std::uint64_t> stream_keys_;  // each detector's walks draw from their own stream
   bool specular_part_;                      // some material has a delta or null lobe
   // The point-like lights seen at each detector through mirror images: no random number

@@ -16,17 +16,20 @@ namespace stokeslux {
 // the polarized and scalar intensities leaving p towards unit direction w; when the shadow
 // ray crosses thin sheets (Scene::transmission), `stokes(w)` gives the polarized light
 // leaving along w as a Stokes vector, which the sheets' matrix then acts on. The light the
-// score comes from is scores.current_light (-1: no breakdown by light).
+// score comes from is scores.current_light (-1: no breakdown by light). near2: per
+// detector, the squared radius of its near field, which this point leaves to another
+// estimate when it lies inside (complete's near passes; null: none).
 template <class Kernel, class StokesTowards>
 inline void score_detectors(const Scene& scene, const Vec3& p, int prim, Kernel&& kernel,
                             StokesTowards&& stokes, bool pol_on, double reweight,
-                            HistoryScores& scores, PathCounters& counters) {
+                            HistoryScores& scores, PathCounters& counters,
+                            const double* near2 = nullptr) {
   for (std::size_t k = 0; k < scene.detectors.size(); ++k) {
     const PointDetector& det = scene.detectors[k];
     if (det.luminance()) continue;  // a pinhole: found by backward walks only
     Vec3 w = det.position - p;
     const double d2 = length_squared(w);
-    if (d2 == 0) continue;
+    if (d2 == 0 || (near2 && d2 < near2[k])) continue;
     w = w / std::sqrt(d2);
     const double cos_det = -dot(w, det.normal);
     if (cos_det <= 0) continue;

@@ -29,6 +29,13 @@ LocalEstimator::LocalEstimator(const Scene& scene, const TransportOptions& optio
       exact_(exact_direct_light(scene, options)),
       light_primitive_(light_primitives(scene)) {}
 
+void LocalEstimator::leave_out_near_fields(const std::vector<double>& radius) {
+  near2_.clear();
+  if (std::all_of(radius.begin(), radius.end(), [](double r) { return !(r > 0); })) return;
+  for (double r : radius)
+    near2_.push_back(r > 0 ? r * r : 0.0);
+}
+
 void LocalEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& counters) const {
   const bool pol_on = options_.polarized, scalar_on = options_.scalar;
   // A path from every light, each with its own flux (stratified: no light-selection noise).
@@ -82,7 +89,7 @@ void LocalEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& counte
               [&](const Vec3& w) {
                 return unpolarized(pol_out * std::fabs(dot(w, sf.n)), make_frame(w, sf.n));
               },
-              pol_on, ratio, scores, counters);
+              pol_on, ratio, scores, counters, near2());
           return;
         }
         // Any other non-delta lobe (rough metal, paint): its Mueller BRDF towards each
@@ -101,7 +108,7 @@ void LocalEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& counte
               }
               scalar = scalar_on ? f.scalar * q * cos_w : 0;
             },
-            [&](const Vec3&) { return out; }, pol_on, ratio, scores, counters);
+            [&](const Vec3&) { return out; }, pol_on, ratio, scores, counters, near2());
       });
   scores.current_light = -1;
   if (!scene_.infinite_lights.empty()) score_direct_from_infinity(rng, scores, counters);
