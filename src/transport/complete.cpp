@@ -75,6 +75,20 @@ bool has_specular_surface(const Scene& scene) {
   return false;
 }
 
+// A walk's start at a detector: a cosine-weighted direction, and the detector's importance
+// for light arriving along its reverse (cos / pdf = pi) with its scalar twin.
+struct DetectorStart {
+  Vec3 dir;
+  Importance imp;
+  double imp_scalar;
+};
+DetectorStart start_at_detector(const PointDetector& det, Rng& rng) {
+  constexpr double kPi = std::numbers::pi;
+  const auto [u1, u2] = draw2(rng);
+  const Vec3 dir = sample_cosine_hemisphere(det.normal, u1, u2);
+  return {dir, Importance{{kPi, 0, 0, 0}, make_frame(-dir, det.normal)}, kPi};
+}
+
 }  // namespace
 
 std::vector<double> near_field_radii(const Scene& scene, double setting) {
@@ -196,13 +210,8 @@ void CompleteEstimator::trace(Rng& history_rng, HistoryScores& scores,
 
 void CompleteEstimator::specular_pass(std::size_t k, double weight, Rng& rng, HistoryScores& scores,
                                       PathCounters& counters) const {
-  constexpr double kPi = std::numbers::pi;
   const PointDetector& det = scene_.detectors[k];
-  const auto [u1, u2] = draw2(rng);
-  const Vec3 dir = sample_cosine_hemisphere(det.normal, u1, u2);
-  // The detector's importance for light arriving along -dir; cos / pdf = pi.
-  Importance imp{{kPi, 0, 0, 0}, make_frame(-dir, det.normal)};
-  double imp_scalar = kPi;
+  auto [dir, imp, imp_scalar] = start_at_detector(det, rng);
   Vec3 origin = det.position;
   int prim = -1;
   // Thin sheets in front of the detector are passed with their matrices (the local
@@ -253,14 +262,9 @@ void CompleteEstimator::specular_pass(std::size_t k, double weight, Rng& rng, Hi
 
 void CompleteEstimator::near_pass(std::size_t k, Rng& rng, HistoryScores& scores,
                                   PathCounters& counters) const {
-  constexpr double kPi = std::numbers::pi;
   const bool pol_on = options_.polarized, scalar_on = options_.scalar;
   const PointDetector& det = scene_.detectors[k];
-  const auto [u1, u2] = draw2(rng);
-  const Vec3 dir = sample_cosine_hemisphere(det.normal, u1, u2);
-  // The detector's importance for light arriving along -dir; cos / pdf = pi.
-  Importance imp{{kPi, 0, 0, 0}, make_frame(-dir, det.normal)};
-  double imp_scalar = kPi;
+  auto [dir, imp, imp_scalar] = start_at_detector(det, rng);
   Vec3 origin = det.position;
   int prim = -1;
   double travelled = 0;
