@@ -101,16 +101,22 @@ std::vector<double> near_field_radii(const Scene& scene, double setting) {
   for (std::size_t k = 0; k < scene.detectors.size(); ++k) {
     const PointDetector& det = scene.detectors[k];
     if (det.luminance()) continue;
-    std::vector<double> d;
+    std::vector<double> d, diffuse;  // every hit's distance; those of non-delta surfaces
     for (int i = 0; i < kSide; ++i)
       for (int j = 0; j < kSide; ++j) {
         const Vec3 dir = sample_cosine_hemisphere(det.normal, (i + 0.5) / kSide, (j + 0.5) / kSide);
         const Hit hit = scene.intersect({det.position, dir}, -1);
         d.push_back(hit.found() ? hit.t : kInfinity);
+        if (hit.found() && hit.material >= 0 && scene.materials[hit.material].has_nondelta())
+          diffuse.push_back(hit.t);
       }
     std::sort(d.begin(), d.end());
     const double r = kNearFieldShare * d[d.size() / 2];
-    if (std::isfinite(r) && d.front() < r) radius[k] = r;
+    // Only a near surface the local estimate scores from (a non-delta lobe) needs the pass:
+    // mirrors and glass nearby leave the pure local estimate.
+    const bool near_diffuse =
+        std::any_of(diffuse.begin(), diffuse.end(), [r](double t) { return t < r; });
+    if (std::isfinite(r) && near_diffuse) radius[k] = r;
   }
   return radius;
 }
