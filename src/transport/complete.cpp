@@ -217,7 +217,10 @@ void CompleteEstimator::trace(Rng& history_rng, HistoryScores& scores,
 void CompleteEstimator::specular_pass(std::size_t k, double weight, Rng& rng, HistoryScores& scores,
                                       PathCounters& counters) const {
   const PointDetector& det = scene_.detectors[k];
-  auto [dir, imp, imp_scalar] = start_at_detector(det, rng);
+  const DetectorStart start = start_at_detector(det, rng);
+  const Vec3 dir = start.dir;  // named copies: lambdas below capture them
+  Importance imp = start.imp;
+  double imp_scalar = start.imp_scalar;
   Vec3 origin = det.position;
   int prim = -1;
   // Thin sheets in front of the detector are passed with their matrices (the local
@@ -270,7 +273,10 @@ void CompleteEstimator::near_pass(std::size_t k, Rng& rng, HistoryScores& scores
                                   PathCounters& counters) const {
   const bool pol_on = options_.polarized, scalar_on = options_.scalar;
   const PointDetector& det = scene_.detectors[k];
-  auto [dir, imp, imp_scalar] = start_at_detector(det, rng);
+  const DetectorStart start = start_at_detector(det, rng);
+  const Vec3 dir = start.dir;  // named copies: lambdas below capture them
+  Importance imp = start.imp;
+  double imp_scalar = start.imp_scalar;
   Vec3 origin = det.position;
   int prim = -1;
   double travelled = 0;
