@@ -299,7 +299,7 @@ void Scene::build() {
   }
   if (!mirror_tree.prepare_points(fixed, 1000000, bounded ? &lo : nullptr, bounded ? &hi : nullptr))
     mirror_point_slot.assign(lights.size(), -1);
-  prepare_inner_primitives();
+  prepare_scene_bounds();
   bound_lights_at_infinity();
   prepare_portals();
   prepare_light_selection();  // once every flux is known (the lights at infinity's above)
@@ -394,39 +394,27 @@ Hit Scene::intersect(const Ray& ray, int skip, double t_min) const {
   return hit;
 }
 
-void Scene::prepare_inner_primitives() {
-  inner_primitives.clear();
-  inner_for = 0;
-  Vec3 lo{kInfinity, kInfinity, kInfinity}, hi = -lo;
-  const auto extend = [&](const Vec3& p, double r) {
-    lo = {std::min(lo.x, p.x - r), std::min(lo.y, p.y - r), std::min(lo.z, p.z - r)};
-    hi = {std::max(hi.x, p.x + r), std::max(hi.y, p.y + r), std::max(hi.z, p.z + r)};
+void Scene::prepare_scene_bounds() {
+  bounds_scene.clear();
+  all_bound_scene = false;
+  Vec3 lo, hi;
+  if (!surface_bounds(*this, lo, hi)) return;
+  const auto extend = [&](const Vec3& p) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
   };
-  for (const Primitive& p : primitives) {
-    if (p.kind != ShapeKind::rect) {
-      extend(p.center, p.radius);
-      continue;
-    }
-    for (int a : {-1, 1})  // a rect's corners, exactly
-      for (int b : {-1, 1})
-        extend(p.center + (a * p.half_u) * p.u_axis + (b * p.half_v) * p.v_axis, 0);
-  }
-  for (const TriangleMesh& m : meshes)
-    for (const Vec3& v : m.vertices)
-      extend(v, 0);
   for (const PointDetector& d : detectors)
-    extend(d.position, 0);
+    extend(d.position);
   for (const Light& l : lights)
-    if (l.point_like()) extend(l.center, 0);
-  if (!(lo.x <= hi.x) || !std::isfinite(lo.x + lo.y + lo.z + hi.x + hi.y + hi.z)) return;
+    if (l.point_like()) extend(l.center);
+  if (!std::isfinite(lo.x + lo.y + lo.z + hi.x + hi.y + hi.z)) return;
   // Round-off in a point on a wall is some 1e-16 of the scene's size; the margin is far
   // above it and far below any distance a shadow ray could be blocked at (t_min 1e-9).
   const Vec3 size = hi - lo;
   const double eps = 1e-12 * (1 + std::max({size.x, size.y, size.z}));
   scene_lo = lo - Vec3{eps, eps, eps};
   scene_hi = hi + Vec3{eps, eps, eps};
-  for (std::size_t i = 0; i < primitives.size(); ++i) {
-    const Primitive& p = primitives[i];
+  for (const Primitive& p : primitives) {
     bool bounds = p.planar();
     if (bounds) {
       double below = 0, above = 0;
@@ -439,9 +427,9 @@ void Scene::prepare_inner_primitives() {
       }
       bounds = below >= -4 * eps || above <= 4 * eps;
     }
-    if (!bounds) inner_primitives.push_back(static_cast<int>(i));
+    bounds_scene.push_back(bounds);
   }
-  inner_for = primitives.size();
+  all_bound_scene = std::all_of(bounds_scene.begin(), bounds_scene.end(), [](char b) { return b; });
 }
 
 bool Scene::occluded(const Vec3& from, const Vec3& to, int skip) const {
@@ -454,26 +442,23 @@ bool Scene::occluded(const Vec3& from, const Vec3& to, int skip) const {
     return p.x >= scene_lo.x && p.x <= scene_hi.x && p.y >= scene_lo.y && p.y <= scene_hi.y &&
            p.z >= scene_lo.z && p.z <= scene_hi.z;
   };
-  if (inner_for == primitives.size() && inner_for > 0 && inside(from) && inside(to)) {
-    // Both ends in the scene's box: the planes that bound it cannot be crossed.
-    for (int i : inner_primitives) {
-      if (i == skip && primitives[i].planar()) continue;
-      if (hit_distance(primitives[i], ray, 1e-9, t_max) != kInfinity) return true;
-    }
-  } else {
-    std::size_t box = 0;
-    for (std::size_t i = 0; i < primitives.size(); ++i) {
-      if (box < boxes.size() && static_cast<int>(i) == boxes[box].first) {
-        if (boxes[box].holds(from) && boxes[box].holds(to)) {
-          i += 5;  // the loop's ++i passes the sixth face
-          ++box;
-          continue;
-        }
+  // Both ends in the scene's box: the planes that bound it cannot be crossed.
+  const bool in_scene = bounds_scene.size() == primitives.size() && inside(from) && inside(to);
+  // An empty convex room (every primitive bounds it): nothing to test.
+  const std::size_t n = in_scene && all_bound_scene ? 0 : primitives.size();
+  std::size_t box = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (box < boxes.size() && static_cast<int>(i) == boxes[box].first) {
+      if (boxes[box].holds(from) && boxes[box].holds(to)) {
+        i += 5;  // the loop's ++i passes the sixth face
         ++box;
+        continue;
       }
-      if (static_cast<int>(i) == skip && primitives[i].planar()) continue;
-      if (hit_distance(primitives[i], ray, 1e-9, t_max) != kInfinity) return true;
+      ++box;
     }
+    if (in_scene && bounds_scene[i]) continue;
+    if (static_cast<int>(i) == skip && primitives[i].planar()) continue;
+    if (hit_distance(primitives[i], ray, 1e-9, t_max) != kInfinity) return true;
   }
   if (accelerator) {
     // Single precision: stop 10 micrometres short of the end point lying on a triangle.

@@ -84,15 +84,14 @@ struct Scene {
   // The point-like lights with a luminous opening, which cameras see (build();
   // scene/luminous_openings.h).
   std::vector<int> opening_lights;
-  // The box of every surface, detector and point-like light, barely widened, and the
-  // primitives that can block a segment with both ends in it: all but the planar ones
-  // whose plane has the whole box on one side (a convex room's walls, however split),
-  // which no such segment can cross (build(); occluded() uses them when it holds both ends
-  // and the list is as long as it was made for).
+  // The box of every surface, detector and point-like light, barely widened, and per
+  // primitive whether its plane has the whole box on one side (a convex room's walls,
+  // however split): no segment with both ends in the box can cross it, and occluded()
+  // skips it there. Made by build(); of another size than `primitives`: not used.
   Vec3 scene_lo, scene_hi;
-  std::vector<int> inner_primitives;
-  std::size_t inner_for = 0;  // primitives.size() when inner_primitives was made
-  void prepare_inner_primitives();
+  std::vector<char> bounds_scene;
+  bool all_bound_scene = false;  // every primitive does (an empty convex room)
+  void prepare_scene_bounds();
   // Windows as portals for the lights at infinity (scene/portals.h): the openings the scene
   // declares (no surface), and the portals build() chooses among them and the thin sheets.
   std::vector<Portal> openings;

@@ -233,3 +233,39 @@ TEST(Scene, LightSelectionFollowsTheFluxesOverAThousandLights) {
 
 }  // namespace
 }  // namespace stokeslux
+
+namespace stokeslux {
+namespace {
+
+// A room of rects whose walls bound the scene's box, a pillar inside, and then the same
+// room as a box with a ground around it (its walls no longer bound the scene's box, the
+// box's own shortcut still applies): segments inside are blocked by the pillar only,
+// segments through a wall by the wall.
+TEST(Scene, ShadowRaysInARoomMeetOnlyWhatCanBlockThem) {
+  for (bool ground : {false, true}) {
+    Scene s;
+    s.materials.push_back(Material::lambert(0.5));
+    if (ground) {
+      add_box(s, {0, 0, 0}, {4, 3, 3}, 0, true);
+      s.primitives.push_back(make_rect({2, 1.5, 0}, {10, 0, 0}, {0, 10, 0}, 0, true));
+    } else {
+      add_box(s, {0, 0, 0}, {4, 3, 3}, 0, true);
+      s.boxes.clear();  // six rects, no box shortcut
+    }
+    s.primitives.push_back(make_rect({2, 1.5, 1.5}, {0, 0.2, 0}, {0, 0, 1.5}, 0, true));  // pillar
+    s.detectors.push_back(PointDetector{});
+    s.detectors.back().position = {1, 1.5, 0.8};
+    s.build();
+    const std::string what = ground ? "box and ground" : "rects";
+    ASSERT_EQ(s.bounds_scene.size(), s.primitives.size()) << what;
+    EXPECT_EQ(s.bounds_scene[0] != 0, !ground) << what;  // the wall x = 0
+    EXPECT_FALSE(s.bounds_scene.back()) << what;         // the pillar
+    EXPECT_FALSE(s.occluded({1, 0.5, 0.8}, {1, 2.5, 2.9}, -1)) << what;
+    EXPECT_TRUE(s.occluded({1, 1.5, 0.8}, {3, 1.5, 0.8}, -1)) << what;   // the pillar
+    EXPECT_TRUE(s.occluded({1, 1.5, 0.8}, {-1, 1.5, 0.8}, -1)) << what;  // the wall x = 0
+    EXPECT_FALSE(s.occluded({0, 1.5, 0.8}, {1, 1.5, 0.8}, 0)) << what;   // from the wall
+  }
+}
+
+}  // namespace
+}  // namespace stokeslux
