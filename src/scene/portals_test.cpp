@@ -125,6 +125,23 @@ TEST(Portals, LinesThroughAPortalKeepTheFluxAndWeighTheAreaItShows) {
   EXPECT_NEAR(mean, expected, 0.01 * expected);
 }
 
+TEST(Portals, ALineAlongEveryPortalsPlaneStartsOnTheDiscWithItsFlux) {
+  // A vertical portal and a direction in its plane: it shows no area, so every line comes
+  // from the disc, weighing 1 (not 0 / 0).
+  Scene s;
+  s.bound_center = {0, 0, 0.5};
+  s.bound_radius = 2;
+  s.portals.assign({Portal::rect({0, 0, 1}, {1, 0, 0}, {0, 0, 1}, 0.4, 0.25)});
+  const Vec3 d{1, 0, 0};
+  ASSERT_EQ(s.portals.projected_area(d), 0);
+  for (double u3 : {0.05, 0.95}) {
+    double weight = -1;
+    const Vec3 p = s.infinite_start(d, 0.3, 0.6, u3, 0.5, weight);
+    EXPECT_EQ(weight, 1) << u3;
+    EXPECT_NEAR(dot(p - s.bound_center, d), -s.bound_radius, 1e-9) << u3;
+  }
+}
+
 TEST(Portals, TheScenesThinSheetsBecomePortalsUnlessTheySayNo) {
   Scene s;
   s.materials.push_back(Material::lambert(0.5));

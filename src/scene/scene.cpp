@@ -122,8 +122,8 @@ Vec3 Scene::infinite_start(const Vec3& d, double u1, double u2, double u3, doubl
     p = through + (dot(bound_center - through, d) - bound_radius) * d;  // on the disc's plane
   else
     p = infinite_emission_point(d, u1, u2);
-  const int n = q > 0 ? portals.crossings(p, d) : 0;
-  weight = 1 / (q * n * disc / s + (1 - q));
+  // No portal shows any area along d (all edge on): the disc's line alone, weight 1.
+  if (q > 0) weight = 1 / (q * portals.crossings(p, d) * disc / s + (1 - q));
   return p;
 }
 
