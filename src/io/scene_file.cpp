@@ -488,8 +488,7 @@ class SceneBuilder {
           const signed char portal = portal_flag(s, path);
           Primitive body = make_rect(c, u, v, -1, true);
           if (opening(s, portal)) {
-            scene.openings.push_back(
-                Portal::rect(c, body.u_axis, body.v_axis, body.half_u, body.half_v));
+            scene.openings.push_back(Portal::of(body));
             continue;
           }
           body.material = material_ref(s, path);
@@ -504,14 +503,15 @@ class SceneBuilder {
           const Vec3 n = r_.direction(r_.require(s, path, "normal"), join(path, "normal"));
           const double radius = size(r_.require(s, path, "radius"), join(path, "radius"));
           const signed char portal = portal_flag(s, path);
+          Primitive body = make_disc(c, n, radius, -1);
           if (opening(s, portal)) {
-            scene.openings.push_back(Portal::disc(c, n, radius));
+            scene.openings.push_back(Portal::of(body));
             continue;
           }
-          const int mat = material_ref(s, path);
-          check_sheet_axis(mat, n, path);
-          scene.primitives.push_back(make_disc(c, n, radius, mat));
-          scene.primitives.back().portal = portal;
+          body.material = material_ref(s, path);
+          body.portal = portal;
+          check_sheet_axis(body.material, n, path);
+          scene.primitives.push_back(body);
           break;
         }
         default: {

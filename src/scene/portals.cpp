@@ -1,6 +1,7 @@
 #include "scene/portals.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -9,28 +10,23 @@
 
 namespace stokeslux {
 
-Portal Portal::rect(const Vec3& center, const Vec3& u_axis, const Vec3& v_axis, double half_u,
-                    double half_v) {
+Portal Portal::of(const Primitive& body) {
   Portal p;
-  p.shape = Shape::rect;
-  p.center = center;
-  p.u_axis = u_axis;
-  p.v_axis = v_axis;
-  p.normal = normalize(cross(u_axis, v_axis));
-  p.half_u = half_u;
-  p.half_v = half_v;
-  p.area = 4 * half_u * half_v;
-  return p;
-}
-
-Portal Portal::disc(const Vec3& center, const Vec3& normal, double radius) {
-  Portal p;
-  p.shape = Shape::disc;
-  p.center = center;
-  p.normal = normalize(normal);
-  orthonormal_basis(p.normal, p.u_axis, p.v_axis);
-  p.radius = radius;
-  p.area = std::numbers::pi * radius * radius;
+  p.center = body.center;
+  p.u_axis = body.u_axis;
+  p.v_axis = body.v_axis;
+  if (body.kind == ShapeKind::rect) {
+    p.shape = Shape::rect;
+    p.normal = normalize(cross(body.u_axis, body.v_axis));
+    p.half_u = body.half_u;
+    p.half_v = body.half_v;
+    p.area = 4 * body.half_u * body.half_v;
+  } else {
+    p.shape = Shape::disc;
+    p.normal = body.normal;
+    p.radius = body.radius;
+    p.area = std::numbers::pi * body.radius * body.radius;
+  }
   return p;
 }
 
@@ -126,30 +122,36 @@ double PortalSet::weight_from(const Portal& p, const Vec3& x) const {
   return p.area * (facing + 0.1) / (d2 + p.area);
 }
 
-double PortalSet::portal_pdf(const Vec3& x, const Vec3& w) const {
+double PortalSet::portal_pdf(const Vec3& x, const Vec3& w, const double* weight,
+                             double total) const {
   // Each portal the ray crosses could have given w: its choice times a uniform point's
   // density per steradian, t^2 / (area |cos|).
-  double total = 0, sum = 0;
-  for (const Portal& p : portals_) {
-    const double weight = weight_from(p, x);
-    total += weight;
+  double sum = 0;
+  for (std::size_t k = 0; k < portals_.size(); ++k) {
+    const Portal& p = portals_[k];
     const double t = p.crossing(x, w);
-    if (t > 0) sum += weight * t * t / (p.area * std::fabs(dot(w, p.normal)));
+    if (t > 0) sum += weight[k] * t * t / (p.area * std::fabs(dot(w, p.normal)));
   }
   return total > 0 ? sum / total : 0;
 }
 
+double PortalSet::weights_from(const Vec3& x, double* weight) const {
+  double total = 0;
+  for (std::size_t k = 0; k < portals_.size(); ++k)
+    total += weight[k] = weight_from(portals_[k], x);
+  return total;
+}
+
 Vec3 PortalSet::aim(const Light& light, const Vec3& x, const Vec3& table_w, double u1, double u2,
                     double u3, double u4, double& pdf) const {
+  std::array<double, kMaxPortals> weight;
+  const double total = weights_from(x, weight.data());
   Vec3 w = table_w;
   if (u3 < kPortalFraction) {
-    double total = 0;
-    for (const Portal& p : portals_)
-      total += weight_from(p, x);
     double target = u4 * total;
     std::size_t k = 0;
     for (; k + 1 < portals_.size(); ++k) {
-      target -= weight_from(portals_[k], x);
+      target -= weight[k];
       if (target < 0) break;
     }
     const Vec3 to = portals_[k].sample(u1, u2) - x;
@@ -160,12 +162,18 @@ Vec3 PortalSet::aim(const Light& light, const Vec3& x, const Vec3& table_w, doub
     }
     w = to / d;
   }
-  pdf = this->pdf(light, x, w);
+  pdf = mixture(light, portal_pdf(x, w, weight.data(), total), w);
   return w;
 }
 
+double PortalSet::mixture(const Light& light, double portal_pdf, const Vec3& w) const {
+  return kPortalFraction * portal_pdf + (1 - kPortalFraction) * light.pdf_incoming(w);
+}
+
 double PortalSet::pdf(const Light& light, const Vec3& x, const Vec3& w) const {
-  return kPortalFraction * portal_pdf(x, w) + (1 - kPortalFraction) * light.pdf_incoming(w);
+  std::array<double, kMaxPortals> weight;
+  const double total = weights_from(x, weight.data());
+  return mixture(light, portal_pdf(x, w, weight.data(), total), w);
 }
 
 double PortalSet::projected_area(const Vec3& d) const {
@@ -182,9 +190,8 @@ int PortalSet::crossings(const Vec3& p, const Vec3& d) const {
   return n;
 }
 
-bool PortalSet::sample_line(const Vec3& d, double u_pick, double u1, double u2,
+bool PortalSet::sample_line(const Vec3& d, double total, double u_pick, double u1, double u2,
                             Vec3& through) const {
-  const double total = projected_area(d);
   if (!(total > 0)) return false;
   double target = u_pick * total;
   std::size_t k = 0;

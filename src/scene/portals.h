@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "core/vec3.h"
+#include "scene/shapes.h"
 
 namespace stokeslux {
 
@@ -44,9 +45,8 @@ struct Portal {
   Vec3 corner;  // a triangle's first vertex
   double area = 0;
 
-  static Portal rect(const Vec3& center, const Vec3& u_axis, const Vec3& v_axis, double half_u,
-                     double half_v);
-  static Portal disc(const Vec3& center, const Vec3& normal, double radius);
+  // The portal a rect or disc primitive covers (its material and light play no part).
+  static Portal of(const Primitive& body);
   static Portal triangle(const Vec3& a, const Vec3& b, const Vec3& c);
 
   // A uniform point of the portal.
@@ -80,7 +80,9 @@ class PortalSet {
   // Forward starts along unit direction d: a point of a portal chosen by its area
   // projected along d (u_pick), uniform on it (u1, u2); false where no portal shows any
   // area along d.
-  bool sample_line(const Vec3& d, double u_pick, double u1, double u2, Vec3& through) const;
+  // `total`: projected_area(d).
+  bool sample_line(const Vec3& d, double total, double u_pick, double u1, double u2,
+                   Vec3& through) const;
   // The sum of the portals' areas projected along d, and the number of portals the ray
   // from p along d crosses.
   double projected_area(const Vec3& d) const;
@@ -91,7 +93,12 @@ class PortalSet {
   // distance (softened near it), more when seen face on. Any positive weights are
   // unbiased; these follow the solid angle.
   double weight_from(const Portal& p, const Vec3& x) const;
-  double portal_pdf(const Vec3& x, const Vec3& w) const;
+  // Every portal's weight from x into `weight` (kMaxPortals of room), and their sum.
+  double weights_from(const Vec3& x, double* weight) const;
+  // The portal technique's density of w from x, given the weights and their sum; the
+  // mixture's, given that.
+  double portal_pdf(const Vec3& x, const Vec3& w, const double* weight, double total) const;
+  double mixture(const Light& light, double portal_pdf, const Vec3& w) const;
   std::vector<Portal> portals_;
 };
 

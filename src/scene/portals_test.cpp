@@ -57,7 +57,7 @@ TEST(Portals, AimedDirectionsWeighedByTheirDensityGiveTheSolidAngleOfARectangle)
   // A 0.8 x 0.5 rectangle at height 1, seen from a point off its axis (the four corner
   // rectangles of the decomposition all lie on one side).
   PortalSet set;
-  set.assign({Portal::rect({0, 0, 1}, {1, 0, 0}, {0, 1, 0}, 0.4, 0.25)});
+  set.assign({Portal::of(make_rect({0, 0, 1}, {0.4, 0, 0}, {0, 0.25, 0}, -1, true))});
   const Vec3 x{0.1, -0.05, 0};
   const double expected = corner_solid_angle(0.5, 0.2, 1) + corner_solid_angle(0.5, 0.3, 1) +
                           corner_solid_angle(0.3, 0.2, 1) + corner_solid_angle(0.3, 0.3, 1);
@@ -78,7 +78,7 @@ TEST(Portals, TwoTrianglesMakeTheRectangleAndADiscItsCone) {
   EXPECT_NEAR(t.mean, rect, 0.01 * rect);
   // A disc of radius 0.3 at height 1, seen on its axis: 2 pi (1 - cos of its half angle).
   PortalSet disc;
-  disc.assign({Portal::disc({0, 0, 1}, {0, 0, -1}, 0.3)});
+  disc.assign({Portal::of(make_disc({0, 0, 1}, {0, 0, -1}, 0.3, -1))});
   const double cone = 2 * kPi * (1 - 1 / std::sqrt(1 + 0.09));
   const Integral g = solid_angle_through(disc, {0, 0, 0}, 3);
   EXPECT_NEAR(g.mean, cone, 4 * g.err);
@@ -87,7 +87,7 @@ TEST(Portals, TwoTrianglesMakeTheRectangleAndADiscItsCone) {
 
 TEST(Portals, ADirectionThroughNoPortalKeepsTheSkysShare) {
   PortalSet set;
-  set.assign({Portal::rect({0, 0, 1}, {1, 0, 0}, {0, 1, 0}, 0.4, 0.25)});
+  set.assign({Portal::of(make_rect({0, 0, 1}, {0.4, 0, 0}, {0, 0.25, 0}, -1, true))});
   const Light sky = uniform_sky();
   const Vec3 w = normalize(Vec3{1, 0, 0.2});  // misses the portal, above the horizon
   EXPECT_NEAR(set.pdf(sky, {0, 0, 0}, w), (1 - kPortalFraction) * sky.pdf_incoming(w), 1e-15);
@@ -101,7 +101,7 @@ TEST(Portals, LinesThroughAPortalKeepTheFluxAndWeighTheAreaItShows) {
   Scene s;
   s.bound_center = {0, 0, 0.5};
   s.bound_radius = 2;
-  s.portals.assign({Portal::rect({0, 0, 1}, {1, 0, 0}, {0, 1, 0}, 0.4, 0.25)});
+  s.portals.assign({Portal::of(make_rect({0, 0, 1}, {0.4, 0, 0}, {0, 0.25, 0}, -1, true))});
   const Vec3 d = normalize(Vec3{0.3, 0.2, -1});
   Rng rng(4, 0);
   const int n = 400000;
@@ -131,7 +131,7 @@ TEST(Portals, ALineAlongEveryPortalsPlaneStartsOnTheDiscWithItsFlux) {
   Scene s;
   s.bound_center = {0, 0, 0.5};
   s.bound_radius = 2;
-  s.portals.assign({Portal::rect({0, 0, 1}, {1, 0, 0}, {0, 0, 1}, 0.4, 0.25)});
+  s.portals.assign({Portal::of(make_rect({0, 0, 1}, {0.4, 0, 0}, {0, 0, 0.25}, -1, true))});
   const Vec3 d{1, 0, 0};
   ASSERT_EQ(s.portals.projected_area(d), 0);
   for (double u3 : {0.05, 0.95}) {
@@ -152,7 +152,7 @@ TEST(Portals, TheScenesThinSheetsBecomePortalsUnlessTheySayNo) {
   s.primitives.back().portal = 0;
   s.primitives.push_back(make_rect({-1, 0, 1}, {0.1, 0, 0}, {0, 0.1, 0}, 0, true));  // asked for
   s.primitives.back().portal = 1;
-  s.openings.push_back(Portal::disc({0, 5, 1}, {0, 0, 1}, 0.5));  // a hole, far out
+  s.openings.push_back(Portal::of(make_disc({0, 5, 1}, {0, 0, 1}, 0.5, -1)));  // a hole, far out
   s.build();
   EXPECT_TRUE(s.portals.empty());  // no light at infinity: no portals
   s.lights.push_back(uniform_sky());
@@ -170,7 +170,7 @@ TEST(Portals, TheScenesThinSheetsBecomePortalsUnlessTheySayNo) {
 TEST(Portals, MoreThanTheMostKeepsTheLargest) {
   std::vector<Portal> many;
   for (std::size_t i = 0; i < kMaxPortals + 10; ++i)
-    many.push_back(Portal::disc({double(i), 0, 0}, {0, 0, 1}, 0.01 * double(i + 1)));
+    many.push_back(Portal::of(make_disc({double(i), 0, 0}, {0, 0, 1}, 0.01 * double(i + 1), -1)));
   PortalSet set;
   set.assign(many);
   ASSERT_EQ(set.portals().size(), kMaxPortals);

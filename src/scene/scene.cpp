@@ -118,7 +118,7 @@ Vec3 Scene::infinite_start(const Vec3& d, double u1, double u2, double u3, doubl
   const double s = portals.projected_area(d);
   const double q = s > 0 ? kPortalFraction : 0.0;
   Vec3 p, through;
-  if (u3 < q && portals.sample_line(d, u4, u1, u2, through))
+  if (u3 < q && portals.sample_line(d, s, u4, u1, u2, through))
     p = through + (dot(bound_center - through, d) - bound_radius) * d;  // on the disc's plane
   else
     p = infinite_emission_point(d, u1, u2);
@@ -135,9 +135,7 @@ void Scene::prepare_portals() {
   for (const Primitive& p : primitives) {
     if (p.light >= 0 || !p.planar()) continue;
     if (p.portal == 0 || (p.portal < 0 && !sheet(p.material))) continue;
-    candidates.push_back(p.kind == ShapeKind::rect
-                             ? Portal::rect(p.center, p.u_axis, p.v_axis, p.half_u, p.half_v)
-                             : Portal::disc(p.center, p.normal, p.radius));
+    candidates.push_back(Portal::of(p));
   }
   for (const TriangleMesh& m : meshes) {
     if (m.portal == 0) continue;
