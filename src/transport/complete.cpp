@@ -75,19 +75,33 @@ bool has_specular_surface(const Scene& scene) {
   return false;
 }
 
-// A walk's start at a detector: a cosine-weighted direction, and the detector's importance
-// for light arriving along its reverse (cos / pdf = pi) with its scalar twin.
-struct DetectorStart {
+// A walk's first segment from a detector: a cosine-weighted direction, the detector's
+// importance for light arriving along its reverse (cos / pdf = pi) with its scalar twin,
+// and how far it has got: past the thin sheets it crossed, each passed with its matrix (as
+// the local estimate's shadow rays pass them).
+struct DetectorRay {
   Vec3 dir;
   Importance imp;
-  double imp_scalar;
+  double imp_scalar = std::numbers::pi;
+  Vec3 origin;
+  int prim = -1;
+  double travelled = 0;
+  DetectorRay(const PointDetector& det, Rng& rng) : origin(det.position) {
+    const auto [u1, u2] = draw2(rng);
+    dir = sample_cosine_hemisphere(det.normal, u1, u2);
+    imp = {{std::numbers::pi, 0, 0, 0}, make_frame(-dir, det.normal)};
+  }
+  Hit next(const Scene& scene) const { return scene.intersect({origin, dir}, prim); }
+  // On through the thin sheet `hit` found (material m, frame sf).
+  void cross(const Hit& hit, const Material& m, const SurfaceFrame& sf, bool polarized) {
+    const LobeValue through = m.null_transmission(sf, -dir);
+    if (polarized) imp = interact_adjoint(imp, sf, -dir, through.m);
+    imp_scalar *= through.scalar;
+    origin = hit.point;
+    prim = hit.primitive;
+    travelled += hit.t;
+  }
 };
-DetectorStart start_at_detector(const PointDetector& det, Rng& rng) {
-  constexpr double kPi = std::numbers::pi;
-  const auto [u1, u2] = draw2(rng);
-  const Vec3 dir = sample_cosine_hemisphere(det.normal, u1, u2);
-  return {dir, Importance{{kPi, 0, 0, 0}, make_frame(-dir, det.normal)}, kPi};
-}
 
 }  // namespace
 
@@ -216,17 +230,12 @@ void CompleteEstimator::trace(Rng& history_rng, HistoryScores& scores,
 
 void CompleteEstimator::specular_pass(std::size_t k, double weight, Rng& rng, HistoryScores& scores,
                                       PathCounters& counters) const {
-  const PointDetector& det = scene_.detectors[k];
-  const DetectorStart start = start_at_detector(det, rng);
-  const Vec3 dir = start.dir;  // named copies: lambdas below capture them
-  Importance imp = start.imp;
-  double imp_scalar = start.imp_scalar;
-  Vec3 origin = det.position;
-  int prim = -1;
-  // Thin sheets in front of the detector are passed with their matrices (the local
-  // estimate's shadow rays pass them too); the first other surface ends the search.
+  DetectorRay ray(scene_.detectors[k], rng);
+  const Vec3& dir = ray.dir;
+  // Thin sheets in front of the detector are crossed; the first other surface ends the
+  // search.
   for (int crossing = 0; crossing < 64; ++crossing) {
-    const Hit hit = scene_.intersect({origin, dir}, prim);
+    const Hit hit = ray.next(scene_);
     if (!hit.found() || scene_.absorbs(hit)) break;
     const Material& m = scene_.materials[hit.material];
     if (!m.has_delta() && !m.has_null()) break;
@@ -243,8 +252,8 @@ void CompleteEstimator::specular_pass(std::size_t k, double weight, Rng& rng, Hi
       s.primitive = hit.primitive;
       s.dir = smp.direction;
       if (options_.polarized)
-        s.pol = interact_adjoint(imp, sf, -smp.direction, m.share[j] * smp.weight);
-      s.scalar = imp_scalar * (m.share[j] * smp.scalar_weight);
+        s.pol = interact_adjoint(ray.imp, sf, -smp.direction, m.share[j] * smp.weight);
+      s.scalar = ray.imp_scalar * (m.share[j] * smp.scalar_weight);
       s.delta = true;
       // The detector connected by images: a planar reflection is the chain's first link.
       s.chain = flags & kReflection && scene_.planar(hit.primitive) ? 1 : -1;
@@ -261,41 +270,26 @@ void CompleteEstimator::specular_pass(std::size_t k, double weight, Rng& rng, Hi
       scores.reweighted[k] += weight * score.reweighted;
     }
     if (!m.has_null()) break;
-    const LobeValue through = m.null_transmission(sf, -dir);
-    if (options_.polarized) imp = interact_adjoint(imp, sf, -dir, through.m);
-    imp_scalar *= through.scalar;
-    origin = hit.point;
-    prim = hit.primitive;
+    ray.cross(hit, m, sf, options_.polarized);
   }
 }
 
 void CompleteEstimator::near_pass(std::size_t k, Rng& rng, HistoryScores& scores,
                                   PathCounters& counters) const {
   const bool pol_on = options_.polarized, scalar_on = options_.scalar;
-  const PointDetector& det = scene_.detectors[k];
-  const DetectorStart start = start_at_detector(det, rng);
-  const Vec3 dir = start.dir;  // named copies: lambdas below capture them
-  Importance imp = start.imp;
-  double imp_scalar = start.imp_scalar;
-  Vec3 origin = det.position;
-  int prim = -1;
-  double travelled = 0;
-  // Thin sheets are passed with their matrices, as the local estimate's shadow rays pass
-  // them; the first other surface is the last vertex, if it lies in the near field.
+  DetectorRay ray(scene_.detectors[k], rng);
+  const Vec3& dir = ray.dir;
+  // Thin sheets are crossed; the first other surface is the last vertex, if it lies in
+  // the near field.
   for (int crossing = 0; crossing < 64; ++crossing) {
-    const Hit hit = scene_.intersect({origin, dir}, prim);
-    if (!hit.found() || travelled + hit.t >= near_radius_[k] || scene_.absorbs(hit)) return;
+    const Hit hit = ray.next(scene_);
+    if (!hit.found() || ray.travelled + hit.t >= near_radius_[k] || scene_.absorbs(hit)) return;
     const Material& m = scene_.materials[hit.material];
     const SurfaceFrame sf = hit.surface();
     ++counters.collisions;
     if (!m.has_nondelta()) {
       if (!m.has_null()) return;
-      const LobeValue through = m.null_transmission(sf, -dir);
-      if (pol_on) imp = interact_adjoint(imp, sf, -dir, through.m);
-      imp_scalar *= through.scalar;
-      origin = hit.point;
-      prim = hit.primitive;
-      travelled += hit.t;
+      ray.cross(hit, m, sf, pol_on);
       continue;
     }
     // What the local estimate would have scored from this vertex: its non-delta lobes'
@@ -309,8 +303,8 @@ void CompleteEstimator::near_pass(std::size_t k, Rng& rng, HistoryScores& scores
         hit.point, hit.primitive, sf.n,
         [&](const Vec3& d_in, Importance& i, double& sc) {
           const LobeValue f = m.eval(sf, d_in, d_out);
-          if (pol_on) i = interact_adjoint(imp, sf, d_in, f.m);
-          if (scalar_on) sc = imp_scalar * f.scalar;
+          if (pol_on) i = interact_adjoint(ray.imp, sf, d_in, f.m);
+          if (scalar_on) sc = ray.imp_scalar * f.scalar;
         },
         [&](const Vec3& d_in) { return m.pdf(sf, dir, -d_in); }, rng, score, reweight, counters);
     const auto [v1, v2, v3] = draw3(rng);
@@ -320,8 +314,8 @@ void CompleteEstimator::near_pass(std::size_t k, Rng& rng, HistoryScores& scores
       s.origin = hit.point;
       s.primitive = hit.primitive;
       s.dir = smp.direction;
-      if (pol_on) s.pol = interact_adjoint(imp, sf, -smp.direction, smp.weight);
-      s.scalar = imp_scalar * smp.scalar_weight;
+      if (pol_on) s.pol = interact_adjoint(ray.imp, sf, -smp.direction, smp.weight);
+      s.scalar = ray.imp_scalar * smp.scalar_weight;
       s.pdf = m.pdf(sf, dir, smp.direction);
       s.chain = 0;  // this vertex connected by mirror images itself
       s.reweight = reweight;
