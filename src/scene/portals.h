@@ -1,5 +1,5 @@
 #pragma once
-// Windows as portals (docs/daylight.md, "Portals"): the openings and thin panes through
+// Windows as portals (docs/daylight.md, "Windows as portals"): the openings and thin panes through
 // which the sky and the sun reach the inside of a room. Seen from inside a closed room,
 // a light at infinity shows only through them, so
 //   - next-event estimation of a sky from a point x aims at a uniform point of a portal
