@@ -126,4 +126,23 @@ double Photometry::peak(double& c_deg, double& gamma_deg) const {
   return best;
 }
 
+void Photometry::lit_gamma_range(double& lo_deg, double& hi_deg) const {
+  const std::size_t n = gamma_.size();
+  std::size_t first = n, last = 0;
+  for (const std::vector<double>& row : cd_)
+    for (std::size_t j = 0; j < row.size(); ++j)
+      if (row[j] > 0) {
+        // A row of one value holds at every gamma.
+        first = std::min(first, row.size() == 1 ? 0 : j);
+        last = std::max(last, row.size() == 1 ? n - 1 : j);
+      }
+  if (first == n) {
+    lo_deg = 1;
+    hi_deg = 0;
+    return;
+  }
+  lo_deg = gamma_[first > 0 ? first - 1 : 0];
+  hi_deg = gamma_[std::min(last + 1, n - 1)];
+}
+
 }  // namespace stokeslux

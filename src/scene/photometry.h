@@ -62,6 +62,9 @@ class Photometry {
   // The largest tabulated intensity (cd) and its (C, gamma) in degrees: bilinear
   // interpolation takes its largest value at a node of the table.
   double peak(double& c_deg, double& gamma_deg) const;
+  // The gamma range (degrees) outside which the intensity is 0 in every C plane: the
+  // interpolation reaches one node beyond the first and last lit ones. lo > hi: dark.
+  void lit_gamma_range(double& lo_deg, double& hi_deg) const;
 
   PhotometricInfo info;
 

@@ -40,6 +40,10 @@ void Scene::prepare_light_selection() {
       area_light_index.push_back(static_cast<int>(i));
     }
   }
+  light_tree.build(lights);
+  infinite_flux = 0;
+  for (const Light& l : lights)
+    if (l.at_infinity()) infinite_flux += l.flux;
 }
 
 double Scene::total_flux() const {
@@ -73,21 +77,53 @@ int Scene::pick_light(double u) const {
   return static_cast<int>(lights.size()) - 1;
 }
 
-LightPoint Scene::sample_light_point(double u_light, double u1, double u2) const {
+LightPoint Scene::sample_light_point(const Vec3& x, const Vec3& n, double u_light, double u1,
+                                     double u2) const {
   LightPoint p;
-  p.light = pick_light(u_light);
+  double choice;
+  if (!tree_selects()) {
+    p.light = pick_light(u_light);
+    choice = light_choice(p.light);
+  } else {
+    // The lights at infinity keep their shares of the flux, the rest goes to the tree;
+    // u_light's leftover within its share chooses on.
+    const double placed = placed_share();
+    const double below_one = std::nextafter(1.0, 0.0);
+    if (u_light < placed || infinite_lights.empty()) {
+      double pmf;
+      p.light = light_tree.sample(x, n, std::min(u_light / placed, below_one), pmf);
+      if (p.light < 0) return p;
+      choice = placed * pmf;
+    } else {
+      double target = std::min((u_light - placed) / (1 - placed), below_one) * infinite_flux;
+      p.light = infinite_lights.back();
+      for (int i : infinite_lights) {
+        target -= lights[i].flux;
+        if (target < 0) {
+          p.light = i;
+          break;
+        }
+      }
+      choice = light_choice(p.light);
+    }
+  }
   const Light& l = lights[p.light];
   if (l.at_infinity()) {
     double pdf;
     p.infinite = true;
     p.dir = l.sample_incoming(u1, u2, pdf);
-    p.pdf_dir = light_choice(p.light) * pdf;
+    p.pdf_dir = choice * pdf;
     return p;
   }
   p.point = l.sample_point(u1, u2);
   p.delta = l.point_like();
-  p.pdf_area = p.delta ? light_choice(p.light) : light_pdf_area(p.light);
+  p.pdf_area = p.delta ? choice : choice / l.area();
   return p;
+}
+
+double Scene::light_choice(int i, const Vec3& x, const Vec3& n) const {
+  if (!tree_selects() || lights[i].at_infinity()) return light_choice(i);
+  return placed_share() * light_tree.pmf(x, n, i);
 }
 
 Vec3 Scene::infinite_emission_point(const Vec3& d, double u1, double u2) const {

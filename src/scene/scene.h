@@ -12,6 +12,7 @@
 #include "optics/material.h"
 #include "scene/camera.h"
 #include "scene/detectors.h"
+#include "scene/light_tree.h"
 #include "scene/lights.h"
 #include "scene/mesh.h"
 #include "scene/mesh_accelerator.h"
@@ -80,6 +81,13 @@ struct Scene {
   // the sums are taken light by light.
   std::vector<double> light_sums, area_light_sums;
   std::vector<int> area_light_index;
+  // Next-event estimation's choice among the lights with a position, by their importance
+  // at the vertex (scene/light_tree.h), where there are two or more of them; the lights at
+  // infinity keep their share of the flux. Made by prepare_light_selection().
+  LightTree light_tree;
+  double infinite_flux = 0;  // the lights at infinity's
+  double placed_share() const { return 1 - infinite_flux / total_flux(); }
+  bool tree_selects() const { return light_tree.size() >= 2 && light_sums.size() == lights.size(); }
   std::vector<int> infinite_lights;  // the indices of the lights at infinity (build())
   // The point-like lights with a luminous opening, which cameras see (build();
   // scene/luminous_openings.h).
@@ -118,11 +126,20 @@ struct Scene {
   // steps, not a thousand.
   int pick_light(double u) const;
 
-  // A light chosen in proportion to flux, then a uniform point on it.
-  LightPoint sample_light_point(double u_light, double u1, double u2) const;
-  // The area density sample_light_point() has at a point of light `i`.
-  double light_pdf_area(int i) const { return light_choice(i) / lights[i].area(); }
+  // Next-event estimation's light for a vertex at x with normal n: one chosen in
+  // proportion to flux, or with the tree (tree_selects()) a light at infinity by its flux
+  // and one with a position by its importance at x; then a uniform point on it. light = -1:
+  // no light can reach x.
+  LightPoint sample_light_point(const Vec3& x, const Vec3& n, double u_light, double u1,
+                                double u2) const;
+  // The area density sample_light_point() has at a point of light `i` from x, n.
+  double light_pdf_area(int i, const Vec3& x, const Vec3& n) const {
+    return light_choice(i, x, n) / lights[i].area();
+  }
+  // The probability that sample_light_point() chooses light i from x, n; light_choice(i)
+  // that of a light at infinity (or of any light where the flux alone chooses).
   double light_choice(int i) const { return lights[i].flux / total_flux(); }
+  double light_choice(int i, const Vec3& x, const Vec3& n) const;
   // Light i at infinity: the density per steradian with which sample_light_point() picks
   // it and then direction w (towards it).
   // With portals (a sky), the density depends on the point x the direction leaves.

@@ -35,6 +35,7 @@ void BackwardEstimator::trace(Rng& history_rng, HistoryScores& scores,
     // The walk: a cosine-weighted direction, weight cos / pdf = pi.
     WalkState s;
     s.origin = det.position;
+    s.normal = det.normal;
     const auto [u1, u2] = draw2(rng);
     s.dir = sample_cosine_hemisphere(det.normal, u1, u2);
     s.pol = {{kPi, 0, 0, 0}, make_frame(-s.dir, det.normal)};

@@ -49,7 +49,9 @@ void BackwardWalker::walk(WalkStateT<I> s, Rng& rng, WalkScore& score,
       const Light& light = scene_.lights[hit.light];
       const double cos_light = -dot(s.dir, light.normal);
       const double r = s.travelled + hit.t;
-      const double pdf_light = scene_.light_pdf_area(hit.light) * r * r / cos_light;
+      const Vec3 vertex = s.origin - s.travelled * s.dir;
+      const double pdf_light =
+          scene_.light_pdf_area(hit.light, vertex, s.normal) * r * r / cos_light;
       const double w = s.delta ? 1.0 : mis_weight(s.pdf, pdf_light);
       add_seen_light(s, hit.light, light.radiance(), w, score, counters);
     }
@@ -96,6 +98,7 @@ void BackwardWalker::walk(WalkStateT<I> s, Rng& rng, WalkScore& score,
       s.delta = smp.delta();
       s.pdf = smp.delta() ? 0 : m.pdf(sf, s.dir, smp.direction);
       s.travelled = 0;
+      s.normal = sf.n;
       s.from_detector = false;
     }
     s.origin = hit.point;

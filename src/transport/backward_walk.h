@@ -30,6 +30,8 @@ struct WalkStateT {
   bool from_detector = false;  // the first segment: what it finds is direct light
   double travelled = 0;        // distance since the last vertex that was not a thin sheet
                                // (the light's density for MIS is measured from there)
+  Vec3 normal;  // that vertex's normal (the detector's at the start): where next-event
+                // estimation chose among the lights (Scene::light_choice)
   // Planar specular reflections since the last point that connected by mirror images (a
   // detector or a non-delta vertex); -1 once anything else (refraction, a curved mirror)
   // intervened. An area light hit with 1 <= chain <= specular_chain_depth is skipped: the
@@ -217,8 +219,8 @@ void BackwardWalker::connect_to_sampled_light(const Vec3& x, int primitive, cons
                                               PathCounters& counters, bool area_only) const {
   const auto [u1, u2] = draw2(rng);  // then the light's choice (draw2: sequenced)
   const double u_light = scene_.lights.size() > 1 ? rng.uniform() : 0.0;
-  LightPoint lp = scene_.sample_light_point(u_light, u1, u2);
-  if (area_only && lp.delta) return;
+  LightPoint lp = scene_.sample_light_point(x, n, u_light, u1, u2);
+  if (lp.light < 0 || (area_only && lp.delta)) return;
   const Light& light = scene_.lights[lp.light];
   if (lp.infinite) {
     if (scene_.portals.serve_from(light)) {  // a sky seen through windows

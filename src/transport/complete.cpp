@@ -317,6 +317,7 @@ void CompleteEstimator::near_pass(std::size_t k, Rng& rng, HistoryScores& scores
       if (pol_on) s.pol = interact_adjoint(ray.imp, sf, -smp.direction, smp.weight);
       s.scalar = ray.imp_scalar * smp.scalar_weight;
       s.pdf = m.pdf(sf, dir, smp.direction);
+      s.normal = sf.n;
       s.chain = 0;  // this vertex connected by mirror images itself
       s.reweight = reweight;
       walker_.walk(s, rng, score, counters);

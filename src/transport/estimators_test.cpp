@@ -78,3 +78,60 @@ TEST(Estimators, ReweightedMirrorModelMatchesTheMirrorRoomsOwnTransport) {
 
 }  // namespace
 }  // namespace stokeslux
+
+namespace stokeslux {
+namespace {
+
+// A 10 m x 10 m x 3 m room lit by 100 discs under its ceiling (a 10 x 10 grid, fluxes from
+// 500 to 1,400 lm), five floor points. `backward` chooses a light for next-event estimation
+// with the light tree (scene/light_tree.h), the other estimators start at the lights by flux.
+Scene hundred_light_room(double reflectance) {
+  Scene s;
+  s.materials.push_back(Material::lambert(reflectance));
+  s.material_names.push_back("wall");
+  add_box(s, {0, 0, 0}, {10, 10, 3}, 0, true);
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j) {
+      const Vec3 c{i + 0.5, j + 0.5, 2.9}, n{0, 0, -1};
+      s.lights.push_back(Light::disc(c, n, 0.1, 500 + 100 * ((i + 3 * j) % 10)));
+      Primitive body = make_disc(c, n, 0.1, -1);
+      body.light = static_cast<int>(s.lights.size()) - 1;
+      s.primitives.push_back(body);
+    }
+  const Vec3 points[] = {{5, 5, 0}, {0.3, 0.3, 0}, {2.2, 7.9, 0}, {9.5, 4.1, 0}, {6.6, 0.4, 0}};
+  for (const Vec3& p : points)
+    s.detectors.push_back({fmt::format("x{}y{}", p.x, p.y), p, {0, 0, 1}});
+  s.build();
+  return s;
+}
+
+TEST(Estimators, AHundredLightsChosenByTheTreeGiveTheDiscFormulaInABlackRoom) {
+  const Scene s = hundred_light_room(0);
+  ASSERT_TRUE(s.tree_selects());
+  const testing::Traced t = trace(s, EstimatorKind::backward, both_models(), 20000, 11);
+  for (std::size_t k = 0; k < s.detectors.size(); ++k) {
+    const Vec3 p = s.detectors[k].position;
+    double expected = 0;
+    for (const Light& l : s.lights)
+      expected += testing::disc_illuminance(l.radiance(), 0.1, 2.9,
+                                            std::hypot(p.x - l.center.x, p.y - l.center.y));
+    const Estimate e = t.at(k, Channel::pol);
+    EXPECT_NEAR(e.mean, expected, 4 * e.err) << s.detectors[k].name;
+    EXPECT_NEAR(e.mean, expected, 0.01 * expected) << s.detectors[k].name;
+  }
+}
+
+TEST(Estimators, AHundredLightsChosenByTheTreeAgreeWithTheWalksFromTheLights) {
+  const Scene s = hundred_light_room(0.5);
+  const testing::Traced back = trace(s, EstimatorKind::backward, both_models(), 6000, 12);
+  const testing::Traced local = trace(s, EstimatorKind::local, both_models(), 1000, 13);
+  for (std::size_t k = 0; k < s.detectors.size(); ++k) {
+    const Estimate a = back.at(k, Channel::pol), b = local.at(k, Channel::pol);
+    EXPECT_NEAR(a.mean, b.mean, 4 * std::hypot(a.err, b.err)) << s.detectors[k].name;
+    EXPECT_LT(a.err, 0.01 * a.mean) << s.detectors[k].name;
+    EXPECT_LT(b.err, 0.02 * b.mean) << s.detectors[k].name;
+  }
+}
+
+}  // namespace
+}  // namespace stokeslux
