@@ -23,6 +23,8 @@ t2e "$ROOT/examples/classroom/classroom.yaml" --histories 4000 --estimators comp
 t2e "$ROOT/examples/daylight/daylight.yaml" --histories 20000 --estimators complete,backward,local "$@"
 t2e "$ROOT/examples/daylight/daylight_overcast.yaml" --histories 20000 \
   --estimators complete,backward,local "$@"
+# The halls of 10 and 1,000 luminaires: what many lights cost per history and to an error.
+t2e "$OUT/hall_10.yaml" --histories 4000 --estimators backward "$@"
 t2e "$OUT/hall_1000.yaml" --histories 4000 --estimators backward "$@"
 # The cameras: seconds per million pixel samples (the office's among them).
 CAM_OLD=()

@@ -219,6 +219,9 @@ void BackwardWalker::connect_to_sampled_light(const Vec3& x, int primitive, cons
                                               PathCounters& counters, bool area_only) const {
   const auto [u1, u2] = draw2(rng);  // then the light's choice (draw2: sequenced)
   const double u_light = scene_.lights.size() > 1 ? rng.uniform() : 0.0;
+  // Only point-like lights: nothing to choose (the numbers are drawn all the same, so the
+  // stream does not depend on it).
+  if (area_only && !(scene_.area_flux() > 0) && scene_.infinite_lights.empty()) return;
   LightPoint lp = scene_.sample_light_point(x, n, u_light, u1, u2);
   if (lp.light < 0 || (area_only && lp.delta)) return;
   const Light& light = scene_.lights[lp.light];
