@@ -274,6 +274,13 @@ std::string results_table(const Scene& scene, const RunResult& r,
       r.threads == 1 ? "" : "s", estimator_name(r.settings.estimator),
       polarization_name(r.settings.polarization), r.settings.seed, r.counters.collisions,
       r.counters.shadow_rays, r.counters.contributions, r.counters.leaked);
+  if (r.estimator_choice.made) {
+    s += "; estimator auto picked it, its pilots predicting 1 % RMS in";
+    for (const EstimatorTrial& t : r.estimator_choice.trials)
+      s += fmt::format("{} {:.3g} s {}", &t == &r.estimator_choice.trials.front() ? "" : ",",
+                       t.seconds_to_one_percent(), estimator_name(t.estimator));
+    s += fmt::format(" ({} histories each)", r.estimator_choice.trials.front().histories);
+  }
   if (!r.specular_split.empty()) {
     const auto [lo, hi] = std::minmax_element(r.specular_split.begin(), r.specular_split.end());
     s += *lo == *hi ? fmt::format("; specular-part passes per history {:.3g}", *lo)

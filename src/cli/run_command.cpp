@@ -231,6 +231,14 @@ int run(const RunArgs& a) {
     }
     settings = a.options.run_settings(loaded->settings);
     check_run_threads(settings, team);
+    // auto picks by the pilots' measured times: a checkpoint, or one history replayed,
+    // needs the estimator known before the run.
+    if (settings.simulation.estimator_auto && (!checkpoint_path.empty() || a.replay >= 0))
+      throw UsageError(fmt::format(
+          "{}: simulation.estimator is auto, which picks the estimator from timed pilots; "
+          "name one (complete, backward or local) for a run that {}",
+          a.replay >= 0 ? "--replay-history" : (a.resume.empty() ? "--checkpoint" : "--resume"),
+          a.replay >= 0 ? "replays a history" : "checkpoints"));
     // It reads every input file again: only for a run that checkpoints.
     if (!checkpoint_path.empty())
       identity = checkpoint_identity(*loaded, a.options.overrides(), settings.simulation);

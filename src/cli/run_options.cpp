@@ -114,7 +114,7 @@ CheckpointIdentity checkpoint_identity(const SceneFile& file, const std::vector<
   for (const Override& x : o)
     if (std::find(stopping.begin(), stopping.end(), x.key) == stopping.end())
       h.add(x.key).add("=", 1).add(x.value).add("\0", 1);
-  return {program_version(), h.value(), s.seed, estimator_name(s.estimator)};
+  return {program_version(), h.value(), s.seed, s.estimator_label()};
 }
 
 std::vector<std::pair<std::string, std::string>> rank_fields(const CheckpointIdentity& id,
@@ -125,7 +125,7 @@ std::vector<std::pair<std::string, std::string>> rank_fields(const CheckpointIde
   return {{"the program's version", id.version},
           {"the scene (its files and --set options)", fmt::format("{:016x}", id.scene)},
           {"the seed", std::to_string(s.seed)},
-          {"the estimator", estimator_name(s.estimator)},
+          {"the estimator", s.estimator_label()},
           {"the histories", std::to_string(s.max_histories())},
           {"the target relative error", fmt::format("{}", s.target_rel_error)},
           {"the target quantity", target_quantity_name(s.target_quantity)},

@@ -57,6 +57,18 @@ nlohmann::ordered_json results_head(const Scene& scene, const RunResult& r,
   if (r.daylight_reference > 0) j["outside_horizontal_illuminance"] = r.daylight_reference;
   j["seed"] = r.settings.seed;
   j["estimator"] = estimator_name(r.settings.estimator);
+  if (r.estimator_choice.made) {
+    // estimator: auto (run/estimator_choice.h): what each pilot measured.
+    nlohmann::ordered_json pilots = nlohmann::ordered_json::array();
+    for (const EstimatorTrial& t : r.estimator_choice.trials)
+      pilots.push_back({{"estimator", estimator_name(t.estimator)},
+                        {"histories", t.histories},
+                        {"seconds", t.seconds},
+                        {"rms_rel_error", t.rms_rel_error},
+                        {"seconds_to_1_percent", t.seconds_to_one_percent()}});
+    j["estimator_choice"] = {{"picked", estimator_name(r.estimator_choice.picked)},
+                             {"pilots", pilots}};
+  }
   j["polarization"] = polarization_name(r.settings.polarization);
   j["stop_reason"] = stop_reason_name(r.stop_reason);
   if (r.settings.target_rel_error > 0) {

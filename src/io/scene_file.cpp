@@ -122,7 +122,7 @@ class SceneBuilder {
           "point-like lights seen through refraction or in curved specular surfaces are out of "
           "reach of the {} estimator, which leaves that light out: {} through {}; estimator: "
           "direct finds it",
-          estimator_name(est), lights, list));
+          out.settings.estimator_label(), lights, list));
     }
     if (out.settings.transport.reweighted) {
       if (!out.settings.transport.scalar)
@@ -1106,8 +1106,11 @@ class SceneBuilder {
       rs.set_polarization(static_cast<PolarizationMode>(
           r_.choice(s["polarization"], join(path, "polarization"), {"on", "off", "both"})));
     if (s["estimator"]) {
-      rs.estimator = static_cast<EstimatorKind>(r_.choice(
-          s["estimator"], join(path, "estimator"), {"local", "complete", "backward", "direct"}));
+      const int k = r_.choice(s["estimator"], join(path, "estimator"),
+                              {"local", "complete", "backward", "direct", "auto"});
+      // auto: checked as complete, which finds everything that backward does.
+      rs.estimator_auto = k == 4;
+      rs.estimator = rs.estimator_auto ? EstimatorKind::complete : static_cast<EstimatorKind>(k);
     }
     if (s["roulette_threshold"])
       rs.transport.roulette_threshold =

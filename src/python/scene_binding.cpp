@@ -178,8 +178,8 @@ void bind_scene(py::module_& m) {
                              [](const SceneFile& f) { return f.scene.material_names; })
       .def_property_readonly("histories", [](const SceneFile& f) { return f.settings.histories; })
       .def_property_readonly("seed", [](const SceneFile& f) { return f.settings.seed; })
-      .def_property_readonly(
-          "estimator", [](const SceneFile& f) { return estimator_name(f.settings.estimator); })
+      .def_property_readonly("estimator",
+                             [](const SceneFile& f) { return f.settings.estimator_label(); })
       .def_property_readonly("polarization", [](const SceneFile& f) {
         return polarization_name(f.settings.polarization);
       });

@@ -153,6 +153,24 @@ struct CameraResult {
   }
 };
 
+// What estimator: auto measured and picked (run/estimator_choice.h): per candidate, its
+// pilot's histories and seconds and the RMS over the detectors of E's relative error.
+struct EstimatorTrial {
+  EstimatorKind estimator = EstimatorKind::complete;
+  std::uint64_t histories = 0;
+  double seconds = 0, rms_rel_error = 0;
+  // seconds x (RMS / 1 %)^2: the time the pilot predicts to 1 % RMS (error ~ 1 / sqrt(work)).
+  double seconds_to_one_percent() const {
+    const double r = rms_rel_error / 0.01;
+    return seconds * r * r;
+  }
+};
+struct EstimatorChoice {
+  bool made = false;  // the run's estimator was auto
+  EstimatorKind picked = EstimatorKind::complete;
+  std::vector<EstimatorTrial> trials;
+};
+
 struct RunResult {
   std::uint64_t histories = 0;
   double seconds = 0;
@@ -180,6 +198,7 @@ struct RunResult {
   // Under a sky alone: its unobstructed horizontal illuminance (lx), the daylight factor's
   // denominator; 0 otherwise (no daylight factor is reported).
   double daylight_reference = 0;
+  EstimatorChoice estimator_choice;  // made: settings.estimator is the one auto picked
 };
 
 }  // namespace stokeslux

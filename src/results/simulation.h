@@ -74,6 +74,15 @@ struct SimulationSettings {
   // complete: no light is missed (the paper's pure local estimate misses every path whose
   // last reflection is specular; it stays for the paper's method).
   EstimatorKind estimator = EstimatorKind::complete;
+  // estimator: auto. The run first traces a short pilot with each estimator that finds
+  // all the light in the scene and goes on with the one that reaches a given error soonest
+  // (run/estimator_choice.h); `estimator` stays complete until then (what the scene is
+  // checked against).
+  bool estimator_auto = false;
+  // What the scene asks for: "auto", or the estimator's name.
+  const char* estimator_label() const {
+    return estimator_auto ? "auto" : estimator_name(estimator);
+  }
   PolarizationMode polarization = PolarizationMode::both;
   TransportOptions transport;  // polarized/scalar follow `polarization`
 

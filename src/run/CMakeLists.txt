@@ -11,7 +11,7 @@ if(STOKESLUX_MPI AND MPI_CXX_FOUND)
 else()
   set(team_source no_mpi_team.cpp)
 endif()
-add_library(stokeslux_run STATIC runner.cpp thread_start.cpp progress_reporter.cpp camera_render.cpp team.cpp chunk_merger.cpp
+add_library(stokeslux_run STATIC runner.cpp thread_start.cpp progress_reporter.cpp camera_render.cpp team.cpp chunk_merger.cpp estimator_choice.cpp
                                 ${team_source} run_state.cpp checkpoint.cpp)
 target_link_libraries(stokeslux_run PUBLIC stokeslux_transport stokeslux_io fmt::fmt OpenMP::OpenMP_CXX)
 target_compile_definitions(stokeslux_run PRIVATE STOKESLUX_VERSION="${PROJECT_VERSION}")
@@ -20,4 +20,5 @@ if(STOKESLUX_MPI AND MPI_CXX_FOUND)
 endif()
 
 stokeslux_layer_tests(run_tests SOURCES runner_test.cpp stopping_test.cpp grid_test.cpp
-                      checks_test.cpp checkpoint_test.cpp LIBS stokeslux_run stokeslux_io)
+                      checks_test.cpp checkpoint_test.cpp estimator_choice_test.cpp
+                      LIBS stokeslux_run stokeslux_io)

@@ -19,6 +19,7 @@
 
 #include "run/camera_render.h"
 #include "run/chunk_merger.h"
+#include "run/estimator_choice.h"
 #include "transport/estimator_factory.h"
 
 namespace stokeslux {
@@ -127,6 +128,8 @@ std::size_t remote_pool_limit(int ranks, const TallyLayout& layout, std::size_t 
   return std::max<std::size_t>(2, std::min<std::size_t>(2 * (ranks - 1), fit));
 }
 
+}  // namespace
+
 std::vector<std::size_t> target_bins(const Scene& scene, const SimulationSettings& sim) {
   std::vector<std::size_t> bins;
   if (sim.target_detectors.empty()) {
@@ -151,8 +154,6 @@ std::vector<std::size_t> target_bins(const Scene& scene, const SimulationSetting
   }
   return bins;
 }
-
-}  // namespace
 
 NonFiniteScore::NonFiniteScore(std::uint64_t h, std::uint64_t s)
     : std::runtime_error(fmt::format(
@@ -326,6 +327,19 @@ int run_threads(const RunSettings& settings, const Team& team) {
 }
 
 RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
+  if (settings.simulation.estimator_auto && settings.resume)
+    throw std::invalid_argument(
+        "estimator auto cannot resume a checkpoint: the run's estimator is not known");
+  if (settings.simulation.estimator_auto && !settings.estimator) {
+    // Pilots first (run/estimator_choice.h), then the run of the estimator they picked.
+    const EstimatorChoice choice = choose_estimator(scene, settings);
+    RunSettings chosen = settings;
+    chosen.simulation.estimator = choice.picked;
+    chosen.simulation.estimator_auto = false;
+    RunResult r = run_simulation(scene, chosen);
+    r.estimator_choice = choice;
+    return r;
+  }
   const auto start = std::chrono::steady_clock::now();
   const SimulationSettings& sim = settings.simulation;
   Team& team = settings.team ? *settings.team : solo_team();

@@ -135,6 +135,10 @@ TraceEnd trace_histories(const Estimator& estimator, std::uint64_t seed, LocalPa
                          TallyArray& tallies, PathCounters& counters,
                          const std::vector<DetectorGrid>& grids = {}, TraceLimits limits = {});
 
+// The detectors a run's target applies to (simulation.target_detectors; all but the grid
+// points left out when none are named); std::invalid_argument for a name the scene lacks.
+std::vector<std::size_t> target_bins(const Scene& scene, const SimulationSettings& sim);
+
 // The layout of a run's tallies, and their bins: the detectors, a grid average per grid,
 // then the breakdown by light.
 TallyLayout run_layout(const SimulationSettings& sim);

@@ -180,7 +180,7 @@ class Scene:
 
         histories, seed: as --histories and --seed (whole numbers up to 2^53; default the
         scene's). threads: worker threads (default every core; the numbers do not depend on
-        it). estimator ("local", "complete", "backward", "direct"), target_rel_error,
+        it). estimator ("local", "complete", "backward", "direct", "auto"), target_rel_error,
         time_limit (s) and polarization ("on", "off", "both") set the simulation block's
         keys. progress=True shows the progress line on stderr.
 

@@ -1,0 +1,108 @@
+#include "run/estimator_choice.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+namespace stokeslux {
+
+std::vector<EstimatorKind> auto_candidates(const Scene& scene) {
+  std::vector<EstimatorKind> out = {EstimatorKind::complete, EstimatorKind::backward};
+  const bool specular =
+      std::any_of(scene.materials.begin(), scene.materials.end(),
+                  [](const Material& m) { return m.has_delta_reflection() || m.refracts(); });
+  const bool pinholes = std::any_of(scene.detectors.begin(), scene.detectors.end(),
+                                    [](const PointDetector& d) { return d.luminance(); });
+  if (!specular && !pinholes) out.push_back(EstimatorKind::local);
+  return out;
+}
+
+std::uint64_t pilot_histories(const SimulationSettings& sim) {
+  return std::clamp<std::uint64_t>(sim.max_histories() / 128, 256, 4096);
+}
+
+namespace {
+
+// The RMS over the bins of E's relative error; a bin this pilot left unscored where
+// another scored it counts as 100 %.
+double rms_rel_error(const RunResult& r, const std::vector<std::size_t>& bins,
+                     const std::vector<char>& scored_anywhere) {
+  double sum = 0;
+  std::size_t n = 0;
+  for (std::size_t b : bins) {
+    if (!scored_anywhere[b]) continue;
+    const DetectorResult& d = r.detectors[b];
+    const double rel = relative_error(d, r.settings.transport.polarized);
+    const double mean = r.settings.transport.polarized ? d.pol.mean : d.scalar.mean;
+    sum += mean != 0 ? rel * rel : 1.0;
+    ++n;
+  }
+  return n ? std::sqrt(sum / n) : 0;
+}
+
+}  // namespace
+
+EstimatorChoice choose_estimator(const Scene& scene, const RunSettings& settings) {
+  EstimatorChoice choice;
+  choice.made = true;
+  Scene pilot_scene = scene;
+  pilot_scene.cameras.clear();
+  const std::vector<std::size_t> bins = target_bins(scene, settings.simulation);
+  RunSettings pilot = settings;
+  pilot.simulation.estimator_auto = false;
+  pilot.simulation.histories = pilot_histories(settings.simulation);
+  pilot.simulation.histories_given = true;
+  pilot.simulation.target_rel_error = 0;
+  pilot.simulation.time_limit = settings.simulation.time_limit / 10;
+  pilot.progress = nullptr;
+  pilot.checkpoint = nullptr;
+  pilot.resume = nullptr;
+  std::vector<RunResult> runs;
+  for (EstimatorKind k : auto_candidates(scene)) {
+    pilot.simulation.estimator = k;
+    runs.push_back(run_simulation(pilot_scene, pilot));
+  }
+  std::vector<char> scored(scene.detectors.size(), 0);
+  for (const RunResult& r : runs)
+    for (std::size_t b : bins) {
+      const DetectorResult& d = r.detectors[b];
+      scored[b] |= (r.settings.transport.polarized ? d.pol.mean : d.scalar.mean) != 0;
+    }
+  double best = std::numeric_limits<double>::infinity();
+  for (const RunResult& r : runs) {
+    EstimatorTrial t;
+    t.estimator = r.settings.estimator;
+    t.histories = r.histories;
+    t.seconds = r.seconds;
+    t.rms_rel_error = rms_rel_error(r, bins, scored);
+    // A pilot that scored nothing anywhere measures nothing: the first candidate stays.
+    const double cost = t.seconds * t.rms_rel_error * t.rms_rel_error;
+    if (cost < best) {
+      best = cost;
+      choice.picked = t.estimator;
+    }
+    choice.trials.push_back(t);
+  }
+  // Every rank goes on with the root's pick (the ranks' clocks differ).
+  Team* team = settings.team;
+  if (team && team->size() > 1) {
+    std::vector<std::uint8_t> bytes(1 + 2 * 8 * choice.trials.size());
+    if (team->root()) {
+      bytes[0] = static_cast<std::uint8_t>(choice.picked);
+      for (std::size_t i = 0; i < choice.trials.size(); ++i) {
+        std::memcpy(&bytes[1 + 16 * i], &choice.trials[i].seconds, 8);
+        std::memcpy(&bytes[9 + 16 * i], &choice.trials[i].rms_rel_error, 8);
+      }
+    }
+    team->broadcast(bytes);
+    choice.picked = static_cast<EstimatorKind>(bytes[0]);
+    for (std::size_t i = 0; i < choice.trials.size(); ++i) {
+      std::memcpy(&choice.trials[i].seconds, &bytes[1 + 16 * i], 8);
+      std::memcpy(&choice.trials[i].rms_rel_error, &bytes[9 + 16 * i], 8);
+    }
+  }
+  return choice;
+}
+
+}  // namespace stokeslux
