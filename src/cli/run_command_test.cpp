@@ -68,6 +68,40 @@ TEST(RunCommand, PrintsTheTableAndWritesTheResultsJson) {
   fs::remove(out);
 }
 
+// estimator: auto: the JSON names the estimator it picked and what each pilot measured,
+// the console's summary line says so, and the numbers are a run naming that estimator.
+TEST(RunCommand, EstimatorAutoSaysWhatItPickedAndRunsIt) {
+  const fs::path out = temp_path("auto.json"), named = temp_path("named.json");
+  const auto r = run_stokeslux("run " + kExample +
+                               " --histories 8192 --threads 2 --set simulation.estimator=auto "
+                               "--out " +
+                               out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("estimator auto picked it"), std::string::npos) << r.output;
+  std::ifstream in(out);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const std::string picked = j["estimator_choice"]["picked"];
+  EXPECT_EQ(j["estimator"], picked);
+  ASSERT_EQ(j["estimator_choice"]["pilots"].size(), 2u);  // complete, backward: specular walls
+  for (const auto& p : j["estimator_choice"]["pilots"]) {
+    EXPECT_EQ(p["histories"], 256);
+    EXPECT_GT(p["rms_rel_error"].get<double>(), 0);
+    EXPECT_GT(p["seconds_to_1_percent"].get<double>(), 0);
+  }
+  const auto n = run_stokeslux("run " + kExample + " --histories 8192 --threads 2 --set " +
+                               "simulation.estimator=" + picked + " -q --out " + named.string());
+  ASSERT_EQ(n.status, 0) << n.output;
+  std::ifstream in2(named);
+  const nlohmann::json k = nlohmann::json::parse(in2);
+  EXPECT_FALSE(k.contains("estimator_choice"));
+  for (std::size_t d = 0; d < j["detectors"].size(); ++d) {
+    EXPECT_EQ(j["detectors"][d]["E_pol"], k["detectors"][d]["E_pol"]) << d;
+    EXPECT_EQ(j["detectors"][d]["E_pol_err"], k["detectors"][d]["E_pol_err"]) << d;
+  }
+  fs::remove(out);
+  fs::remove(named);
+}
+
 TEST(RunCommand, StopsAtATargetRelativeErrorAndReportsFiguresOfMerit) {
   const fs::path out = temp_path("target.json");
   const auto r = run_stokeslux("run " + kExample +

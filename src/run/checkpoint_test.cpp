@@ -149,7 +149,7 @@ TEST(Checkpoint, AStateWithNonFiniteNumbersIsRefused) {
 TEST(Checkpoint, ARunInterruptedAtARoundsEndResumesToTheSameTargetAndNumbers) {
   // Interrupted as the pilot round ends (the next round stops before its first chunk),
   // resumed with the same target: the same balance, stop, histories and numbers.
-  const std::vector<Override> target = {{"simulation.target_rel_error", "0.0015"},
+  const std::vector<Override> target = {{"simulation.target_rel_error", "0.001"},
                                         {"simulation.histories", "1e8"}};
   Job whole = make_job(target);
   const RunResult reference = run_simulation(whole.file.scene, whole.settings);

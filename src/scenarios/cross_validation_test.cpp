@@ -213,3 +213,27 @@ TEST(CrossValidation, NearFieldsCountWhatTheLocalEstimateLeavesOut) {
 
 }  // namespace
 }  // namespace stokeslux
+
+namespace stokeslux {
+namespace {
+
+// The auto radius takes the room's scale, not what lies beside the detector: 5 cm from
+// two walls of the paper room (a corner, half its view two walls) the near field reaches
+// about as far as 5 cm from one wall, far beyond the walls beside it.
+TEST(CrossValidation, ACornersNearFieldReachesAsFarAsAWallsPoints) {
+  const std::string text =
+      testing::replaced(testing::kPaperRoom, "simulation:",
+                        "  - {name: corner, position: [0.05, 0.05, 0.3], normal: [0, 0, 1]}\n"
+                        "  - {name: wall, position: [0.05, 0.5, 0.3], normal: [0, 0, 1]}\n"
+                        "simulation:");
+  const SceneFile f = load_scene_text(text, "corner");
+  const std::vector<double> radius = near_field_radii(f.scene, -1);
+  ASSERT_EQ(radius.size(), 11u);
+  const double corner = radius[9], wall = radius[10];
+  EXPECT_GT(corner, 4 * 0.05);
+  EXPECT_GT(corner, 0.75 * wall);
+  EXPECT_LT(corner, 0.5);  // not the whole room
+}
+
+}  // namespace
+}  // namespace stokeslux

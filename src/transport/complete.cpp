@@ -125,7 +125,10 @@ std::vector<double> near_field_radii(const Scene& scene, double setting) {
           diffuse.push_back(hit.t);
       }
     std::sort(d.begin(), d.end());
-    const double r = kNearFieldShare * d[d.size() / 2];
+    // The room's scale: the distance beyond which a quarter of the view lies. Not the
+    // median: in a corner half the view is the two walls beside the detector, and the
+    // median would be theirs.
+    const double r = kNearFieldShare * d[(3 * d.size()) / 4];
     // Only a near surface the local estimate scores from (a non-delta lobe) needs the pass:
     // mirrors and glass nearby leave the pure local estimate.
     const bool near_diffuse =

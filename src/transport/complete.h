@@ -40,9 +40,9 @@
 namespace stokeslux {
 
 // The near fields' radii per detector for simulation.near_field (`setting`: > 0 that
-// radius for every detector, 0 none, < 0 auto: kNearFieldShare of the median distance to
-// the surfaces the detector sees, where some surface with a non-delta lobe is nearer than
-// that; 0 where none is).
+// radius for every detector, 0 none, < 0 auto: kNearFieldShare of the upper quartile of
+// the distances to the surfaces the detector sees, where some surface with a non-delta lobe
+// is nearer than that; 0 where none is).
 constexpr double kNearFieldShare = 0.4;
 std::vector<double> near_field_radii(const Scene& scene, double setting);
 

@@ -29,6 +29,17 @@ def test_load_and_run_equal_the_cli_bit_for_bit(source_dir, tmp_path, scene, his
     assert res.detectors[0]["E_pol_err"] > 0
 
 
+def test_estimator_auto_runs_the_estimator_it_picked(source_dir):
+    scene = stokeslux.Scene.load("examples/paper_room.yaml")
+    res = scene.run(histories=8192, threads=2, estimator="auto")
+    choice = res.data["estimator_choice"]
+    assert res.estimator == choice["picked"]
+    assert [p["estimator"] for p in choice["pilots"]] == ["complete", "backward"]
+    named = scene.run(histories=8192, threads=2, estimator=choice["picked"])
+    assert "estimator_choice" not in named.data
+    assert [d["E_pol"] for d in named.detectors] == [d["E_pol"] for d in res.detectors]
+
+
 def test_set_equals_the_cli_set(source_dir, tmp_path):
     out = tmp_path / "cli.json"
     run_cli("run", "examples/paper_room.yaml", "--set", "materials.wall.specular_fraction=0.6",
