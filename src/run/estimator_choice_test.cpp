@@ -93,6 +93,29 @@ TEST(EstimatorChoice, AutoRunsThePickedEstimatorAsARunNamingIt) {
   }
 }
 
+// Cameras alone: no detector to measure, no pilots; the run is complete's.
+TEST(EstimatorChoice, ASceneOfCamerasAloneRunsCompleteWithoutPilots) {
+  const SceneFile f = load_scene_text(R"(
+materials: {paint: {type: lambert, reflectance: 0.5}}
+surfaces: [{type: box, min: [0, 0, 0], max: [4, 3, 2.5], material: paint, facing: inward}]
+lights: [{type: disc, center: [2, 1.5, 2.49], normal: [0, 0, -1], radius: 0.2, flux: 2000}]
+detectors:
+  - {type: camera, name: view, position: [3, 2, 1.5], look_at: [1, 1, 1], fov: 60,
+     width: 8, height: 6, samples: 2}
+simulation: {estimator: auto}
+)",
+                                      "cameras");
+  ASSERT_TRUE(f.scene.detectors.empty());
+  ASSERT_EQ(f.scene.cameras.size(), 1u);
+  RunSettings s;
+  s.simulation = f.settings;
+  s.threads = 1;
+  const RunResult r = run_simulation(f.scene, s);
+  EXPECT_FALSE(r.estimator_choice.made);
+  EXPECT_EQ(r.settings.estimator, EstimatorKind::complete);
+  ASSERT_EQ(r.cameras.size(), 1u);
+}
+
 TEST(EstimatorChoice, AutoCannotResumeACheckpoint) {
   const SceneFile f = load_scene_text(kMatte, "matte");
   RunSettings s;

@@ -331,11 +331,19 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
     throw std::invalid_argument(
         "estimator auto cannot resume a checkpoint: the run's estimator is not known");
   if (settings.simulation.estimator_auto && !settings.estimator) {
-    // Pilots first (run/estimator_choice.h), then the run of the estimator they picked.
-    const EstimatorChoice choice = choose_estimator(scene, settings);
+    // Pilots first (run/estimator_choice.h), then the run of the estimator they picked, in
+    // what is left of the time limit. No detector, nothing to measure: complete (cameras
+    // walk backwards whatever the estimator).
     RunSettings chosen = settings;
-    chosen.simulation.estimator = choice.picked;
     chosen.simulation.estimator_auto = false;
+    if (scene.detectors.empty()) return run_simulation(scene, chosen);
+    const auto pilots_start = std::chrono::steady_clock::now();
+    const EstimatorChoice choice = choose_estimator(scene, settings);
+    chosen.simulation.estimator = choice.picked;
+    if (chosen.simulation.time_limit > 0)
+      chosen.simulation.time_limit =
+          std::max(chosen.simulation.time_limit - seconds_since(pilots_start),
+                   0.5 * chosen.simulation.time_limit);
     RunResult r = run_simulation(scene, chosen);
     r.estimator_choice = choice;
     return r;
