@@ -467,18 +467,20 @@ void Scene::prepare_scene_bounds() {
 }
 
 bool Scene::occluded(const Vec3& from, const Vec3& to, int skip) const {
-  const Vec3 delta = to - from;
-  const double dist = length(delta);
-  const Ray ray{from, delta / dist};
-  // The end point usually lies on a surface (a detector on the floor): stop just short.
-  const double t_max = dist * (1 - 1e-9);
   const auto inside = [&](const Vec3& p) {
     return p.x >= scene_lo.x && p.x <= scene_hi.x && p.y >= scene_lo.y && p.y <= scene_hi.y &&
            p.z >= scene_lo.z && p.z <= scene_hi.z;
   };
   // Both ends in the scene's box: the planes that bound it cannot be crossed.
   const bool in_scene = bounds_scene.size() == primitives.size() && inside(from) && inside(to);
-  // An empty convex room (every primitive bounds it): nothing to test.
+  // An empty convex room (every primitive bounds it) and no triangles: nothing to test,
+  // not even the ray to make.
+  if (in_scene && all_bound_scene && !accelerator) return false;
+  const Vec3 delta = to - from;
+  const double dist = length(delta);
+  const Ray ray{from, delta / dist};
+  // The end point usually lies on a surface (a detector on the floor): stop just short.
+  const double t_max = dist * (1 - 1e-9);
   const std::size_t n = in_scene && all_bound_scene ? 0 : primitives.size();
   std::size_t box = 0;
   for (std::size_t i = 0; i < n; ++i) {
