@@ -279,7 +279,18 @@ std::string results_table(const Scene& scene, const RunResult& r,
     for (const EstimatorTrial& t : r.estimator_choice.trials)
       s += fmt::format("{} {:.3g} s {}", &t == &r.estimator_choice.trials.front() ? "" : ",",
                        t.seconds_to_one_percent(), estimator_name(t.estimator));
-    s += fmt::format(" ({} histories each)", r.estimator_choice.trials.front().histories);
+    const auto& trials = r.estimator_choice.trials;
+    const bool same = std::all_of(trials.begin(), trials.end(), [&](const EstimatorTrial& t) {
+      return t.histories == trials.front().histories;
+    });
+    if (same) {
+      s += fmt::format(" ({} histories each)", trials.front().histories);
+    } else {
+      s += " (";
+      for (const EstimatorTrial& t : trials)
+        s += fmt::format("{}{}", &t == &trials.front() ? "" : ", ", t.histories);
+      s += " histories)";
+    }
   }
   if (!r.specular_split.empty()) {
     const auto [lo, hi] = std::minmax_element(r.specular_split.begin(), r.specular_split.end());

@@ -55,12 +55,20 @@ EstimatorChoice choose_estimator(const Scene& scene, const RunSettings& settings
   pilot.simulation.histories_given = true;
   pilot.simulation.target_rel_error = 0;
   pilot.simulation.time_limit = settings.simulation.time_limit / 10;
-  pilot.progress = nullptr;
+  // Shown as what they are: the pilots of estimator auto.
+  std::string stage;
+  if (settings.progress)
+    pilot.progress = [&stage, &settings](const Progress& p) {
+      Progress q = p;
+      q.stage = stage;
+      settings.progress(q);
+    };
   pilot.checkpoint = nullptr;
   pilot.resume = nullptr;
   std::vector<RunResult> runs;
   for (EstimatorKind k : auto_candidates(scene)) {
     pilot.simulation.estimator = k;
+    stage = std::string("estimator auto, pilot of ") + estimator_name(k);
     runs.push_back(run_simulation(pilot_scene, pilot));
   }
   std::vector<char> scored(scene.detectors.size(), 0);

@@ -25,9 +25,9 @@ std::vector<EstimatorKind> auto_candidates(const Scene& scene);
 std::uint64_t pilot_histories(const SimulationSettings& sim);
 
 // Runs the pilots (on every rank of settings.team, the root's pick shared) and picks.
-// The pilots trace the detectors alone (no cameras), with no progress, checkpoint or
-// target; each stops at a tenth of the run's time limit, where it has one (the run gets
-// what is left, at least half).
+// The pilots trace the detectors alone (no cameras), with no checkpoint or target, their
+// progress shown as the pilots'; each stops at a tenth of the run's time limit, where it has one
+// (the run gets what is left, at least half).
 EstimatorChoice choose_estimator(const Scene& scene, const RunSettings& settings);
 
 }  // namespace stokeslux

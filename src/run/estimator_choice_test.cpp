@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <limits>
+#include <set>
+#include <string>
 
 #include "io/scene_file.h"
 
@@ -60,7 +62,12 @@ TEST(EstimatorChoice, AutoRunsThePickedEstimatorAsARunNamingIt) {
     RunSettings s;
     s.simulation = f.settings;
     s.threads = 1;
+    std::set<std::string> stages;  // the pilots' progress says what it is
+    s.progress = [&](const Progress& p) { stages.insert(p.stage); };
     const RunResult r = run_simulation(f.scene, s);
+    EXPECT_TRUE(stages.count("estimator auto, pilot of complete"));
+    EXPECT_TRUE(stages.count("estimator auto, pilot of backward"));
+    EXPECT_TRUE(stages.count(""));  // the run itself
     ASSERT_TRUE(r.estimator_choice.made);
     EXPECT_FALSE(r.settings.estimator_auto);
     EXPECT_EQ(r.settings.estimator, r.estimator_choice.picked);

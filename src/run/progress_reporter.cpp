@@ -38,6 +38,7 @@ void ProgressReporter::operator()(const Progress& p) {
                                  : std::string(")");
   }
   line += fmt::format(", {} elapsed, ~{} left", format_duration(p.elapsed), format_duration(left));
+  if (!p.stage.empty()) line = fmt::format("{}{}: {}", label_, p.stage, line.substr(label_.size()));
   if (tty_) {
     fmt::print(out_, "\r{:<110}", line);
     drawn_ = true;

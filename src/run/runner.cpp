@@ -346,6 +346,7 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
                    0.5 * chosen.simulation.time_limit);
     RunResult r = run_simulation(scene, chosen);
     r.estimator_choice = choice;
+    r.settings.time_limit = settings.simulation.time_limit;  // the one asked for
     return r;
   }
   const auto start = std::chrono::steady_clock::now();

@@ -43,6 +43,7 @@ struct Progress {
   std::uint64_t predicted = 0;
   const char* unit = "histories";  // what `done` counts ("pixels" for a camera)
   std::string label;               // a camera's name; empty for the histories
+  std::string stage;               // what the histories are for, shown first ("pilot of backward")
 };
 
 // Builds the estimator of a run; empty: the one `simulation.estimator` names (tests put
