@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
+
+#include "core/bytes.h"
 
 namespace stokeslux {
 
@@ -24,6 +25,11 @@ std::uint64_t pilot_histories(const SimulationSettings& sim) {
 
 namespace {
 
+// E's estimate at a detector: E_pol, or E_scalar without polarized transport.
+double primary_mean(const RunResult& r, const DetectorResult& d) {
+  return r.settings.transport.polarized ? d.pol.mean : d.scalar.mean;
+}
+
 // The RMS over the bins of E's relative error; a bin this pilot left unscored where
 // another scored it counts as 100 %.
 double rms_rel_error(const RunResult& r, const std::vector<std::size_t>& bins,
@@ -34,8 +40,7 @@ double rms_rel_error(const RunResult& r, const std::vector<std::size_t>& bins,
     if (!scored_anywhere[b]) continue;
     const DetectorResult& d = r.detectors[b];
     const double rel = relative_error(d, r.settings.transport.polarized);
-    const double mean = r.settings.transport.polarized ? d.pol.mean : d.scalar.mean;
-    sum += mean != 0 ? rel * rel : 1.0;
+    sum += primary_mean(r, d) != 0 ? rel * rel : 1.0;
     ++n;
   }
   return n ? std::sqrt(sum / n) : 0;
@@ -73,10 +78,8 @@ EstimatorChoice choose_estimator(const Scene& scene, const RunSettings& settings
   }
   std::vector<char> scored(scene.detectors.size(), 0);
   for (const RunResult& r : runs)
-    for (std::size_t b : bins) {
-      const DetectorResult& d = r.detectors[b];
-      scored[b] |= (r.settings.transport.polarized ? d.pol.mean : d.scalar.mean) != 0;
-    }
+    for (std::size_t b : bins)
+      scored[b] |= primary_mean(r, r.detectors[b]) != 0;
   double best = std::numeric_limits<double>::infinity();
   for (const RunResult& r : runs) {
     EstimatorTrial t;
@@ -95,19 +98,20 @@ EstimatorChoice choose_estimator(const Scene& scene, const RunSettings& settings
   // Every rank goes on with the root's pick (the ranks' clocks differ).
   Team* team = settings.team;
   if (team && team->size() > 1) {
-    std::vector<std::uint8_t> bytes(1 + 2 * 8 * choice.trials.size());
+    ByteWriter out;
     if (team->root()) {
-      bytes[0] = static_cast<std::uint8_t>(choice.picked);
-      for (std::size_t i = 0; i < choice.trials.size(); ++i) {
-        std::memcpy(&bytes[1 + 16 * i], &choice.trials[i].seconds, 8);
-        std::memcpy(&bytes[9 + 16 * i], &choice.trials[i].rms_rel_error, 8);
+      out.put(choice.picked);
+      for (const EstimatorTrial& t : choice.trials) {
+        out.put(t.seconds);
+        out.put(t.rms_rel_error);
       }
     }
-    team->broadcast(bytes);
-    choice.picked = static_cast<EstimatorKind>(bytes[0]);
-    for (std::size_t i = 0; i < choice.trials.size(); ++i) {
-      std::memcpy(&choice.trials[i].seconds, &bytes[1 + 16 * i], 8);
-      std::memcpy(&choice.trials[i].rms_rel_error, &bytes[9 + 16 * i], 8);
+    team->broadcast(out.bytes());
+    ByteReader in(out.bytes());
+    choice.picked = in.get<EstimatorKind>();
+    for (EstimatorTrial& t : choice.trials) {
+      t.seconds = in.get<double>();
+      t.rms_rel_error = in.get<double>();
     }
   }
   return choice;

@@ -189,7 +189,7 @@ int LightTree::build_node(std::vector<std::pair<LightBounds, int>>& items, std::
   // log2 of the count, within the 64 bits of a trail) whose nodes are compact in space.
   Vec3 cmin{1e300, 1e300, 1e300}, cmax = -cmin;
   for (std::size_t i = lo; i < hi; ++i) {
-    const Vec3 c = 0.5 * (items[i].first.lo + items[i].first.hi);
+    const Vec3& c = items[i].first.center;
     cmin = {std::min(cmin.x, c.x), std::min(cmin.y, c.y), std::min(cmin.z, c.z)};
     cmax = {std::max(cmax.x, c.x), std::max(cmax.y, c.y), std::max(cmax.z, c.z)};
   }
@@ -198,15 +198,20 @@ int LightTree::build_node(std::vector<std::pair<LightBounds, int>>& items, std::
       extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
   std::stable_sort(
       items.begin() + static_cast<std::ptrdiff_t>(lo),
-      items.begin() + static_cast<std::ptrdiff_t>(hi), [axis](const auto& a, const auto& b) {
-        return a.first.lo[axis] + a.first.hi[axis] < b.first.lo[axis] + b.first.hi[axis];
-      });
+      items.begin() + static_cast<std::ptrdiff_t>(hi),
+      [axis](const auto& a, const auto& b) { return a.first.center[axis] < b.first.center[axis]; });
   const std::size_t mid = (lo + hi) / 2;
   build_node(items, lo, mid, trail, depth + 1);
   const int second = build_node(items, mid, hi, trail | (std::uint64_t{1} << depth), depth + 1);
   nodes_[index].second = second;
   nodes_[index].bounds = bounds_union(nodes_[index + 1].bounds, nodes_[second].bounds);
   return index;
+}
+
+double LightTree::first_share(int index, const Vec3& p, const Vec3& n) const {
+  const double a = nodes_[index + 1].bounds.importance(p, n);
+  const double b = nodes_[nodes_[index].second].bounds.importance(p, n);
+  return a + b > 0 ? a / (a + b) : -1;
 }
 
 int LightTree::sample(const Vec3& p, const Vec3& n, double u, double& pmf) const {
@@ -221,11 +226,8 @@ int LightTree::sample(const Vec3& p, const Vec3& n, double u, double& pmf) const
     return nodes_[0].light;
   }
   while (nodes_[index].light < 0) {
-    const Node& node = nodes_[index];
-    const double a = nodes_[index + 1].bounds.importance(p, n);
-    const double b = nodes_[node.second].bounds.importance(p, n);
-    if (!(a + b > 0)) return -1;
-    const double first = a / (a + b);
+    const double first = first_share(index, p, n);
+    if (first < 0) return -1;
     if (u < first) {
       u = std::min(u / first, below_one);
       prob *= first;
@@ -233,7 +235,7 @@ int LightTree::sample(const Vec3& p, const Vec3& n, double u, double& pmf) const
     } else {
       u = std::min((u - first) / (1 - first), below_one);
       prob *= 1 - first;
-      index = node.second;
+      index = nodes_[index].second;
     }
   }
   pmf = prob;
@@ -248,14 +250,11 @@ double LightTree::pmf(const Vec3& p, const Vec3& n, int light) const {
   double prob = 1;
   int index = 0;
   while (nodes_[index].light < 0) {
-    const Node& node = nodes_[index];
-    const double a = nodes_[index + 1].bounds.importance(p, n);
-    const double b = nodes_[node.second].bounds.importance(p, n);
-    if (!(a + b > 0)) return 0;
-    const double first = a / (a + b);
+    const double first = first_share(index, p, n);
+    if (first < 0) return 0;
     if (trail & 1) {
       prob *= 1 - first;
-      index = node.second;
+      index = nodes_[index].second;
     } else {
       prob *= first;
       index = index + 1;

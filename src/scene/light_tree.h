@@ -78,6 +78,9 @@ class LightTree {
   };
   int build_node(std::vector<std::pair<LightBounds, int>>& items, std::size_t lo, std::size_t hi,
                  std::uint64_t trail, int depth);
+  // At interior node `index`, the probability of taking its first child at p (its share of
+  // the two children's importance); -1 where neither has any.
+  double first_share(int index, const Vec3& p, const Vec3& n) const;
   std::vector<Node> nodes_;
   // Per light, its way down from the root (bit d set where the second child was taken at
   // depth d), and whether the tree holds it at all (a light that sends nothing is left out).
