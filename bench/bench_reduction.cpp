@@ -41,14 +41,15 @@ void measure(const std::string& path) {
   TallyArray chunk(layout, bins);
   PathCounters counters;
   constexpr int kChunks = 4;
-  trace_histories(*estimator, sim.seed, local, 0, 1024, scratch, chunk, counters, f.scene.grids);
+  trace_histories(*estimator, history_streams(sim), local, 0, 1024, scratch, chunk, counters,
+                  f.scene.grids);
   state.total.merge(chunk);
   const auto t0 = Clock::now();
   for (int c = 1; c <= kChunks; ++c) {
     chunk.clear();
     chunk.set_tail_floor(state.total);
-    trace_histories(*estimator, sim.seed, local, 1024 * c, 1024, scratch, chunk, counters,
-                    f.scene.grids);
+    trace_histories(*estimator, history_streams(sim), local, 1024 * c, 1024, scratch, chunk,
+                    counters, f.scene.grids);
     state.total.merge(chunk);
   }
   const double t_trace = since(t0) / kChunks;

@@ -2,7 +2,8 @@
 # The rooms benchmark (bench/rooms/README.md): time to 1 % and 0.3 % RMS error over each
 # room's work plane, per estimator, one thread, medians of alternated runs. Builds in
 # Release; OLD=path/to/an/older/stokeslux alternates its runs with this build's and prints
-# the ratio. Arguments pass to time_to_error.py (e.g. --runs 5).
+# the ratio; RQMC=1 instead alternates this build without and with simulation.sampler=rqmc.
+# Arguments pass to time_to_error.py (e.g. --runs 5).
 set -euo pipefail
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 ROOT="$HERE/../.."
@@ -17,6 +18,7 @@ python3 "$HERE/make_rooms.py" "$OUT" >/dev/null
 python3 "$ROOT/bench/many_lights/make_halls.py" "$OUT" >/dev/null
 AGAINST=()
 [ -n "${OLD:-}" ] && AGAINST=(--against "$OLD")
+[ -n "${RQMC:-}" ] && AGAINST=(--against-set simulation.sampler=rqmc)
 t2e() { python3 "$HERE/time_to_error.py" "$EXE" "$@" "${AGAINST[@]}"; }
 t2e "$OUT/luminaire_room.yaml" --histories 4000 --estimators complete,backward,local "$@"
 t2e "$ROOT/examples/classroom/classroom.yaml" --histories 4000 --estimators complete,backward "$@"

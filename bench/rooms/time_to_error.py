@@ -11,10 +11,14 @@ simulation, without writing files) times its threads: with one thread, its CPU t
 
     bench/rooms/time_to_error.py BINARY SCENE [--estimators complete,backward]
         [--histories 20000] [--threads 1] [--runs 3] [--grid NAME] [--set KEY=VALUE ...]
-        [--against OLD_BINARY]
+        [--against OLD_BINARY] [--against-set KEY=VALUE ...]
 
 With --against, the old binary's runs alternate with the new one's (old, new, old, ...) and
-both are printed, with the ratio of their times to 1 %.
+both are printed, with the ratio of their times to 1 %. With --against-set instead, the
+same binary is run alternately without ("old") and with ("new") those settings (e.g.
+simulation.sampler=rqmc). The times to 1 % and 0.3 % scale the run's own time by
+(RMS / target)^2, the law of independent histories; where errors fall faster (rqmc), run
+near the target's histories for a fair figure.
 """
 import argparse
 import json
@@ -66,19 +70,29 @@ def main():
     p.add_argument("--grid")
     p.add_argument("--set", action="append", default=[])
     p.add_argument("--against")
+    p.add_argument("--against-set", action="append", default=[])
     a = p.parse_args()
-    binaries = [("old", a.against), ("new", a.binary)] if a.against else [("", a.binary)]
+    # (name, binary, extra settings)
+    if a.against:
+        binaries = [("old", a.against, []), ("new", a.binary, [])]
+    elif a.against_set:
+        binaries = [("old", a.binary, []), ("new", a.binary, a.against_set)]
+    else:
+        binaries = [("", a.binary, [])]
+    alternated = len(binaries) > 1
     print(f"{Path(a.scene).name}: {a.histories} histories, {a.threads} thread(s), medians of "
-          f"{a.runs} runs" + (" alternated" if a.against else ""))
+          f"{a.runs} runs" + (" alternated" if alternated else "") +
+          (f" (new: {' '.join(a.against_set)})" if a.against_set else ""))
     print(f"{'estimator':<10} {'binary':<6} {'CPU s':>8} {'wall s':>8} {'RMS err':>9} "
           f"{'E_avg (lx)':>18} {'CPU s to 1 %':>13} {'to 0.3 %':>10}")
     for est in a.estimators.split(","):
-        runs = {name: [] for name, _ in binaries}
+        runs = {name: [] for name, _, _ in binaries}
         for _ in range(a.runs):
-            for name, b in binaries:
-                runs[name].append(one_run(b, a.scene, est, a.histories, a.threads, a.set, a.grid))
+            for name, b, extra in binaries:
+                runs[name].append(
+                    one_run(b, a.scene, est, a.histories, a.threads, a.set + extra, a.grid))
         to1 = {}
-        for name, _ in binaries:
+        for name, _, _ in binaries:
             r = runs[name]
             cpu = statistics.median(x[0] for x in r)
             wall = statistics.median(x[1] for x in r)
@@ -89,7 +103,7 @@ def main():
             e = f"{r[0][3]:.6g} ± {r[0][4]:.2g}"
             print(f"{est:<10} {name:<6} {cpu:>8.3f} {wall:>8.3f} {100 * rms:>8.3f}% {e:>18} "
                   f"{t1:>13.3f} {t03:>10.3f}")
-        if a.against:
+        if alternated:
             print(f"{est:<10} new/old time to 1 %: {to1['new'] / to1['old']:.3f}")
 
 

@@ -274,6 +274,8 @@ std::string results_table(const Scene& scene, const RunResult& r,
       r.threads == 1 ? "" : "s", estimator_name(r.settings.estimator),
       polarization_name(r.settings.polarization), r.settings.seed, r.counters.collisions,
       r.counters.shadow_rays, r.counters.contributions, r.counters.leaked);
+  if (r.settings.randomizations > 0)
+    s += fmt::format("; sampler rqmc, errors from {} randomizations", r.settings.randomizations);
   if (r.estimator_choice.made) {
     s += "; estimator auto picked it, its pilots predicting 1 % RMS in";
     for (const EstimatorTrial& t : r.estimator_choice.trials)

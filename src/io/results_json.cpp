@@ -56,6 +56,8 @@ nlohmann::ordered_json results_head(const Scene& scene, const RunResult& r,
   j["ranks"] = r.ranks;
   if (r.daylight_reference > 0) j["outside_horizontal_illuminance"] = r.daylight_reference;
   j["seed"] = r.settings.seed;
+  j["sampler"] = r.settings.randomizations > 0 ? "rqmc" : "random";
+  if (r.settings.randomizations > 0) j["randomizations"] = r.settings.randomizations;
   j["estimator"] = estimator_name(r.settings.estimator);
   if (r.estimator_choice.made) {
     // estimator: auto (run/estimator_choice.h): what each pilot measured.

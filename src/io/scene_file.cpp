@@ -1078,13 +1078,43 @@ class SceneBuilder {
     }
   }
 
+  // sampler: random | rqmc, and RQMC's randomizations (kDefaultRandomizations).
+  void sampler(const YAML::Node& s, const std::string& path, SimulationSettings& rs,
+               const Scene& scene) {
+    const bool rqmc =
+        s["sampler"] && r_.choice(s["sampler"], join(path, "sampler"), {"random", "rqmc"}) == 1;
+    if (s["randomizations"] && !rqmc)
+      r_.fail(s["randomizations"], join(path, "randomizations"),
+              "randomizations are those of the rqmc sampler: set simulation.sampler: rqmc");
+    rs.randomizations = 0;
+    if (!rqmc) return;
+    rs.randomizations =
+        s["randomizations"]
+            ? static_cast<int>(r_.integer(s["randomizations"], join(path, "randomizations"), 2,
+                                          kMaxRandomizations))
+            : kDefaultRandomizations;
+    // Each randomization keeps its own sums of every channel and bin: bounded like the
+    // per-history sums of a million-point grid.
+    const std::size_t bins = std::max<std::size_t>(scene.detectors.size(), 1);
+    if (bins * static_cast<std::size_t>(rs.randomizations) > kMaxRandomizationBins) {
+      const YAML::Node& n = s["randomizations"] ? s["randomizations"] : s["sampler"];
+      r_.fail(n, join(path, s["randomizations"] ? "randomizations" : "sampler"),
+              fmt::format("rqmc keeps each randomization's sums: {} detectors x {} "
+                          "randomizations is more than {} (use at most {} randomizations, "
+                          "or sampler: random)",
+                          bins, rs.randomizations, kMaxRandomizationBins,
+                          kMaxRandomizationBins / bins));
+    }
+  }
+
   void simulation(const YAML::Node& s, SimulationSettings& rs, const Scene& scene) {
     const std::string path = "simulation";
-    r_.check_map(s, path,
-                 {"histories", "seed", "polarization", "estimator", "roulette_threshold",
-                  "roulette_depth", "specular_chain_depth", "specular_split", "max_bounces",
-                  "target_rel_error", "target_quantity", "target_detectors", "time_limit",
-                  "compare_mirror", "maintenance_factor", "near_field"});
+    r_.check_map(
+        s, path,
+        {"histories", "seed", "polarization", "estimator", "roulette_threshold", "roulette_depth",
+         "specular_chain_depth", "specular_split", "max_bounces", "target_rel_error",
+         "target_quantity", "target_detectors", "time_limit", "compare_mirror",
+         "maintenance_factor", "near_field", "sampler", "randomizations"});
     if (s["maintenance_factor"])
       rs.maintenance_factor =
           r_.in_range(s["maintenance_factor"], join(path, "maintenance_factor"), 1e-6, 1);
@@ -1102,6 +1132,7 @@ class SceneBuilder {
       rs.transport.reweighted = rs.compare_mirror > 0;
     }
     if (s["seed"]) rs.seed = r_.integer(s["seed"], join(path, "seed"), 0, std::uint64_t(1) << 53);
+    sampler(s, path, rs, scene);
     if (s["polarization"])
       rs.set_polarization(static_cast<PolarizationMode>(
           r_.choice(s["polarization"], join(path, "polarization"), {"on", "off", "both"})));

@@ -77,6 +77,9 @@ struct TallyLayout {
   std::array<int, kChannelCount> col;  // column of each channel, -1 if not kept
   bool polarized = true;               // E is E_pol (else E_scalar)
   bool paired = false;                 // E_pol and E_scalar both computed: dE is checked too
+  // Randomized quasi-Monte Carlo's independent randomizations (HistoryStreams), whose
+  // means give the standard errors; 0: independent histories.
+  int randomizations = 0;
 
   bool has(Channel c) const { return col[static_cast<int>(c)] >= 0; }
   int column(Channel c) const { return col[static_cast<int>(c)]; }

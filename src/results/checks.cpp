@@ -41,10 +41,12 @@ double fitted_slope(const std::vector<double>& x, const std::vector<double>& y) 
 
 }  // namespace
 
-double bin_rel_error(const TallyArray& t, std::size_t bin, std::uint64_t n, Checked c) {
-  const SampleSum& s = t.sum(bin, t.channel(c));
+double bin_rel_error(const TallyArray& t, std::size_t bin, std::uint64_t n, Checked c,
+                     bool per_history) {
   const double mean = t.mean(bin, t.channel(c), n);
-  return mean != 0 ? std::fabs(s.standard_error(n) / mean) : 0;
+  const double err = per_history ? t.sum(bin, t.channel(c)).standard_error(n)
+                                 : t.standard_error(bin, t.channel(c), n);
+  return mean != 0 ? std::fabs(err / mean) : 0;
 }
 
 void ErrorHistory::chunk_merged(std::uint64_t chunks, std::uint64_t n, double t,
@@ -53,9 +55,9 @@ void ErrorHistory::chunk_merged(std::uint64_t chunks, std::uint64_t n, double t,
   n_.push_back(n);
   t_.push_back(t);
   for (std::size_t b = 0; b < bins_; ++b)
-    r_.push_back(static_cast<float>(bin_rel_error(total, b, n)));
+    r_.push_back(static_cast<float>(bin_rel_error(total, b, n, Checked::E, true)));
   for (std::size_t b = 0; b < diff_bins_; ++b)
-    r_.push_back(static_cast<float>(bin_rel_error(total, b, n, Checked::dE)));
+    r_.push_back(static_cast<float>(bin_rel_error(total, b, n, Checked::dE, true)));
   if (n_.size() < kMaxSnapshots) return;
   // Keep every second snapshot (those at multiples of the doubled step).
   const std::size_t row = bins_ + diff_bins_;
@@ -143,7 +145,8 @@ TallyChecks check_tally(const TallyArray& t, std::size_t bin, std::uint64_t n, d
     c.tail_slope = kMaxTailSlope;  // past the bins whose scores are kept: not judged
   }
   c.tail_ok = n < kMinTailHistories || c.tail_slope >= kMinTailSlope;
-  // Trends over the snapshots in the second half (and the end itself).
+  // Trends over the snapshots in the second half (and the end itself), of the per-history
+  // R (bin_rel_error).
   std::vector<double> ln_n, ln_r, ln_fom;
   const auto point = [&](double hist, double r, double sec) {
     if (!(r > 0) || !(sec > 0)) return;
@@ -155,7 +158,7 @@ TallyChecks check_tally(const TallyArray& t, std::size_t bin, std::uint64_t n, d
     if (2 * history.histories(i) >= n && history.histories(i) < n)
       point(static_cast<double>(history.histories(i)), history.rel_error(i, bin, which),
             history.seconds(i));
-  point(dn, c.R, traced_seconds);
+  point(dn, bin_rel_error(t, bin, n, which, true), traced_seconds);
   c.trend_points = static_cast<int>(ln_n.size());
   if (c.trends_judged()) {
     c.r_decline = fitted_slope(ln_n, ln_r);

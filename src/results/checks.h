@@ -64,8 +64,13 @@ class ErrorHistory {
   std::vector<float> r_;  // snapshot i: bins_ of E, then diff_bins_ of dE
 };
 
-// R of a checked channel in a bin after n histories (0 where its mean is 0).
-double bin_rel_error(const TallyArray& t, std::size_t bin, std::uint64_t n, Checked c = Checked::E);
+// R of a checked channel in a bin after n histories (0 where its mean is 0): the run's
+// (with RQMC, the randomizations'), or with per_history the per-history variance's, as if
+// the histories were independent. The trend checks follow the latter: it is what shows
+// rare large scores, and the randomizations' error is too uncertain (13 % for 32) to fit
+// a slope to over half a run.
+double bin_rel_error(const TallyArray& t, std::size_t bin, std::uint64_t n, Checked c = Checked::E,
+                     bool per_history = false);
 
 // seconds: the run's, for the FOM; traced_seconds: since the first history, the clock of
 // the snapshots.

@@ -2,6 +2,7 @@
 // How a scene is to be simulated: the `simulation` block of a scene file. Kept with the
 // scene so that the io layer can read it and the transport layer obey it.
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -53,6 +54,13 @@ struct TransportOptions {
   bool reweighted = false;
 };
 
+// RQMC's randomizations: their means' scatter is the standard error, itself uncertain by
+// about 1 / sqrt(2 (R - 1)) of itself (13 % for 32).
+inline constexpr int kDefaultRandomizations = 32;
+inline constexpr int kMaxRandomizations = 1024;
+// Detectors x randomizations at most (each randomization keeps its sums of every bin).
+inline constexpr std::size_t kMaxRandomizationBins = std::size_t(1) << 21;
+
 struct SimulationSettings {
   // The number of histories; with a target or a time limit, the most the run may take
   // (unlimited unless given).
@@ -71,6 +79,9 @@ struct SimulationSettings {
   double maintenance_factor = 1;
 
   std::uint64_t seed = 1;
+  // simulation.sampler: rqmc: randomized quasi-Monte Carlo with this many independent
+  // randomizations (core/history_streams.h); 0 (sampler: random): independent histories.
+  int randomizations = 0;
   // complete: no light is missed (the paper's pure local estimate misses every path whose
   // last reflection is specular; it stays for the paper's method).
   EstimatorKind estimator = EstimatorKind::complete;

@@ -12,6 +12,8 @@ TallyArray::TallyArray(const TallyLayout& layout, std::size_t bins, bool tails)
       bins_(bins),
       sums_(bins * layout.size()),
       powers_(bins),
+      by_randomization_(static_cast<std::size_t>(std::max(layout.randomizations, 0)) * bins *
+                        layout.size()),
       tail_bins_(tails ? std::min(bins, kTailBins) : 0) {
   for (int c = 0; c < kCheckedCount; ++c) {
     const std::size_t n = c == 0 || layout.paired ? tail_bins_ : 0;
@@ -41,6 +43,44 @@ TallyArray::TallyArray(const TallyLayout& layout, std::size_t bins, bool tails)
   }
 }
 
+namespace {
+
+// Randomization r's histories among the first n (history i belongs to i mod R).
+double histories_of(std::uint64_t r, std::uint64_t n, std::uint64_t R) {
+  return static_cast<double>(n / R + (r < n % R ? 1 : 0));
+}
+
+}  // namespace
+
+double TallyArray::standard_error(std::size_t bin, Channel c, std::uint64_t n) const {
+  if (by_randomization_.empty()) return sum(bin, c).standard_error(n);
+  const double var = mean_covariance(bin, c, c, n);
+  return var > 0 ? std::sqrt(var) : 0;
+}
+
+double TallyArray::mean_covariance(std::size_t bin, Channel a, Channel b, std::uint64_t n) const {
+  // Each randomization's mean is an unbiased estimate of its own; their scatter, over the
+  // randomizations that have histories, gives the error of their average. (The reported
+  // mean weights them by their histories, which differ by at most one.)
+  const auto R = static_cast<std::uint64_t>(layout_.randomizations);
+  const std::uint64_t used = std::min(n, R);
+  if (by_randomization_.empty() || used < 2) return 0;
+  const std::size_t cols = layout_.size();
+  const auto ca = static_cast<std::size_t>(layout_.column(a));
+  const auto cb = static_cast<std::size_t>(layout_.column(b));
+  double sa = 0, sb = 0, sab = 0;
+  for (std::uint64_t r = 0; r < used; ++r) {
+    const double* row = &by_randomization_[(r * bins_ + bin) * cols];
+    const double h = histories_of(r, n, R);
+    const double ma = row[ca] / h, mb = row[cb] / h;
+    sa += ma;
+    sb += mb;
+    sab += ma * mb;
+  }
+  const double k = static_cast<double>(used);
+  return (sab / k - (sa / k) * (sb / k)) / (k - 1);
+}
+
 void TallyArray::set_offsets(const TallyArray& exact) {
   offsets_.resize(sums_.size());
   for (std::size_t i = 0; i < sums_.size(); ++i)
@@ -57,6 +97,7 @@ std::vector<double> TallyArray::largest(std::size_t bin, Checked checked) const 
 void TallyArray::clear() {
   std::fill(sums_.begin(), sums_.end(), SampleSum{});
   std::fill(powers_.begin(), powers_.end(), PowerSums{});
+  std::fill(by_randomization_.begin(), by_randomization_.end(), 0.0);
   for (auto& count : tail_count_)
     std::fill(count.begin(), count.end(), 0);
 }
@@ -79,6 +120,8 @@ void TallyArray::merge(const TallyArray& o) {
     }
     powers_[b].diff_scalar += o.powers_[b].diff_scalar;
   }
+  for (std::size_t i = 0; i < by_randomization_.size(); ++i)
+    by_randomization_[i] += o.by_randomization_[i];
   for (int c = 0; c < kCheckedCount; ++c)
     for (std::size_t b = 0; b < tail_count_[c].size(); ++b)
       for (std::size_t i = 0; i < o.tail_count_[c][b]; ++i)
@@ -90,6 +133,7 @@ void TallyArray::write(ByteWriter& out) const {
   out.put<std::uint64_t>(layout_.size());
   out.put_vector(sums_);
   out.put_vector(powers_);
+  if (!by_randomization_.empty()) out.put_vector(by_randomization_);  // RQMC alone
   for (int c = 0; c < kCheckedCount; ++c) {
     out.put_vector(tail_count_[c]);
     // Each bin's heap as it is (its order too), the bins one after another.
@@ -107,6 +151,7 @@ void TallyArray::read(ByteReader& in) {
     throw BadBytes("the tallies are of another layout");
   in.get_exact(sums_.data(), sums_.size());
   in.get_exact(powers_.data(), powers_.size());
+  if (!by_randomization_.empty()) in.get_exact(by_randomization_.data(), by_randomization_.size());
   // Sums of finite scores are finite (a checkpoint is user input).
   for (const SampleSum& x : sums_)
     if (!std::isfinite(x.sum) || !std::isfinite(x.sum2) || x.sum2 < 0)
@@ -115,6 +160,8 @@ void TallyArray::read(ByteReader& in) {
     if (!std::isfinite(p.sum3[0] + p.sum3[1] + p.sum4[0] + p.sum4[1] + p.diff_scalar) ||
         p.sum4[0] < 0 || p.sum4[1] < 0)
       throw BadBytes("a power sum is not finite");
+  for (double x : by_randomization_)
+    if (!std::isfinite(x)) throw BadBytes("a randomization's sum is not finite");
   for (int c = 0; c < kCheckedCount; ++c) {
     in.get_exact(tail_count_[c].data(), tail_count_[c].size());
     std::size_t total = 0;

@@ -6,6 +6,12 @@
 // (checks.h): the third and fourth power sums (the variance of the variance) and, for the
 // first kTailBins bins, the kTailSize largest scores (of |dE| for dE: the slope of the
 // tail of the score distribution). Memory: channels x bins sums.
+//
+// With randomized quasi-Monte Carlo (TallyLayout::randomizations R > 0) the histories are
+// not independent within a randomization, so the per-history variance no longer gives the
+// error of the mean: the array also keeps each randomization's sums (R x channels x bins),
+// and standard_error() is the scatter of the R randomizations' means. The power sums and
+// kept scores stay per history (the checks' view of the score distribution).
 
 #include <array>
 #include <cmath>
@@ -68,6 +74,15 @@ class TallyArray {
   double mean(std::size_t bin, Channel c, std::uint64_t n) const {
     return sum(bin, c).mean(n) + offset(bin, c);
   }
+  // The standard error of that mean: from the per-history variance, or with RQMC from the
+  // scatter of the randomizations' means (the histories merged being 0 .. n-1, history i
+  // of randomization i mod R).
+  double standard_error(std::size_t bin, Channel c, std::uint64_t n) const;
+  int randomizations() const { return layout_.randomizations; }
+  // RQMC: the covariance of two channels' means, from the randomizations' means.
+  double mean_covariance(std::size_t bin, Channel a, Channel b, std::uint64_t n) const;
+  // The randomization the next add()s belong to (RQMC; ignored without).
+  void set_randomization(int r) { current_ = r; }
   const PowerSums& power_sums(std::size_t bin) const { return powers_[bin]; }
   // The checked channel's largest scores so far in the bin (|dE| for dE; at most
   // kTailSize, in no particular order); empty past kTailBins, and for dE unless paired.
@@ -109,6 +124,11 @@ class TallyArray {
     SampleSum* row = &sums_[bin * layout_.size()];
     for (std::size_t c = 0; c < layout_.size(); ++c)
       row[c].add(values[c]);
+    if (!by_randomization_.empty()) {
+      double* r = &by_randomization_[(current_ * bins_ + bin) * layout_.size()];
+      for (std::size_t c = 0; c < layout_.size(); ++c)
+        r[c] += values[c];
+    }
     const double e = values[primary_col_], e2 = e * e;
     const double d = values[diff_col_], d2 = d * d;
     PowerSums& p = powers_[bin];
@@ -141,6 +161,9 @@ class TallyArray {
   std::vector<SampleSum> sums_;
   std::vector<double> offsets_;  // bins x columns, or empty
   std::vector<PowerSums> powers_;
+  // RQMC: per randomization, bin and column the sum of the scores ([r][bin][column]).
+  std::vector<double> by_randomization_;
+  std::size_t current_ = 0;
   // Per checked channel and tail bin a min-heap of up to kTailSize scores; tail_count_ how
   // many it holds.
   std::size_t tail_bins_ = 0;

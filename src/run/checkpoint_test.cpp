@@ -96,6 +96,24 @@ TEST(Checkpoint, ARunExtendedFromItsLastCheckpointEqualsOneRunThatFar) {
   EXPECT_EQ(a.histories, 10240u);
 }
 
+TEST(Checkpoint, AnRqmcRunExtendedFromItsCheckpointEqualsOneRunThatFar) {
+  // The randomizations' sums travel with the state: errors resume bit for bit too.
+  const Override rqmc{"simulation.sampler", "rqmc"};
+  Job first = make_job({{"simulation.histories", "10240"}, rqmc});
+  run_saving(first);
+  ASSERT_TRUE(first.saved);
+  Job more = make_job({{"simulation.histories", "20000"}, rqmc});
+  more.settings.resume = &*first.saved;
+  const RunResult resumed = run_simulation(more.file.scene, more.settings);
+  Job whole = make_job({{"simulation.histories", "20000"}, rqmc});
+  const RunResult straight = run_simulation(whole.file.scene, whole.settings);
+  expect_same_numbers(straight, resumed);
+  // Not the independent histories' numbers.
+  Job plain = make_job({{"simulation.histories", "20000"}});
+  EXPECT_NE(run_simulation(plain.file.scene, plain.settings).detectors[0].pol.mean,
+            straight.detectors[0].pol.mean);
+}
+
 TEST(Checkpoint, ARunResumedTwiceFromBeforeThePilotsEndEqualsOneStraightRun) {
   // 4,096 histories end inside the 8-chunk pilot: the estimator's balance waits for the
   // pilot's end (not where that run stopped), so 4,096 -> 8,192 -> 16,384 is one run.

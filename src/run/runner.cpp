@@ -61,8 +61,11 @@ std::uint64_t next_round_chunks(std::uint64_t done_chunks, double rel_error, dou
   return std::min(done_chunks, static_cast<std::uint64_t>(std::ceil(wanted)));
 }
 
-Estimate estimate(const SampleSum& s, std::uint64_t n) {
-  return {s.mean(n), s.standard_error(n)};
+// A bin's channel after n histories: its mean (the part computed exactly included) and
+// standard error; zero for a channel the layout does not keep.
+Estimate estimate(const TallyArray& t, std::size_t bin, Channel c, std::uint64_t n) {
+  if (!t.layout().has(c)) return {};
+  return {t.mean(bin, c, n), t.standard_error(bin, c, n)};
 }
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
@@ -93,14 +96,13 @@ TargetError target_error(const TallyArray& total, const std::vector<std::size_t>
                          Channel channel, std::uint64_t n) {
   TargetError e;
   for (std::size_t k : bins) {
-    const SampleSum& s = total.sum(k, channel);
     const double mean = total.mean(k, channel, n);
     if (mean == 0) {
       ++e.unscored;
       e.worst = std::numeric_limits<double>::infinity();
       continue;
     }
-    const double r = std::fabs(s.standard_error(n) / mean);
+    const double r = std::fabs(total.standard_error(k, channel, n) / mean);
     e.worst = std::max(e.worst, r);
     e.scored_worst = std::max(e.scored_worst, r);
   }
@@ -110,7 +112,9 @@ TargetError target_error(const TallyArray& total, const std::vector<std::size_t>
 // Buffers beyond one per thread (and one to spare) while they stay small: finished
 // chunks then rarely wait for a free one.
 std::size_t buffer_bytes(const TallyLayout& layout, std::size_t bins) {
-  return bins * (layout.size() * sizeof(SampleSum) + sizeof(PowerSums)) +
+  const auto randomizations = static_cast<std::size_t>(std::max(layout.randomizations, 0));
+  return bins * (layout.size() * (sizeof(SampleSum) + randomizations * sizeof(double)) +
+                 sizeof(PowerSums)) +
          std::min(bins, TallyArray::kTailBins) * (TallyArray::kTailSize * sizeof(double) + 2);
 }
 
@@ -176,15 +180,18 @@ LocalPart local_part(EstimatorKind k) {
 
 TallyLayout run_layout(const SimulationSettings& sim) {
   const LocalPart local = local_part(sim.estimator);
-  return make_layout(sim.transport.polarized, sim.transport.scalar, local != LocalPart::none,
-                     local == LocalPart::separate, sim.transport.reweighted);
+  TallyLayout layout =
+      make_layout(sim.transport.polarized, sim.transport.scalar, local != LocalPart::none,
+                  local == LocalPart::separate, sim.transport.reweighted);
+  layout.randomizations = sim.randomizations;
+  return layout;
 }
 
 std::size_t run_bins(const Scene& scene) {
   return scene.detectors.size() + scene.grids.size() + history_scores_for(scene).by_light.size();
 }
 
-TraceEnd trace_histories(const Estimator& estimator, std::uint64_t seed, LocalPart local,
+TraceEnd trace_histories(const Estimator& estimator, const HistoryStreams& streams, LocalPart local,
                          std::uint64_t first, std::uint64_t count, HistoryScores& scratch,
                          TallyArray& tallies, PathCounters& counters,
                          const std::vector<DetectorGrid>& grids, TraceLimits limits) {
@@ -194,9 +201,10 @@ TraceEnd trace_histories(const Estimator& estimator, std::uint64_t seed, LocalPa
     // At every history: a clock read is some 20 ns, and a slow history may take seconds.
     if (limits.deadline && i > first && std::chrono::steady_clock::now() >= *limits.deadline)
       return {i};
-    Rng rng(seed, i);
+    Rng rng = streams(i);
     scratch.clear();
     estimator.trace(rng, scratch, counters);
+    tallies.set_randomization(streams.randomization(i));
     if (!add_history(scratch, local, grids, tallies)) return {i, true};
   }
   if (limits.traced) *limits.traced += (count - 1) % kEvery + 1;
@@ -209,7 +217,7 @@ HistoryScores replay_history(const Scene& scene, const SimulationSettings& sim,
   const std::unique_ptr<Estimator> estimator =
       maker ? maker(scene, sim) : make_estimator(sim.estimator, scene, sim.transport);
   HistoryScores scores = history_scores_for(scene);
-  Rng rng(sim.seed, history);
+  Rng rng = history_streams(sim)(history);
   estimator->trace(rng, scores, counters);
   return scores;
 }
@@ -615,8 +623,8 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
         buffer->counters = {};
         const std::uint64_t first = (round_start + c) * kChunk;
         const std::uint64_t count = std::min(kChunk, max_n - first);
-        const TraceEnd end = trace_histories(*estimator, sim.seed, local, first, count, mine,
-                                             buffer->tallies, buffer->counters, scene.grids,
+        const TraceEnd end = trace_histories(*estimator, history_streams(sim), local, first, count,
+                                             mine, buffer->tallies, buffer->counters, scene.grids,
                                              {sim.time_limit > 0 ? &deadline : nullptr, &traced});
         buffer->histories = end.end - first;
         buffer->bad_history = end.end;
@@ -657,11 +665,7 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   r.has_local_part = local != LocalPart::none;
   for (std::size_t k = 0; k < n_det; ++k) {
     // The histories' estimate plus the part computed exactly (without error).
-    const auto e = [&](Channel c) {
-      Estimate x = estimate(total.sum_or_zero(k, c), done);
-      x.mean += total.offset(k, c);
-      return x;
-    };
+    const auto e = [&](Channel c) { return estimate(total, k, c, done); };
     DetectorResult d;
     d.pol = e(Channel::pol);
     d.scalar = e(Channel::scalar);
@@ -673,7 +677,9 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
     d.missed = e(Channel::missed);
     d.reweighted = e(Channel::reweighted);
     d.reweighted_diff = e(Channel::reweighted_diff);
-    if (done > 1) {
+    if (layout.randomizations > 0) {
+      d.cov_diff_scalar = total.mean_covariance(k, Channel::diff, Channel::scalar, done);
+    } else if (done > 1) {
       const double n = static_cast<double>(done);
       // Of the histories' scores: the exact part adds no covariance.
       const double cross =
@@ -689,11 +695,7 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
   }
   r.daylight_reference = daylight_reference(scene);
   for (std::size_t g = 0; g < scene.grids.size(); ++g) {
-    const auto avg = [&](Channel c) {
-      Estimate x = estimate(total.sum(n_det + g, c), done);
-      x.mean += total.offset(n_det + g, c);
-      return x;
-    };
+    const auto avg = [&](Channel c) { return estimate(total, n_det + g, c, done); };
     GridResult gr;
     gr.pol =
         grid_metrics(scene.grids[g], r.detectors, avg(Channel::pol), true, r.daylight_reference);
@@ -727,9 +729,7 @@ RunResult run_simulation(const Scene& scene, const RunSettings& settings) {
     for (int j = 0; j < blank.lights; ++j) {
       const std::size_t bin =
           first_light_bin + static_cast<std::size_t>(blank.light_row_of[k]) * blank.lights + j;
-      Estimate x = estimate(total.sum(bin, layout.primary()), done);
-      x.mean += total.offset(bin, layout.primary());
-      by.push_back(x);
+      by.push_back(estimate(total, bin, layout.primary(), done));
     }
   }
   check_results_finite(scene, r);

@@ -2,7 +2,8 @@
 // Runs histories of an estimator over all cores and turns them into per-detector means,
 // standard errors and statistical checks.
 //
-// Reproducibility: history i always draws from Rng(seed, i), histories are grouped into
+// Reproducibility: history i always draws from the same stream (core/history_streams.h:
+// Rng(seed, i), or its Sobol' point with RQMC), histories are grouped into
 // fixed chunks whose sums are merged in chunk order (run/chunk_merger.h), so the numbers
 // do not depend on the number of threads or MPI ranks. A run stops after `histories`, or, between
 // rounds of chunks, once the target quantity's relative error is below `target_rel_error` at every
@@ -22,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "core/history_streams.h"
 #include "results/checks.h"
 #include "results/results.h"
 #include "results/tally.h"
@@ -101,6 +103,11 @@ int run_threads(const RunSettings& settings, const Team& team);
 // ThreadsUnavailable (run/thread_start.h) where its threads cannot start.
 RunResult run_simulation(const Scene& scene, const RunSettings& settings);
 
+// The streams of a run's histories (its seed, and RQMC's randomizations).
+inline HistoryStreams history_streams(const SimulationSettings& sim) {
+  return {sim.seed, sim.randomizations};
+}
+
 // One history alone (index `history` of the run's seed): its scores per detector.
 HistoryScores replay_history(const Scene& scene, const SimulationSettings& sim,
                              std::uint64_t history, PathCounters& counters,
@@ -131,7 +138,7 @@ struct TraceLimits {
 };
 
 // Histories [first, first + count) on the calling thread, added to `tallies`.
-TraceEnd trace_histories(const Estimator& estimator, std::uint64_t seed, LocalPart local,
+TraceEnd trace_histories(const Estimator& estimator, const HistoryStreams& streams, LocalPart local,
                          std::uint64_t first, std::uint64_t count, HistoryScores& scratch,
                          TallyArray& tallies, PathCounters& counters,
                          const std::vector<DetectorGrid>& grids = {}, TraceLimits limits = {});

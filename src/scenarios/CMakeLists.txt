@@ -7,7 +7,7 @@ stokeslux_layer_tests(scenario_tests SOURCES local_estimate_test.cpp cross_valid
                       specular_paths_test.cpp direct_test.cpp lights_test.cpp mesh_test.cpp
                       mirror_model_test.cpp materials_scenes_test.cpp
                       examples_test.cpp glare_test.cpp camera_test.cpp
-                      detector_independence_test.cpp
+                      detector_independence_test.cpp rqmc_test.cpp
                       LIBS stokeslux_transport stokeslux_run stokeslux_io)
 if(STOKESLUX_TESTS)
   target_compile_definitions(scenario_tests PRIVATE STOKESLUX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include "scene/mirror_model.h"
 #include "transport/test_support.h"
 
@@ -105,16 +107,21 @@ Scene hundred_light_room(double reflectance) {
   return s;
 }
 
+// The room's direct light at floor point p: the disc formula summed over its lights.
+double direct_from_the_discs(const Scene& s, const Vec3& p) {
+  double e = 0;
+  for (const Light& l : s.lights)
+    e += testing::disc_illuminance(l.radiance(), 0.1, 2.9,
+                                   std::hypot(p.x - l.center.x, p.y - l.center.y));
+  return e;
+}
+
 TEST(Estimators, AHundredLightsChosenByTheTreeGiveTheDiscFormulaInABlackRoom) {
   const Scene s = hundred_light_room(0);
   ASSERT_TRUE(s.tree_selects());
   const testing::Traced t = trace(s, EstimatorKind::backward, both_models(), 20000, 11);
   for (std::size_t k = 0; k < s.detectors.size(); ++k) {
-    const Vec3 p = s.detectors[k].position;
-    double expected = 0;
-    for (const Light& l : s.lights)
-      expected += testing::disc_illuminance(l.radiance(), 0.1, 2.9,
-                                            std::hypot(p.x - l.center.x, p.y - l.center.y));
+    const double expected = direct_from_the_discs(s, s.detectors[k].position);
     const Estimate e = t.at(k, Channel::pol);
     EXPECT_NEAR(e.mean, expected, 4 * e.err) << s.detectors[k].name;
     EXPECT_NEAR(e.mean, expected, 0.01 * expected) << s.detectors[k].name;
@@ -130,6 +137,67 @@ TEST(Estimators, AHundredLightsChosenByTheTreeAgreeWithTheWalksFromTheLights) {
     EXPECT_NEAR(a.mean, b.mean, 4 * std::hypot(a.err, b.err)) << s.detectors[k].name;
     EXPECT_LT(a.err, 0.01 * a.mean) << s.detectors[k].name;
     EXPECT_LT(b.err, 0.02 * b.mean) << s.detectors[k].name;
+  }
+}
+
+// Randomized quasi-Monte Carlo (core/history_streams.h): the same analytic reference, with
+// an error from its randomizations that is honest (the 4-sigma check) and smaller than
+// independent histories give at the same count (the direct light's integrand, a light
+// chosen and a point on it, is what the scrambled Sobol' points spread evenly: measured,
+// 0.06 to 0.19 times the independent histories' error here).
+TEST(Estimators, AHundredLightsByRqmcGiveTheDiscFormulaWithSmallerErrors) {
+  const Scene s = hundred_light_room(0);
+  const testing::Traced q = trace(s, EstimatorKind::backward, both_models(), 16384, 21, 32);
+  const testing::Traced plain = trace(s, EstimatorKind::backward, both_models(), 16384, 21);
+  for (std::size_t k = 0; k < s.detectors.size(); ++k) {
+    const double expected = direct_from_the_discs(s, s.detectors[k].position);
+    const Estimate e = q.at(k, Channel::pol), r = plain.at(k, Channel::pol);
+    EXPECT_NEAR(e.mean, expected, 4 * e.err) << s.detectors[k].name;
+    EXPECT_NEAR(e.mean, expected, 0.01 * expected) << s.detectors[k].name;
+    EXPECT_LT(e.err, 0.5 * r.err) << s.detectors[k].name;
+    EXPECT_GT(e.err, 0) << s.detectors[k].name;
+  }
+}
+
+// The randomizations' error against the scatter of 30 runs of other seeds (their mean
+// square error over the results' mean square deviation, summed over the five points):
+// the scatter's uncertainty is about 26 % of it, so bounds of 0.5 and 2 are far (measured
+// 1.27); errors from the per-history variance, as if RQMC's points were independent, give
+// 18 here (errors four times too large).
+TEST(Estimators, AHundredLightsByRqmcHaveErrorsMatchingTheScatterOfRuns) {
+  const Scene s = hundred_light_room(0);
+  constexpr int kSeeds = 30;
+  const std::size_t n = s.detectors.size();
+  std::vector<double> sum(n), sum2(n), told(n);
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    const testing::Traced t =
+        trace(s, EstimatorKind::backward, both_models(), 2048, 300 + seed, 32);
+    for (std::size_t k = 0; k < n; ++k) {
+      const Estimate e = t.at(k, Channel::pol);
+      sum[k] += e.mean;
+      sum2[k] += e.mean * e.mean;
+      told[k] += e.err * e.err / kSeeds;
+    }
+  }
+  double scatter = 0, reported = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double m = sum[k] / kSeeds;
+    scatter += (sum2[k] / kSeeds - m * m) * kSeeds / (kSeeds - 1);
+    reported += told[k];
+  }
+  EXPECT_GT(reported / scatter, 0.5);
+  EXPECT_LT(reported / scatter, 2.0);
+}
+
+TEST(Estimators, AHundredLightsByRqmcAgreeWithTheWalksFromTheLights) {
+  const Scene s = hundred_light_room(0.5);
+  const testing::Traced back = trace(s, EstimatorKind::backward, both_models(), 6000, 22, 32);
+  const testing::Traced local = trace(s, EstimatorKind::local, both_models(), 1000, 13);
+  for (std::size_t k = 0; k < s.detectors.size(); ++k) {
+    const Estimate a = back.at(k, Channel::pol), b = local.at(k, Channel::pol);
+    EXPECT_NEAR(a.mean, b.mean, 4 * std::hypot(a.err, b.err)) << s.detectors[k].name;
+    EXPECT_LT(a.err, 0.01 * a.mean) << s.detectors[k].name;
+    EXPECT_GT(a.err, 0) << s.detectors[k].name;
   }
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // Scenes built in code and histories traced straight through an estimator, for the
 // transport layer's own tests: no scene files (io) and no runner (run). Histories use the
-// runs' streams (Rng(seed, index)) and tallies (results/tally.h), one thread.
+// runs' streams (core/history_streams.h) and tallies (results/tally.h), one thread.
 
 #include <gtest/gtest.h>
 
@@ -14,6 +14,7 @@
 
 #include <fmt/format.h>
 
+#include "core/history_streams.h"
 #include "results/results.h"
 #include "results/tally.h"
 #include "scene/scene.h"
@@ -46,8 +47,7 @@ struct Traced {
   std::uint64_t histories = 0;
   PathCounters counters;
   Estimate at(std::size_t bin, Channel c) const {
-    const SampleSum& x = tallies.sum(bin, c);
-    return {x.mean(histories), x.standard_error(histories)};
+    return {tallies.mean(bin, c, histories), tallies.standard_error(bin, c, histories)};
   }
 };
 
@@ -67,23 +67,26 @@ inline std::uint64_t statistical_histories(std::uint64_t n) {
 }
 
 // Traces histories 0 .. statistical_histories(n) - 1 of `seed` through estimator `kind`
-// and tallies them.
+// and tallies them; with `randomizations`, by randomized quasi-Monte Carlo.
 inline Traced trace(const Scene& scene, EstimatorKind kind, const TransportOptions& options,
-                    std::uint64_t n, std::uint64_t seed) {
+                    std::uint64_t n, std::uint64_t seed, int randomizations = 0) {
   n = statistical_histories(n);
   const LocalPart local = kind == EstimatorKind::local      ? LocalPart::whole
                           : kind == EstimatorKind::complete ? LocalPart::separate
                                                             : LocalPart::none;
   Traced t;
-  t.tallies = TallyArray(make_layout(options.polarized, options.scalar, local != LocalPart::none,
-                                     local == LocalPart::separate, options.reweighted),
-                         scene.detectors.size());
+  TallyLayout layout = make_layout(options.polarized, options.scalar, local != LocalPart::none,
+                                   local == LocalPart::separate, options.reweighted);
+  layout.randomizations = randomizations;
+  t.tallies = TallyArray(layout, scene.detectors.size());
+  const HistoryStreams streams{seed, randomizations};
   const auto estimator = make_estimator(kind, scene, options);
   HistoryScores scores(scene.detectors.size());
   for (std::uint64_t i = 0; i < n; ++i) {
-    Rng rng(seed, i);
+    Rng rng = streams(i);
     scores.clear();
     estimator->trace(rng, scores, t.counters);
+    t.tallies.set_randomization(streams.randomization(i));
     EXPECT_TRUE(add_history(scores, local, {}, t.tallies)) << "history " << i;
   }
   t.histories = n;

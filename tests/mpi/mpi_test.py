@@ -2,7 +2,8 @@
 """Runs stokeslux under mpirun and checks what the issue of MPI promises:
 
   ranks    1 process, 2 ranks x 1 thread, 1 rank x 2 threads and 3 ranks give the same JSON
-           numbers (complete estimator with its balance, a grid with glare, a camera);
+           numbers (complete estimator with its balance, the same with RQMC, a grid with
+           glare, a camera);
   sweep    a sweep under mpirun writes the same sweep.json as one process;
   sigterm  SIGTERM to every rank (as a batch scheduler sends it) ends every rank with 143,
            rank 0 writes the partial results and a checkpoint, and the run resumed from it
@@ -61,6 +62,7 @@ def same_json(a, b, what):
 def case_ranks(tmp):
     scenes = [
         ("room", [ROOM, "--histories", "40000"]),
+        ("room_rqmc", [ROOM, "--histories", "40000", "--set", "simulation.sampler=rqmc"]),
         ("classroom", [CLASSROOM, "--histories", "3000"]),
         ("camera", [CAMERA, "--set", "detectors.0.width=24", "--set", "detectors.0.height=18",
                     "--set", "detectors.0.samples=2"]),
