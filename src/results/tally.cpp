@@ -70,7 +70,7 @@ double TallyArray::mean_covariance(std::size_t bin, Channel a, Channel b, std::u
   const auto cb = static_cast<std::size_t>(layout_.column(b));
   double sa = 0, sb = 0, sab = 0;
   for (std::uint64_t r = 0; r < used; ++r) {
-    const double* row = &by_randomization_[(r * bins_ + bin) * cols];
+    const double* row = &by_randomization_[(bin * R + r) * cols];
     const double h = histories_of(r, n, R);
     const double ma = row[ca] / h, mb = row[cb] / h;
     sa += ma;
@@ -187,12 +187,16 @@ void TallyArray::read(ByteReader& in) {
 void TallyArray::write_bins(ByteWriter& out, std::size_t first, std::size_t n) const {
   out.put_array(&sums_[first * layout_.size()], n * layout_.size());
   out.put_array(&powers_[first], n);
+  const std::size_t per_bin = by_randomization_.size() / std::max<std::size_t>(bins_, 1);
+  if (per_bin > 0) out.put_array(&by_randomization_[first * per_bin], n * per_bin);
 }
 
 void TallyArray::read_bins(ByteReader& in, std::size_t first, std::size_t n) {
   if (first + n > bins_) throw BadBytes("bins past the array's end");
   in.get_exact(&sums_[first * layout_.size()], n * layout_.size());
   in.get_exact(&powers_[first], n);
+  const std::size_t per_bin = by_randomization_.size() / std::max<std::size_t>(bins_, 1);
+  if (per_bin > 0) in.get_exact(&by_randomization_[first * per_bin], n * per_bin);
 }
 
 std::vector<double> TallyArray::tail_floors(const TallyArray& total) {
@@ -288,7 +292,8 @@ bool add_history(const HistoryScores& h, LocalPart local, const std::vector<Dete
   return finite;
 }
 
-void add_sample(TallyArray& tallies, std::size_t bin, const std::array<double, kBaseCount>& base) {
+void add_sample(TallyArray& tallies, std::size_t bin, const std::array<double, kBaseCount>& base,
+                int randomization) {
   const auto& src = tallies.column_sources();
   std::array<double, TallyArray::kFirstChannelSlot + kChannelCount> value{};
   std::array<double, kChannelCount> column{};
@@ -298,7 +303,7 @@ void add_sample(TallyArray& tallies, std::size_t bin, const std::array<double, k
     value[src[c].out] = v;
     column[c] = v;
   }
-  tallies.add(bin, column.data());
+  tallies.add(bin, column.data(), static_cast<std::size_t>(randomization));
 }
 
 }  // namespace stokeslux

@@ -120,12 +120,16 @@ class TallyArray {
   static std::vector<double> tail_floors(const TallyArray& total);
   void set_tail_floor(const std::vector<double>& floors);
   // One history's values for a bin, one per layout column.
-  void add(std::size_t bin, const double* values) {
+  void add(std::size_t bin, const double* values) { add(bin, values, current_); }
+  // The same for randomization r (threads adding to different bins of one array, as a
+  // camera's rows do, each name theirs).
+  void add(std::size_t bin, const double* values, std::size_t randomization) {
     SampleSum* row = &sums_[bin * layout_.size()];
     for (std::size_t c = 0; c < layout_.size(); ++c)
       row[c].add(values[c]);
     if (!by_randomization_.empty()) {
-      double* r = &by_randomization_[(current_ * bins_ + bin) * layout_.size()];
+      const auto R = static_cast<std::size_t>(layout_.randomizations);
+      double* r = &by_randomization_[(bin * R + randomization) * layout_.size()];
       for (std::size_t c = 0; c < layout_.size(); ++c)
         r[c] += values[c];
     }
@@ -161,7 +165,8 @@ class TallyArray {
   std::vector<SampleSum> sums_;
   std::vector<double> offsets_;  // bins x columns, or empty
   std::vector<PowerSums> powers_;
-  // RQMC: per randomization, bin and column the sum of the scores ([r][bin][column]).
+  // RQMC: per bin, randomization and column the sum of the scores ([bin][r][column]: a
+  // range of bins is one piece, for write_bins).
   std::vector<double> by_randomization_;
   std::size_t current_ = 0;
   // Per checked channel and tail bin a min-heap of up to kTailSize scores; tail_count_ how
@@ -181,8 +186,9 @@ struct ScoreRows {
 };
 
 // Adds one sample's base scores (a camera pixel's: pol = S0, scalar, direct, s1..s3) to one
-// bin, its channels computed as add_history does.
-void add_sample(TallyArray& tallies, std::size_t bin, const std::array<double, kBaseCount>& base);
+// bin, its channels computed as add_history does; with RQMC, to its randomization.
+void add_sample(TallyArray& tallies, std::size_t bin, const std::array<double, kBaseCount>& base,
+                int randomization = 0);
 
 // Adds one history to `tallies`: a bin per detector, then one per grid whose pol and
 // scalar channels take the history's average over the grid's points, then one per entry of

@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <limits>
@@ -24,6 +25,17 @@ std::uint64_t camera_seed(std::uint64_t seed, std::size_t camera) {
 
 }  // namespace
 
+int camera_randomizations(const Camera& cam, const SimulationSettings& sim) {
+  if (sim.randomizations <= 0) return 0;
+  const std::size_t fit = kMaxRandomizationBins / std::max<std::size_t>(cam.pixels(), 1);
+  const auto samples = static_cast<std::size_t>(std::max(cam.samples, 0));
+  const std::size_t wanted =
+      std::clamp<std::size_t>(samples / kCameraPointsPerRandomization, kCameraRandomizations,
+                              static_cast<std::size_t>(sim.randomizations));
+  const std::size_t r = std::min({wanted, samples, fit});
+  return r >= 2 ? static_cast<int>(r) : 0;
+}
+
 std::optional<CameraResult> render_camera(const Scene& scene, std::size_t index,
                                           const SimulationSettings& sim, int threads,
                                           const std::function<void(const Progress&)>& progress,
@@ -35,9 +47,11 @@ std::optional<CameraResult> render_camera(const Scene& scene, std::size_t index,
   const Camera& cam = scene.cameras[index];
   const TransportOptions& t = sim.transport;
   const BackwardWalker walker(scene, t);
-  const TallyLayout layout = make_layout(t.polarized, t.scalar, false, false, false, t.polarized);
+  TallyLayout layout = make_layout(t.polarized, t.scalar, false, false, false, t.polarized);
+  layout.randomizations = camera_randomizations(cam, sim);
   TallyArray tallies(layout, cam.pixels(), /*tails=*/false);
   const std::uint64_t seed = camera_seed(sim.seed, index);
+  const auto R = static_cast<std::uint64_t>(layout.randomizations);
   const std::uint64_t samples = static_cast<std::uint64_t>(cam.samples);
   std::vector<PathCounters> counters(threads);
   std::atomic<std::uint64_t> rows_done{0};
@@ -54,9 +68,15 @@ std::optional<CameraResult> render_camera(const Scene& scene, std::size_t index,
     for (int x = 0; x < cam.width; ++x) {
       const std::size_t pixel = static_cast<std::size_t>(y) * cam.width + x;
       for (std::uint64_t s = 0; s < samples; ++s) {
-        Rng rng(seed, pixel * samples + s);
+        // RQMC: sample s is point s / R of the pixel's randomization s mod R, the point's
+        // first pair its place in the pixel.
+        Rng rng =
+            R > 0 ? Rng::with_point(seed, pixel * samples + s, static_cast<std::uint32_t>(s / R),
+                                    Rng(seed ^ 0x5049584ELL, pixel * R + s % R).next_u64())
+                  : Rng(seed, pixel * samples + s);
         std::array<double, kBaseCount> base{};
         Vec3 dir;
+        // With a point, its first pair (dimensions 0 and 1).
         const double px = x + rng.uniform(), py = y + rng.uniform();
         if (cam.ray(px, py, dir)) {
           WalkScore score;
@@ -68,7 +88,7 @@ std::optional<CameraResult> render_camera(const Scene& scene, std::size_t index,
           base[static_cast<int>(Base::s2)] = score.more[1];
           base[static_cast<int>(Base::s3)] = score.more[2];
         }
-        add_sample(tallies, pixel, base);
+        add_sample(tallies, pixel, base, R > 0 ? static_cast<int>(s % R) : 0);
       }
     }
     const std::uint64_t done = ++rows_done;
@@ -144,11 +164,10 @@ std::optional<CameraResult> render_camera(const Scene& scene, std::size_t index,
   const auto image = [&](Channel c) {
     std::vector<Estimate> out(cam.pixels());
     for (std::size_t p = 0; p < out.size(); ++p) {
-      const SampleSum& sum = tallies.sum(p, c);
       // One sample tells nothing of its spread: the error is unknown (NaN: "± unknown" in
       // the table, null in the JSON), never 0.
-      out[p] = {sum.mean(samples), samples < 2 ? std::numeric_limits<double>::quiet_NaN()
-                                               : sum.standard_error(samples)};
+      out[p] = {tallies.mean(p, c, samples), samples < 2 ? std::numeric_limits<double>::quiet_NaN()
+                                                         : tallies.standard_error(p, c, samples)};
     }
     return out;
   };

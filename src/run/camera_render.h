@@ -7,8 +7,14 @@
 // Reproducibility: sample s of pixel p draws from its own stream, Rng(camera seed,
 // p * samples + s), and each pixel's samples are summed in order by one thread, so the
 // image does not depend on the number of threads.
+//
+// With sampler: rqmc each pixel's samples are camera_randomizations() randomizations of
+// scrambled Sobol' points (core/history_streams.h's scheme within the pixel: sample s is
+// point s / R of randomization s mod R), the first pair placing the sample in the pixel,
+// and a pixel's error is the scatter of its randomizations' means.
 
 #include <atomic>
+#include <cstddef>
 #include <functional>
 #include <optional>
 
@@ -18,6 +24,19 @@
 #include "scene/scene.h"
 
 namespace stokeslux {
+
+// A pixel's randomizations with sampler: rqmc. Its samples are few (tens), and two
+// needs pull apart: a randomization's points stratify the pixel and the light only when
+// they are several (measured on a wall lit by a disc at 64 samples: 8 randomizations of 8
+// points gave errors 8 times smaller in variance than independent samples, 32 of 2 only
+// 1.07 times), while a pixel's error from R randomizations has R - 1 degrees of freedom
+// (±27 % at 8). So: one randomization per kCameraPointsPerRandomization samples, at
+// least kCameraRandomizations and at most simulation.randomizations, never more than the
+// samples, and within the memory bound kMaxRandomizationBins (pixels x randomizations);
+// 0 (independent samples) where fewer than 2 fit.
+inline constexpr std::size_t kCameraPointsPerRandomization = 8;
+inline constexpr std::size_t kCameraRandomizations = 8;
+int camera_randomizations(const Camera& cam, const SimulationSettings& sim);
 
 // progress: called now and then from one thread at a time, with done/total in pixels.
 // interrupt: once set, the rows not yet begun are skipped, and the image is not returned.

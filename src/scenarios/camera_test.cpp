@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -37,26 +39,32 @@ detectors:
 simulation: {histories: 20000, seed: 11, polarization: both, estimator: complete}
 )";
 
-TEST(Camera, ALambertianWallLitByADiscHasLuminanceRhoEOverPiAndNoPolarization) {
-  const SceneFile f = load_scene_text(kWall, "wall.yaml");
+// The wall's luminance rho E / pi at pixel (x, y), averaged over its footprint (8 x 8).
+double wall_luminance(const Camera& cam, int x, int y) {
+  const double L = 1000 / (kPi * kPi * 0.04), rho = 0.5;
+  double expected = 0;
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8; ++j) {
+      Vec3 d;
+      EXPECT_TRUE(cam.ray(x + (i + 0.5) / 8, y + (j + 0.5) / 8, d));
+      const Vec3 p = cam.position + ((2 - cam.position.y) / d.y) * d;
+      expected += rho / kPi * disc_illuminance(L, 0.2, 1, std::hypot(p.x, p.z)) / 64;
+    }
+  return expected;
+}
+
+void expect_the_walls_luminance(const std::vector<Override>& o) {
+  const SceneFile f = load_scene_text(kWall, "wall.yaml", o);
   ASSERT_EQ(f.scene.cameras.size(), 1u);
   const RunResult r = run(f);
   ASSERT_EQ(r.cameras.size(), 1u);
   const CameraResult& img = r.cameras[0];
   const Camera& cam = f.scene.cameras[0];
-  const double L = 1000 / (kPi * kPi * 0.04), rho = 0.5;
+  const double L = 1000 / (kPi * kPi * 0.04);
   int checked = 0;
   for (int y = 0; y < img.height; ++y)
     for (int x = 0; x < img.width; ++x) {
-      // The pixel's expected luminance: rho E / pi averaged over its footprint (8 x 8).
-      double expected = 0;
-      for (int i = 0; i < 8; ++i)
-        for (int j = 0; j < 8; ++j) {
-          Vec3 d;
-          ASSERT_TRUE(cam.ray(x + (i + 0.5) / 8, y + (j + 0.5) / 8, d));
-          const Vec3 p = cam.position + ((2 - cam.position.y) / d.y) * d;
-          expected += rho / kPi * disc_illuminance(L, 0.2, 1, std::hypot(p.x, p.z)) / 64;
-        }
+      const double expected = wall_luminance(cam, x, y);
       const std::size_t k = static_cast<std::size_t>(y) * img.width + x;
       const Estimate& s0 = img.stokes[0][k];
       EXPECT_NEAR(s0.mean, expected, 4 * s0.err + 1e-3 * expected) << x << " " << y;
@@ -72,6 +80,53 @@ TEST(Camera, ALambertianWallLitByADiscHasLuminanceRhoEOverPiAndNoPolarization) {
   const DetectorResult& wall = r.detectors[0];
   const double e = disc_illuminance(L, 0.2, 1, 0.6);
   EXPECT_NEAR(wall.pol.mean, e, 4 * wall.pol.err + 1e-3 * e);
+}
+
+TEST(Camera, ALambertianWallLitByADiscHasLuminanceRhoEOverPiAndNoPolarization) {
+  expect_the_walls_luminance({});
+}
+
+// sampler: rqmc: each pixel's 400 samples are 8 randomizations of 50 scrambled Sobol'
+// points, its error their means' scatter; the same analytic image.
+TEST(Camera, ByRqmcTheWallHasTheSameLuminance) {
+  expect_the_walls_luminance({{"simulation.sampler", "rqmc"}});
+}
+
+// The pixels' errors by RQMC against the scatter of 30 renders of other seeds: the mean
+// square error reported over the 96 pixels' mean square deviation (measured 0.99), within
+// bounds the scatter's uncertainty (26 % per pixel) keeps far; and smaller than
+// independent samples give (a pixel's place and the point on the disc are the points'
+// first two pairs).
+TEST(Camera, ByRqmcPixelErrorsMatchTheScatterOfRendersAndAreSmaller) {
+  constexpr int kSeeds = 30;
+  double reported = 0, scatter = 0, plain = 0;
+  std::vector<double> sum(96), sum2(96);
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    const SceneFile f = load_scene_text(
+        testing::replaced(kWall, "samples: 400", "samples: 64"), "wall.yaml",
+        {{"simulation.sampler", "rqmc"}, {"simulation.seed", std::to_string(seed)}});
+    const CameraResult img = *render_camera(f.scene, 0, f.settings, 2);
+    for (std::size_t k = 0; k < 96; ++k) {
+      const Estimate& s0 = img.stokes[0][k];
+      sum[k] += s0.mean;
+      sum2[k] += s0.mean * s0.mean;
+      reported += s0.err * s0.err / kSeeds;
+    }
+    if (seed == 1) {
+      const SceneFile g =
+          load_scene_text(testing::replaced(kWall, "samples: 400", "samples: 64"), "wall.yaml");
+      const CameraResult ind = *render_camera(g.scene, 0, g.settings, 2);
+      for (std::size_t k = 0; k < 96; ++k)
+        plain += ind.stokes[0][k].err * ind.stokes[0][k].err;
+    }
+  }
+  for (std::size_t k = 0; k < 96; ++k) {
+    const double m = sum[k] / kSeeds;
+    scatter += (sum2[k] / kSeeds - m * m) * kSeeds / (kSeeds - 1);
+  }
+  EXPECT_GT(reported / scatter, 0.5);
+  EXPECT_LT(reported / scatter, 2.0);
+  EXPECT_LT(reported, 0.5 * plain);  // measured: 8.2 times smaller (8 randomizations of 8)
 }
 
 // A point light's luminous opening (0.3 m along x, 0.2 m along y, 0.1 m of luminous
@@ -212,9 +267,9 @@ TEST(Camera, APolarizerInFrontOfTheLensPassesOrStopsTheBrewsterReflection) {
   EXPECT_NEAR(d.cameras[0].stokes[1][k].mean / half.mean, 0, 1e-3);
 }
 
-TEST(Camera, TheImageIsTheSameAtOneAndTwoThreads) {
+void expect_the_same_image_at_one_and_two_threads(const std::vector<Override>& o) {
   const SceneFile f =
-      load_scene_text(testing::replaced(kWall, "samples: 400", "samples: 16"), "wall.yaml");
+      load_scene_text(testing::replaced(kWall, "samples: 400", "samples: 16"), "wall.yaml", o);
   const CameraResult a = *render_camera(f.scene, 0, f.settings, 1);
   const CameraResult b = *render_camera(f.scene, 0, f.settings, 2);
   ASSERT_EQ(a.stokes[0].size(), b.stokes[0].size());
@@ -226,6 +281,11 @@ TEST(Camera, TheImageIsTheSameAtOneAndTwoThreads) {
     EXPECT_EQ(a.scalar[k].mean, b.scalar[k].mean) << k;
   }
   EXPECT_EQ(a.counters.collisions, b.counters.collisions);
+}
+
+TEST(Camera, TheImageIsTheSameAtOneAndTwoThreads) {
+  expect_the_same_image_at_one_and_two_threads({});
+  expect_the_same_image_at_one_and_two_threads({{"simulation.sampler", "rqmc"}});
 }
 
 }  // namespace

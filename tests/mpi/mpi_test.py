@@ -3,7 +3,7 @@
 
   ranks    1 process, 2 ranks x 1 thread, 1 rank x 2 threads and 3 ranks give the same JSON
            numbers (complete estimator with its balance, the same with RQMC, a grid with
-           glare, a camera);
+           glare, a camera, the same with RQMC);
   sweep    a sweep under mpirun writes the same sweep.json as one process;
   sigterm  SIGTERM to every rank (as a batch scheduler sends it) ends every rank with 143,
            rank 0 writes the partial results and a checkpoint, and the run resumed from it
@@ -66,6 +66,9 @@ def case_ranks(tmp):
         ("classroom", [CLASSROOM, "--histories", "3000"]),
         ("camera", [CAMERA, "--set", "detectors.0.width=24", "--set", "detectors.0.height=18",
                     "--set", "detectors.0.samples=2"]),
+        ("camera_rqmc", [CAMERA, "--set", "detectors.0.width=24", "--set",
+                         "detectors.0.height=18", "--set", "detectors.0.samples=16", "--set",
+                         "simulation.sampler=rqmc"]),
     ]
     for name, args in scenes:
         layouts = [("1 process x 2 threads", None, 2), ("2 ranks x 1 thread", 2, 1),
