@@ -58,6 +58,12 @@ nlohmann::ordered_json results_head(const Scene& scene, const RunResult& r,
   j["seed"] = r.settings.seed;
   j["sampler"] = r.settings.randomizations > 0 ? "rqmc" : "random";
   if (r.settings.randomizations > 0) j["randomizations"] = r.settings.randomizations;
+  // What an error bar rests on: its degrees of freedom (a confidence interval's t-factor).
+  if (r.histories > 1)
+    j["error_degrees_of_freedom"] =
+        r.settings.randomizations > 0
+            ? std::min<std::uint64_t>(r.histories, r.settings.randomizations) - 1
+            : r.histories - 1;
   j["estimator"] = estimator_name(r.settings.estimator);
   if (r.estimator_choice.made) {
     // estimator: auto (run/estimator_choice.h): what each pilot measured.
@@ -248,6 +254,7 @@ nlohmann::ordered_json cameras_json(const Scene& scene, const RunResult& r) {
     o["width"] = c.width;
     o["height"] = c.height;
     o["samples"] = c.samples;
+    if (c.randomizations > 0) o["randomizations"] = c.randomizations;
     o["position"] = vec(cam.position);
     o["forward"] = vec(cam.forward);
     o["right"] = vec(cam.right);

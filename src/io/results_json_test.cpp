@@ -44,5 +44,27 @@ detectors:
   EXPECT_EQ(nlohmann::ordered_json::parse(empty.str())["detectors"].size(), 0u);
 }
 
+TEST(ResultsJson, SaysTheSamplerAndWhatItsErrorsRestOn) {
+  const SceneFile f = load_scene_text(R"(
+surfaces: []
+lights: [{type: point, position: [0, 0, 1], flux: 100}]
+detectors: [{name: a, position: [0, 0, 0], normal: [0, 0, 1]}]
+)",
+                                      "s.yaml");
+  RunResult r;
+  r.settings = f.settings;
+  r.histories = 1000;
+  r.detectors.push_back({});
+  nlohmann::ordered_json j = results_to_json(f.scene, r, "s.yaml");
+  EXPECT_EQ(j["sampler"], "random");
+  EXPECT_FALSE(j.contains("randomizations"));
+  EXPECT_EQ(j["error_degrees_of_freedom"], 999);
+  r.settings.randomizations = 32;
+  j = results_to_json(f.scene, r, "s.yaml");
+  EXPECT_EQ(j["sampler"], "rqmc");
+  EXPECT_EQ(j["randomizations"], 32);
+  EXPECT_EQ(j["error_degrees_of_freedom"], 31);
+}
+
 }  // namespace
 }  // namespace stokeslux

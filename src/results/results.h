@@ -131,6 +131,7 @@ struct GlareResult {
 struct CameraResult {
   std::string name;
   int width = 0, height = 0, samples = 0;
+  int randomizations = 0;  // sampler: rqmc: a pixel's (run/camera_render.h); 0: none
   double seconds = 0;
   std::array<std::vector<Estimate>, 4> stokes;
   std::vector<Estimate> scalar;

@@ -160,6 +160,7 @@ std::optional<CameraResult> render_camera(const Scene& scene, std::size_t index,
   r.width = cam.width;
   r.height = cam.height;
   r.samples = cam.samples;
+  r.randomizations = layout.randomizations;
   r.counters = all;
   const auto image = [&](Channel c) {
     std::vector<Estimate> out(cam.pixels());
