@@ -30,11 +30,11 @@ constexpr std::uint32_t reverse_bits(std::uint32_t x) {
 #if defined(__clang__)
   if (!__builtin_is_constant_evaluated()) return __builtin_bitreverse32(x);
 #endif
+  // The bytes in one instruction, then the bits within each byte.
+  x = __builtin_bswap32(x);
   x = ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
   x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
-  x = ((x >> 4) & 0x0F0F0F0Fu) | ((x & 0x0F0F0F0Fu) << 4);
-  x = ((x >> 8) & 0x00FF00FFu) | ((x & 0x00FF00FFu) << 8);
-  return (x >> 16) | (x << 16);
+  return ((x >> 4) & 0x0F0F0F0Fu) | ((x & 0x0F0F0F0Fu) << 4);
 }
 
 // The hash of a nested uniform scramble, on a bit-reversed value: multiplying and adding

@@ -68,6 +68,16 @@ TEST(Sobol, ThePairIsTheComposedScrambles) {
   }
 }
 
+TEST(Sobol, ReversesBits) {
+  for (std::uint32_t x : {0u, 1u, 0x80000000u, 0x12345678u, 0xdeadbeefu, 0xffffffffu}) {
+    std::uint32_t slow = 0;
+    for (int b = 0; b < 32; ++b)
+      slow |= ((x >> b) & 1u) << (31 - b);
+    EXPECT_EQ(sobol_detail::reverse_bits(x), slow) << x;
+  }
+  static_assert(sobol_detail::reverse_bits(1u) == 0x80000000u);
+}
+
 TEST(Sobol, OwenScrambleKeepsAlignedBlocksOfIndices) {
   // Indices 0 .. 2^k - 1 go to one aligned block of 2^k: a prefix of the shuffled points is
   // a block of the sequence's, a net.
