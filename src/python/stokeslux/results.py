@@ -149,6 +149,11 @@ class Results:
         return self.data["estimator"]
 
     @property
+    def sampler(self):
+        """random, or rqmc (errors from the randomizations' means)."""
+        return self.data["sampler"]
+
+    @property
     def stop_reason(self):
         """histories, target, time_limit, unscored or interrupted."""
         return self.data["stop_reason"]

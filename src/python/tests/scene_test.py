@@ -51,6 +51,18 @@ def test_set_equals_the_cli_set(source_dir, tmp_path):
     assert res.estimator == "backward"
     assert without_clock(res.data) == without_clock(cli_json(out))
     assert scene.overrides == ["materials.wall.specular_fraction=0.6"]
+    assert res.sampler == "random"
+
+
+def test_rqmc_as_the_cli_runs_it(source_dir, tmp_path):
+    out = tmp_path / "cli.json"
+    run_cli("run", "examples/paper_room.yaml", "--set", "simulation.sampler=rqmc",
+            "--histories", "3000", "--quiet", "--out", str(out))
+    scene = stokeslux.Scene.load("examples/paper_room.yaml").set("simulation.sampler", "rqmc")
+    res = scene.run(histories=3000)
+    assert res.sampler == "rqmc"
+    assert res.data["randomizations"] == 32
+    assert without_clock(res.data) == without_clock(cli_json(out))
 
 
 def bad_scene(tmp_path):
