@@ -242,7 +242,8 @@ ScoreRows::ScoreRows(const HistoryScores& h, LocalPart local) {
 }
 
 bool add_history(const HistoryScores& h, LocalPart local, const std::vector<DetectorGrid>& grids,
-                 TallyArray& tallies) {
+                 TallyArray& tallies, int randomization) {
+  const auto r = static_cast<std::size_t>(randomization);
   const TallyLayout& layout = tallies.layout();
   const std::size_t n_det = h.pol.size(), n_col = layout.size();
   const ScoreRows rows(h, local);
@@ -260,7 +261,7 @@ bool add_history(const HistoryScores& h, LocalPart local, const std::vector<Dete
       column[c] = v;
       all += v * 0;  // 0 for finite v, NaN for NaN or infinite v
     }
-    tallies.add(i, column.data());
+    tallies.add(i, column.data(), r);
   }
   const bool finite = all == 0;
   for (std::size_t g = 0; g < grids.size(); ++g) {
@@ -278,7 +279,7 @@ bool add_history(const HistoryScores& h, LocalPart local, const std::vector<Dete
     column[layout.column(Channel::scalar)] = scalar / n;
     // The paired difference of the averages, with its own (small) error.
     if (layout.has(Channel::diff)) column[layout.column(Channel::diff)] = (pol - scalar) / n;
-    tallies.add(n_det + g, column.data());
+    tallies.add(n_det + g, column.data(), r);
   }
   // The breakdown by light, after the grids: each entry a bin of its own whose primary
   // channel holds it (the others zero, not read).
@@ -287,7 +288,7 @@ bool add_history(const HistoryScores& h, LocalPart local, const std::vector<Dete
   for (std::size_t e = 0; e < h.by_light.size(); ++e) {
     column.fill(0);
     column[primary] = h.by_light[e];
-    tallies.add(first + e, column.data());
+    tallies.add(first + e, column.data(), r);
   }
   return finite;
 }

@@ -81,8 +81,6 @@ class TallyArray {
   int randomizations() const { return layout_.randomizations; }
   // RQMC: the covariance of two channels' means, from the randomizations' means.
   double mean_covariance(std::size_t bin, Channel a, Channel b, std::uint64_t n) const;
-  // The randomization the next add()s belong to (RQMC; ignored without).
-  void set_randomization(int r) { current_ = r; }
   const PowerSums& power_sums(std::size_t bin) const { return powers_[bin]; }
   // The checked channel's largest scores so far in the bin (|dE| for dE; at most
   // kTailSize, in no particular order); empty past kTailBins, and for dE unless paired.
@@ -119,11 +117,9 @@ class TallyArray {
   // the merged total.
   static std::vector<double> tail_floors(const TallyArray& total);
   void set_tail_floor(const std::vector<double>& floors);
-  // One history's values for a bin, one per layout column.
-  void add(std::size_t bin, const double* values) { add(bin, values, current_); }
-  // The same for randomization r (threads adding to different bins of one array, as a
-  // camera's rows do, each name theirs).
-  void add(std::size_t bin, const double* values, std::size_t randomization) {
+  // One history's values for a bin, one per layout column; with RQMC, of that
+  // randomization (ignored without).
+  void add(std::size_t bin, const double* values, std::size_t randomization = 0) {
     SampleSum* row = &sums_[bin * layout_.size()];
     for (std::size_t c = 0; c < layout_.size(); ++c)
       row[c].add(values[c]);
@@ -168,7 +164,6 @@ class TallyArray {
   // RQMC: per bin, randomization and column the sum of the scores ([bin][r][column]: a
   // range of bins is one piece, for write_bins).
   std::vector<double> by_randomization_;
-  std::size_t current_ = 0;
   // Per checked channel and tail bin a min-heap of up to kTailSize scores; tail_count_ how
   // many it holds.
   std::size_t tail_bins_ = 0;
@@ -193,8 +188,9 @@ void add_sample(TallyArray& tallies, std::size_t bin, const std::array<double, k
 // Adds one history to `tallies`: a bin per detector, then one per grid whose pol and
 // scalar channels take the history's average over the grid's points, then one per entry of
 // its breakdown by light (HistoryScores::by_light) in its primary channel. Returns false if a
-// score is not finite (a bug: the tallies are then not to be used).
+// score is not finite (a bug: the tallies are then not to be used). With RQMC, to its
+// randomization (HistoryStreams::randomization).
 bool add_history(const HistoryScores& h, LocalPart local, const std::vector<DetectorGrid>& grids,
-                 TallyArray& tallies);
+                 TallyArray& tallies, int randomization = 0);
 
 }  // namespace stokeslux

@@ -204,8 +204,7 @@ TraceEnd trace_histories(const Estimator& estimator, const HistoryStreams& strea
     Rng rng = streams(i);
     scratch.clear();
     estimator.trace(rng, scratch, counters);
-    tallies.set_randomization(streams.randomization(i));
-    if (!add_history(scratch, local, grids, tallies)) return {i, true};
+    if (!add_history(scratch, local, grids, tallies, streams.randomization(i))) return {i, true};
   }
   if (limits.traced) *limits.traced += (count - 1) % kEvery + 1;
   return {first + count};

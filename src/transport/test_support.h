@@ -86,8 +86,8 @@ inline Traced trace(const Scene& scene, EstimatorKind kind, const TransportOptio
     Rng rng = streams(i);
     scores.clear();
     estimator->trace(rng, scores, t.counters);
-    t.tallies.set_randomization(streams.randomization(i));
-    EXPECT_TRUE(add_history(scores, local, {}, t.tallies)) << "history " << i;
+    EXPECT_TRUE(add_history(scores, local, {}, t.tallies, streams.randomization(i)))
+        << "history " << i;
   }
   t.histories = n;
   return t;
