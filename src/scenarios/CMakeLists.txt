@@ -8,6 +8,7 @@ stokeslux_layer_tests(scenario_tests SOURCES local_estimate_test.cpp cross_valid
                       mirror_model_test.cpp materials_scenes_test.cpp
                       examples_test.cpp glare_test.cpp camera_test.cpp
                       detector_independence_test.cpp rqmc_test.cpp
+                      shared_near_field_test.cpp
                       LIBS stokeslux_transport stokeslux_run stokeslux_io)
 if(STOKESLUX_TESTS)
   target_compile_definitions(scenario_tests PRIVATE STOKESLUX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

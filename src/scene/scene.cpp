@@ -466,15 +466,12 @@ void Scene::prepare_scene_bounds() {
   all_bound_scene = std::all_of(bounds_scene.begin(), bounds_scene.end(), [](char b) { return b; });
 }
 
-bool Scene::occluded(const Vec3& from, const Vec3& to, int skip) const {
-  const auto inside = [&](const Vec3& p) {
-    return p.x >= scene_lo.x && p.x <= scene_hi.x && p.y >= scene_lo.y && p.y <= scene_hi.y &&
-           p.z >= scene_lo.z && p.z <= scene_hi.z;
-  };
+bool Scene::occluded_in_general(const Vec3& from, const Vec3& to, int skip) const {
   // Both ends in the scene's box: the planes that bound it cannot be crossed.
-  const bool in_scene = bounds_scene.size() == primitives.size() && inside(from) && inside(to);
+  const bool in_scene =
+      bounds_scene.size() == primitives.size() && in_scene_box(from) && in_scene_box(to);
   // An empty convex room (every primitive bounds it) and no triangles: nothing to test,
-  // not even the ray to make.
+  // not even the ray to make (occluded() answers that before calling).
   if (in_scene && all_bound_scene && !accelerator) return false;
   const Vec3 delta = to - from;
   const double dist = length(delta);

@@ -180,7 +180,20 @@ struct Scene {
   Hit intersect(const Ray& ray, int skip, double t_min = 1e-9) const;
   // True if anything blocks the open segment from `from` (on primitive `skip`) to `to`.
   // Stops at the first blocker. Thin sheets block here too: see transmission().
-  bool occluded(const Vec3& from, const Vec3& to, int skip) const;
+  bool occluded(const Vec3& from, const Vec3& to, int skip) const {
+    // An empty convex room (every primitive bounds it, no triangles) with both ends in its
+    // box: nothing to test. Inline: the local estimate asks this for every detector at
+    // every collision.
+    if (all_bound_scene && !accelerator && bounds_scene.size() == primitives.size() &&
+        in_scene_box(from) && in_scene_box(to))
+      return false;
+    return occluded_in_general(from, to, skip);
+  }
+  bool occluded_in_general(const Vec3& from, const Vec3& to, int skip) const;
+  bool in_scene_box(const Vec3& p) const {
+    return p.x >= scene_lo.x && p.x <= scene_hi.x && p.y >= scene_lo.y && p.y <= scene_hi.y &&
+           p.z >= scene_lo.z && p.z <= scene_hi.z;
+  }
   // The shadow query: the segment from `from` (on primitive `skip`) to `to`, passing every
   // thin sheet with its Mueller matrix (Radiance passes its glass the same way) and blocked
   // by anything else. The light travels from `to` to `from` when light_towards_from, else

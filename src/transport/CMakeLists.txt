@@ -1,4 +1,4 @@
-add_library(stokeslux_transport STATIC estimator_factory.cpp local_estimate.cpp backward_walk.cpp
+add_library(stokeslux_transport STATIC estimator_factory.cpp local_estimate.cpp light_vertices.cpp backward_walk.cpp
                                        exact_direct.cpp
                                        backward.cpp complete.cpp direct.cpp forward_walk.cpp)
 target_link_libraries(stokeslux_transport PUBLIC stokeslux_results)

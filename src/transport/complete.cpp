@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/fast_tls.h"
 #include "core/sampling.h"
 
 namespace stokeslux {
@@ -86,9 +87,14 @@ struct DetectorRay {
   Vec3 origin;
   int prim = -1;
   double travelled = 0;
-  DetectorRay(const PointDetector& det, Rng& rng) : origin(det.position) {
+  // Without `importance` the importance's frame waits for set_importance() (a near pass
+  // needs it only where its ray ends in the near field).
+  DetectorRay(const PointDetector& det, Rng& rng, bool importance = true) : origin(det.position) {
     const auto [u1, u2] = draw2(rng);
     dir = sample_cosine_hemisphere(det.normal, u1, u2);
+    if (importance) set_importance(det);
+  }
+  void set_importance(const PointDetector& det) {
     imp = {{std::numbers::pi, 0, 0, 0}, make_frame(-dir, det.normal)};
   }
   Hit next(const Scene& scene) const { return scene.intersect({origin, dir}, prim); }
@@ -151,6 +157,14 @@ CompleteEstimator::CompleteEstimator(const Scene& scene, const TransportOptions&
   for (std::size_t k = 0; k < scene.detectors.size(); ++k)
     if (scene.detectors[k].luminance()) near_radius_[k] = 0;
   local_.leave_out_near_fields(near_radius_);
+  // Nothing else to do per detector without pinholes, mirror images or a specular part.
+  per_detector_ = specular_part_ || walker_.uses_images() ||
+                  std::any_of(scene.detectors.begin(), scene.detectors.end(),
+                              [](const PointDetector& d) { return d.luminance(); });
+  // Light arriving at a near-field vertex by a delta lobe (a mirror, a pane) has no light
+  // vertex to come from: such scenes keep the walk on.
+  shared_near_ = !specular_part_ && std::any_of(near_radius_.begin(), near_radius_.end(),
+                                                [](double r) { return r > 0; });
   if (!walker_.uses_images()) return;
   Rng unused(0, 0);
   PathCounters counters;
@@ -176,7 +190,8 @@ void CompleteEstimator::trace(Rng& history_rng, HistoryScores& scores,
   // The forward path draws from the history's stream; each detector's walks from one of
   // their own (keyed by the detector), derived from the stream's state before the path.
   const Rng history_start = history_rng;
-  local_.trace(history_rng, scores, counters);
+  STOKESLUX_FAST_TLS thread_local std::vector<LightVertex> vertices;
+  local_.trace(history_rng, scores, counters, shared_near_ ? &vertices : nullptr);
   scores.local_pol = scores.pol;
   scores.local_scalar = scores.scalar;
   // The near fields' light belongs to the local part (the local estimate counts it where
@@ -184,11 +199,11 @@ void CompleteEstimator::trace(Rng& history_rng, HistoryScores& scores,
   for (std::size_t k = 0; k < scene_.detectors.size(); ++k)
     if (near_radius_[k] > 0) {
       Rng rng = history_start.derived(stream_keys_[k] ^ 0x6e656172ULL);  // "near"
-      near_pass(k, rng, scores, counters);
+      near_pass(k, rng, scores, counters, shared_near_ ? &vertices : nullptr);
     }
   std::fill(scores.split_pol.begin(), scores.split_pol.end(), 0.0);
   std::fill(scores.split_scalar.begin(), scores.split_scalar.end(), 0.0);
-  for (std::size_t k = 0; k < scene_.detectors.size(); ++k) {
+  for (std::size_t k = 0; per_detector_ && k < scene_.detectors.size(); ++k) {
     const PointDetector& det = scene_.detectors[k];
     Rng rng = history_start.derived(stream_keys_[k]);
     if (det.luminance()) {
@@ -278,15 +293,17 @@ void CompleteEstimator::specular_pass(std::size_t k, double weight, Rng& rng, Hi
 }
 
 void CompleteEstimator::near_pass(std::size_t k, Rng& rng, HistoryScores& scores,
-                                  PathCounters& counters) const {
-  const bool pol_on = options_.polarized, scalar_on = options_.scalar;
-  DetectorRay ray(scene_.detectors[k], rng);
+                                  PathCounters& counters,
+                                  const std::vector<LightVertex>* vertices) const {
+  const bool pol_on = options_.polarized;
+  DetectorRay ray(scene_.detectors[k], rng, false);
   const Vec3& dir = ray.dir;
   // Thin sheets are crossed; the first other surface is the last vertex, if it lies in
   // the near field.
   for (int crossing = 0; crossing < 64; ++crossing) {
     const Hit hit = ray.next(scene_);
     if (!hit.found() || ray.travelled + hit.t >= near_radius_[k] || scene_.absorbs(hit)) return;
+    if (crossing == 0) ray.set_importance(scene_.detectors[k]);
     const Material& m = scene_.materials[hit.material];
     const SurfaceFrame sf = hit.surface();
     ++counters.collisions;
@@ -296,34 +313,31 @@ void CompleteEstimator::near_pass(std::size_t k, Rng& rng, HistoryScores& scores
       continue;
     }
     // What the local estimate would have scored from this vertex: its non-delta lobes'
-    // light, by next-event estimation and a walk on from a non-delta direction (a delta
-    // one belongs to the specular pass).
-    const double reweight = options_.reweighted ? 1.0 : 0.0;
-    const Vec3 d_out = -dir;
+    // light.
     WalkScore score;
     score.by_light = scores.light_row(k);
-    walker_.connect_to_light<Importance>(
-        hit.point, hit.primitive, sf.n,
-        [&](const Vec3& d_in, Importance& i, double& sc) {
-          const LobeValue f = m.eval(sf, d_in, d_out);
-          if (pol_on) i = interact_adjoint(ray.imp, sf, d_in, f.m);
-          if (scalar_on) sc = ray.imp_scalar * f.scalar;
-        },
-        [&](const Vec3& d_in) { return m.pdf(sf, dir, -d_in); }, rng, score, reweight, counters);
-    const auto [v1, v2, v3] = draw3(rng);
-    const BxdfSample smp = m.sample(sf, dir, v1, v2, v3, TransportMode::radiance);
-    if (smp.valid && !smp.delta() && !(smp.flags & kNull)) {
-      WalkState s;
-      s.origin = hit.point;
-      s.primitive = hit.primitive;
-      s.dir = smp.direction;
-      if (pol_on) s.pol = interact_adjoint(ray.imp, sf, -smp.direction, smp.weight);
-      s.scalar = ray.imp_scalar * smp.scalar_weight;
-      s.pdf = m.pdf(sf, dir, smp.direction);
-      s.normal = sf.n;
-      s.chain = 0;  // this vertex connected by mirror images itself
-      s.reweight = reweight;
-      walker_.walk(s, rng, score, counters);
+    if (!vertices) {
+      light_from_vertex(hit, m, sf, dir, ray.imp, ray.imp_scalar, rng, score, counters);
+    } else {
+      // Shared light paths (complete.h): the lights by next-event estimation alone, the
+      // history's light vertices beyond r_min, and the light whose last vertex lies nearer
+      // from a direction drawn here.
+      light_from_vertex(hit, m, sf, dir, ray.imp, ray.imp_scalar, rng, score, counters, false);
+      const double r_min = kSharedNearShare * near_radius_[k];
+      gather_light_vertices(hit, m, sf, dir, ray.imp, ray.imp_scalar, r_min, *vertices, score,
+                            counters);
+      const auto [v1, v2, v3] = draw3(rng);
+      const BxdfSample smp = m.sample(sf, dir, v1, v2, v3, TransportMode::radiance);
+      if (smp.valid && !smp.delta()) {
+        const Hit next = scene_.intersect({hit.point, smp.direction}, hit.primitive);
+        if (next.found() && next.t < r_min && !scene_.absorbs(next)) {
+          ++counters.collisions;
+          const Importance imp =
+              pol_on ? interact_adjoint(ray.imp, sf, -smp.direction, smp.weight) : Importance{};
+          light_from_vertex(next, scene_.materials[next.material], next.surface(), smp.direction,
+                            imp, ray.imp_scalar * smp.scalar_weight, rng, score, counters);
+        }
+      }
     }
     for (auto* e : {&scores.pol, &scores.local_pol})
       (*e)[k] += score.pol;
@@ -331,6 +345,86 @@ void CompleteEstimator::near_pass(std::size_t k, Rng& rng, HistoryScores& scores
       (*e)[k] += score.scalar;
     scores.reweighted[k] += score.reweighted;
     return;
+  }
+}
+
+void CompleteEstimator::light_from_vertex(const Hit& hit, const Material& m, const SurfaceFrame& sf,
+                                          const Vec3& dir, const Importance& imp, double imp_scalar,
+                                          Rng& rng, WalkScore& score, PathCounters& counters,
+                                          bool walk_on) const {
+  const bool pol_on = options_.polarized, scalar_on = options_.scalar;
+  const double reweight = options_.reweighted ? 1.0 : 0.0;
+  const Vec3 d_out = -dir;
+  walker_.connect_to_light<Importance>(
+      hit.point, hit.primitive, sf.n,
+      [&](const Vec3& d_in, Importance& i, double& sc) {
+        const LobeValue f = m.eval(sf, d_in, d_out);
+        if (pol_on) i = interact_adjoint(imp, sf, d_in, f.m);
+        if (scalar_on) sc = imp_scalar * f.scalar;
+      },
+      // Without the walk on nothing else finds a light from here: weight 1.
+      [&](const Vec3& d_in) { return walk_on ? m.pdf(sf, dir, -d_in) : 0.0; }, rng, score, reweight,
+      counters);
+  if (!walk_on) return;
+  const auto [v1, v2, v3] = draw3(rng);
+  const BxdfSample smp = m.sample(sf, dir, v1, v2, v3, TransportMode::radiance);
+  if (!smp.valid || smp.delta() || (smp.flags & kNull)) return;
+  WalkState s;
+  s.origin = hit.point;
+  s.primitive = hit.primitive;
+  s.dir = smp.direction;
+  if (pol_on) s.pol = interact_adjoint(imp, sf, -smp.direction, smp.weight);
+  s.scalar = imp_scalar * smp.scalar_weight;
+  s.pdf = m.pdf(sf, dir, smp.direction);
+  s.normal = sf.n;
+  s.chain = 0;  // this vertex connected by mirror images itself
+  s.reweight = reweight;
+  walker_.walk(s, rng, score, counters);
+}
+
+void CompleteEstimator::gather_light_vertices(const Hit& hit, const Material& m,
+                                              const SurfaceFrame& sf, const Vec3& dir,
+                                              const Importance& imp, double imp_scalar,
+                                              double r_min,
+                                              const std::vector<LightVertex>& vertices,
+                                              WalkScore& score, PathCounters& counters) const {
+  const bool pol_on = options_.polarized, scalar_on = options_.scalar;
+  const bool lambertian = m.lambertian_only();
+  const double f_lambert = m.brdf_lambert();
+  const double seen_side = dot(dir, sf.n);  // light towards the detector leaves against dir
+  const double r2_min = r_min * r_min;
+  for (const LightVertex& z : vertices) {
+    Vec3 w = hit.point - z.point;  // the light's direction of travel, z to y
+    const double d2 = length_squared(w);
+    if (!(d2 >= r2_min) || d2 == 0) continue;
+    w = w / std::sqrt(d2);
+    const double cos_y = dot(w, sf.n);
+    // A Lambertian vertex reflects towards the detector only light arriving on its side.
+    if (lambertian && cos_y * seen_side <= 0) continue;
+    double pol = 0, scalar = 0;
+    const double g = std::fabs(cos_y) / d2;
+    if (lambertian && z.lambertian) {
+      // Depolarized both ways: intensities alone.
+      const double cos_z = dot(w, z.sf.n);
+      if (cos_z * z.side >= 0) continue;
+      pol = pol_on ? imp.first() * f_lambert * z.pol_out * std::fabs(cos_z) * g : 0;
+      scalar = scalar_on ? imp_scalar * f_lambert * z.scalar_out * std::fabs(cos_z) * g : 0;
+    } else {
+      Stokes sent;
+      double sent_scalar = 0;
+      if (!light_sent(scene_, z, w, pol_on, scalar_on, sent, sent_scalar)) continue;
+      const LobeValue f = m.eval(sf, w, -dir);
+      if (pol_on) pol = measure(interact_adjoint(imp, sf, w, f.m), sent) * g;
+      scalar = scalar_on ? imp_scalar * f.scalar * sent_scalar * g : 0;
+    }
+    if (pol == 0 && scalar == 0) continue;
+    ++counters.shadow_rays;
+    if (scene_.occluded(z.point, hit.point, z.primitive)) continue;
+    ++counters.contributions;
+    score.pol += pol;
+    score.scalar += scalar;
+    score.reweighted += scalar * z.ratio;
+    score.credit(z.light, pol_on ? pol : scalar);
   }
 }
 

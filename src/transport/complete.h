@@ -21,6 +21,15 @@
 // non-delta light (next-event estimation, and a walk on from a non-delta direction). A
 // path's last vertex lies inside or outside, so it is counted once; the pass's light is
 // the local part's. It removes the local estimate's 1 / r^2 noise near walls.
+// Shared light paths: in a scene without delta or null lobes, the vertex y the pass found
+// takes its indirect light from the history's own forward paths instead of a walk on: every
+// collision z of theirs at least kSharedNearShare R_k from y sends y its light (the local
+// estimate's kernel from z to y, a shadow ray), and light whose last vertex before y lies
+// nearer than that is found by one direction drawn at y (next-event estimation and a walk
+// on from its hit, as before). Next-event estimation at y then has no partner (weight 1).
+// A walk on costs several vertices with next-event estimation each; the history's dozen or
+// so collisions cost a shadow ray each, and estimate the same light about as well
+// (docs/precision.md).
 //
 // Balance: the specular part costs far more per history than the local part where walls
 // are glossy (a walk per detector and lobe), while its variance is often the smaller. Per
@@ -44,6 +53,10 @@ namespace stokeslux {
 // the distances to the surfaces the detector sees, where some surface with a non-delta lobe
 // is nearer than that; 0 where none is).
 constexpr double kNearFieldShare = 0.4;
+// Shared light paths: light vertices nearer to a near-field vertex y than this share of
+// the detector's near-field radius are left to a direction drawn at y (the 1 / r^2 of a
+// vertex next to y, in a corner, has no finite variance); measured flat from 0.25 to 1.
+constexpr double kSharedNearShare = 0.5;
 std::vector<double> near_field_radii(const Scene& scene, double setting);
 
 class CompleteEstimator : public Estimator {
@@ -57,6 +70,9 @@ class CompleteEstimator : public Estimator {
   std::vector<double> specular_split() const override {
     return specular_part_ ? split_ : std::vector<double>{};
   }
+  // Whether the near passes share the history's light vertices (no delta or null lobe in
+  // the scene, and some detector has a near field).
+  bool shares_light_vertices() const { return shared_near_; }
   // The local part's: the point-like lights' direct light.
   const ExactDirect* exact_part() const override { return local_.exact_part(); }
 
@@ -66,7 +82,22 @@ class CompleteEstimator : public Estimator {
                      PathCounters& counters) const;
   // The near pass of detector k: light whose last diffuse reflection lies within the
   // detector's near field, by a backward walk, added to scores (and its local part).
-  void near_pass(std::size_t k, Rng& rng, HistoryScores& scores, PathCounters& counters) const;
+  // With `vertices` (the history's light vertices), the pass shares them (see above).
+  void near_pass(std::size_t k, Rng& rng, HistoryScores& scores, PathCounters& counters,
+                 const std::vector<LightVertex>* vertices) const;
+  // The non-delta light leaving vertex `hit` (material m, frame sf) against tracing
+  // direction dir, read by importance (imp, imp_scalar): next-event estimation and a walk on
+  // from a non-delta direction, combined by MIS; without walk_on next-event estimation
+  // alone, at full weight (the light straight from the lights).
+  void light_from_vertex(const Hit& hit, const Material& m, const SurfaceFrame& sf, const Vec3& dir,
+                         const Importance& imp, double imp_scalar, Rng& rng, WalkScore& score,
+                         PathCounters& counters, bool walk_on = true) const;
+  // The light the history's light vertices at least `r_min` from near-field vertex y (hit)
+  // send there, read towards the detector along -dir.
+  void gather_light_vertices(const Hit& hit, const Material& m, const SurfaceFrame& sf,
+                             const Vec3& dir, const Importance& imp, double imp_scalar,
+                             double r_min, const std::vector<LightVertex>& vertices,
+                             WalkScore& score, PathCounters& counters) const;
 
   const Scene& scene_;
   TransportOptions options_;
@@ -76,6 +107,8 @@ class CompleteEstimator : public Estimator {
   std::vector<double> near_radius_;         // per detector, its near field's (0: none)
   std::vector<std::uint64_t> stream_keys_;  // each detector's walks draw from their own stream
   bool specular_part_;                      // some material has a delta or null lobe
+  bool shared_near_;                        // near passes share the light vertices
+  bool per_detector_;  // some detector has a pinhole, mirror images or a specular part
   // The point-like lights seen at each detector through mirror images: no random number
   // is drawn for them, so they are a constant of the run.
   std::vector<WalkScore> point_images_;

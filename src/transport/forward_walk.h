@@ -125,8 +125,18 @@ void forward_walk(const Scene& scene, const TransportOptions& options,
                     on_emission, on_segment, on_collision);
 }
 
+// The key of light k's own stream (Rng::derived) in a history with a Sobol' point.
+inline std::uint64_t light_stream_key(std::size_t k) {
+  return 0x6c69676874000000ULL + k;  // "light", then its index
+}
+
 // A path from every light, each carrying its own flux (stratified light selection: lights
 // of equal flux add no selection noise). With one light, the same path as forward_walk.
+// With a Sobol' point (simulation.sampler: rqmc) each light's path draws from a stream of its
+// own that starts the point afresh under its own scramble: drawn one after another from the
+// history's stream, the first light's path would take all of the point's dimensions (its
+// start, direction and three bounces) and the others none. Independent histories keep
+// drawing every path from the history's stream, as they always have.
 template <class OnEmission, class OnSegment, class OnCollision>
 void forward_walk_every_light(const Scene& scene, const TransportOptions& options,
                               const std::vector<int>& light_primitive, Rng& rng,
@@ -137,9 +147,12 @@ void forward_walk_every_light(const Scene& scene, const TransportOptions& option
                       on_emission, on_segment, on_collision);
     return;
   }
-  for (std::size_t k = 0; k < scene.lights.size(); ++k)
+  const bool own_streams = rng.on_point();
+  for (std::size_t k = 0; k < scene.lights.size(); ++k) {
+    Rng own = own_streams ? rng.derived(light_stream_key(k)) : Rng(0, 0);
     forward_walk_from(scene, options, light_primitive, static_cast<int>(k), scene.lights[k].flux,
-                      rng, counters, on_emission, on_segment, on_collision);
+                      own_streams ? own : rng, counters, on_emission, on_segment, on_collision);
+  }
 }
 
 }  // namespace stokeslux

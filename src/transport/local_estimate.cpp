@@ -27,27 +27,33 @@ LocalEstimator::LocalEstimator(const Scene& scene, const TransportOptions& optio
     : scene_(scene),
       options_(options),
       exact_(exact_direct_light(scene, options)),
-      light_primitive_(light_primitives(scene)) {}
+      light_primitive_(light_primitives(scene)),
+      always_visible_(detectors_always_visible(scene)),
+      arrays_(scene, {}) {}
 
 void LocalEstimator::leave_out_near_fields(const std::vector<double>& radius) {
   near2_.clear();
-  if (std::all_of(radius.begin(), radius.end(), [](double r) { return !(r > 0); })) return;
-  for (double r : radius)
-    near2_.push_back(r > 0 ? r * r : 0.0);
+  if (std::any_of(radius.begin(), radius.end(), [](double r) { return r > 0; }))
+    for (double r : radius)
+      near2_.push_back(r > 0 ? r * r : 0.0);
+  arrays_ = DetectorArrays(scene_, near2_);
 }
 
-void LocalEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& counters) const {
+void LocalEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& counters,
+                           std::vector<LightVertex>* vertices) const {
+  if (vertices) vertices->clear();
   const bool pol_on = options_.polarized, scalar_on = options_.scalar;
   // A path from every light, each with its own flux (stratified: no light-selection noise).
   const bool one_light = scene_.lights.size() == 1;
   STOKESLUX_FAST_TLS thread_local std::vector<double> before;
+  int path_light = -1;  // the light the current path started at
   forward_walk_every_light(
       scene_, options_, light_primitive_, rng, counters,
       // n = 0: the source's own emission distribution is the kernel (cos / pi per flux).
       // A point-like light's is computed exactly once (exact_part), not per history.
       [&](const Vec3& p0, int prim, const Light& light) {
-        if (!scores.light_row_of.empty())
-          scores.current_light = static_cast<int>(&light - scene_.lights.data());
+        path_light = static_cast<int>(&light - scene_.lights.data());
+        if (!scores.light_row_of.empty()) scores.current_light = path_light;
         if (!light.has_area()) return;
         const double flux = one_light ? scene_.total_flux() : light.flux;
         std::vector<double>& e = pol_on ? scores.pol : scores.scalar;
@@ -72,12 +78,33 @@ void LocalEstimator::trace(Rng& rng, HistoryScores& scores, PathCounters& counte
         const SurfaceFrame sf = hit.surface();
         const double side = dot(d_in, sf.n);
         const double ratio = q > 0 ? qm / q : 0.0;
+        if (vertices) {
+          LightVertex& z = vertices->emplace_back();
+          z.point = hit.point;
+          z.sf = sf;
+          z.primitive = hit.primitive;
+          z.material = hit.material;
+          z.light = path_light;
+          z.d_in = d_in;
+          z.Q = Q;
+          z.q = q;
+          z.ratio = ratio;
+          z.lambertian = m.lambertian_only();
+          z.pol_out = pol_on ? m.brdf_lambert() * Q.L[0] : 0;
+          z.scalar_out = scalar_on ? m.brdf_lambert() * q : 0;
+          z.side = side;
+        }
         if (m.lambertian_only()) {
           // The Lambertian lobe is the same ideal depolarizer towards every direction on the
           // lit side, so what leaves towards any detector is computed once per collision.
           const double f = m.brdf_lambert();
           const double pol_out = pol_on ? f * Q.L[0] : 0;
           const double scalar_out = scalar_on ? f * q : 0;
+          if (always_visible_) {
+            score_detectors_lambertian(arrays_, hit.point, sf.n, side, pol_out, scalar_out, ratio,
+                                       pol_on, scores, counters);
+            return;
+          }
           score_detectors(
               scene_, hit.point, hit.primitive,
               [&](const Vec3& w, double& pol, double& scalar) {
