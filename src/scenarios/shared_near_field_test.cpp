@@ -8,6 +8,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <string>
+#include <vector>
+
 #include "scenarios/test_scenes.h"
 #include "transport/complete.h"
 
@@ -78,6 +82,44 @@ TEST(SharedNearField, AgreesWithTheLocalEstimateAndTheBackwardWalks) {
   for (const DetectorResult& d : near.detectors)
     some_de = some_de || std::fabs(d.diff.mean) > 4 * d.diff.err;
   EXPECT_TRUE(some_de);
+}
+
+// With sampler rqmc (each light's path its own Sobol' point, the near passes' gathering
+// from those paths): the errors from the randomizations against the scatter of 30 runs of
+// other seeds (the mean square error reported over the mean square deviation, summed over
+// the seven points; the scatter's uncertainty is about 26 % of it, so 0.5 and 2 are far;
+// measured 0.80),
+// and the runs' mean against the backward walks.
+TEST(SharedNearField, ByRqmcHasErrorsMatchingTheScatterOfRuns) {
+  constexpr int kSeeds = 30;
+  const std::size_t n = 7;
+  std::vector<double> sum(n), sum2(n), reported(n);
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    const RunResult r = testing::run_unscaled(
+        load_scene_text(
+            kRoom, "rqmc",
+            {{"simulation.sampler", "rqmc"}, {"simulation.seed", std::to_string(40 + seed)}}),
+        EstimatorKind::complete, 2048);
+    ASSERT_EQ(r.detectors.size(), n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Estimate& e = r.detectors[i].pol;
+      sum[i] += e.mean;
+      sum2[i] += e.mean * e.mean;
+      reported[i] += e.err * e.err / kSeeds;
+    }
+  }
+  const RunResult backward =
+      testing::run(load_scene_text(kRoom, "backward"), EstimatorKind::backward, 40000);
+  double scatter = 0, told = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double m = sum[i] / kSeeds;
+    scatter += (sum2[i] / kSeeds - m * m) * kSeeds / (kSeeds - 1);
+    told += reported[i];
+    const Estimate& b = backward.detectors[i].pol;
+    EXPECT_NEAR(m, b.mean, 4 * std::sqrt(reported[i] / kSeeds + b.err * b.err)) << i;
+  }
+  EXPECT_GT(told / scatter, 0.5);
+  EXPECT_LT(told / scatter, 2.0);
 }
 
 // A delta lobe anywhere (a pane) keeps the walk on: light can reach a near-field vertex by
