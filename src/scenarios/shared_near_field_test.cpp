@@ -65,6 +65,9 @@ TEST(SharedNearField, AgreesWithTheLocalEstimateAndTheBackwardWalks) {
   testing::expect_agreement(near, backward, "shared near fields and backward");
   testing::expect_agreement(fixed, backward, "shared near fields of 0.3 m and backward");
   for (std::size_t i = 0; i < near.detectors.size(); ++i) {
+    // The auto radius gives every point here a near field, the ones facing a wall a hand's
+    // width away too (their view is all near: the room's scale is taken behind them too).
+    EXPECT_LT(near.detectors[i].pol.err, 0.02 * near.detectors[i].pol.mean) << i;
     const DetectorResult& d = fixed.detectors[i];
     // Sanity: lit (2,000 lm in 2 x 1.5 m: tens to hundreds of lux), and known to a few per
     // cent.

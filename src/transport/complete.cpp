@@ -115,26 +115,38 @@ std::vector<double> near_field_radii(const Scene& scene, double setting) {
   std::vector<double> radius(scene.detectors.size(), setting > 0 ? setting : 0.0);
   if (setting >= 0) return radius;
   // 64 cosine-distributed directions on an 8 x 8 grid of strata: the distances to the
-  // first surface the detector sees. Any radius is unbiased; this one aims at where the
-  // local estimate's 1 / r^2 hurts: surfaces far nearer than most of what it sees.
+  // first surface the detector sees, and as many behind it. Any radius is unbiased; this
+  // one aims at where the local estimate's 1 / r^2 hurts: surfaces far nearer than most
+  // of the room.
   constexpr int kSide = 8;
+  // The distance beyond which a quarter of the view about `normal` lies (infinite where
+  // more than a quarter of the rays leave the scene), and, where `diffuse`, the distances
+  // of the non-delta surfaces hit.
+  const auto scale = [&](const Vec3& origin, const Vec3& normal, std::vector<double>* diffuse) {
+    std::vector<double> d;
+    for (int i = 0; i < kSide; ++i)
+      for (int j = 0; j < kSide; ++j) {
+        const Vec3 dir = sample_cosine_hemisphere(normal, (i + 0.5) / kSide, (j + 0.5) / kSide);
+        const Hit hit = scene.intersect({origin, dir}, -1);
+        d.push_back(hit.found() ? hit.t : kInfinity);
+        if (diffuse && hit.found() && hit.material >= 0 &&
+            scene.materials[hit.material].has_nondelta())
+          diffuse->push_back(hit.t);
+      }
+    std::sort(d.begin(), d.end());
+    return d[(3 * d.size()) / 4];
+  };
   for (std::size_t k = 0; k < scene.detectors.size(); ++k) {
     const PointDetector& det = scene.detectors[k];
     if (det.luminance()) continue;
-    std::vector<double> d, diffuse;  // every hit's distance; those of non-delta surfaces
-    for (int i = 0; i < kSide; ++i)
-      for (int j = 0; j < kSide; ++j) {
-        const Vec3 dir = sample_cosine_hemisphere(det.normal, (i + 0.5) / kSide, (j + 0.5) / kSide);
-        const Hit hit = scene.intersect({det.position, dir}, -1);
-        d.push_back(hit.found() ? hit.t : kInfinity);
-        if (hit.found() && hit.material >= 0 && scene.materials[hit.material].has_nondelta())
-          diffuse.push_back(hit.t);
-      }
-    std::sort(d.begin(), d.end());
-    // The room's scale: the distance beyond which a quarter of the view lies. Not the
-    // median: in a corner half the view is the two walls beside the detector, and the
-    // median would be theirs.
-    const double r = kNearFieldShare * d[(3 * d.size()) / 4];
+    std::vector<double> diffuse;
+    // The room's scale: the upper quartile, not the median (in a corner half the view is
+    // the two walls beside the detector, and the median would be theirs); and the larger
+    // of the view's and the view behind (a detector facing a wall a hand's width away sees
+    // nothing but that wall, which is then all near), where the room is closed behind it.
+    const double front = scale(det.position, det.normal, &diffuse);
+    const double back = scale(det.position, -det.normal, nullptr);
+    const double r = kNearFieldShare * (std::isfinite(back) ? std::max(front, back) : front);
     // Only a near surface the local estimate scores from (a non-delta lobe) needs the pass:
     // mirrors and glass nearby leave the pure local estimate.
     const bool near_diffuse =
