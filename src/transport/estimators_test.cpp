@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "scene/mirror_model.h"
+#include "transport/complete.h"
 #include "transport/test_support.h"
 
 namespace stokeslux {
@@ -187,6 +188,25 @@ TEST(Estimators, AHundredLightsByRqmcHaveErrorsMatchingTheScatterOfRuns) {
   }
   EXPECT_GT(reported / scatter, 0.5);
   EXPECT_LT(reported / scatter, 2.0);
+}
+
+// complete in the same room: its points near the walls have near fields whose vertices
+// gather the light of the history's 100 forward paths (shared light paths,
+// transport/complete.h), each path with a Sobol' point of its own under rqmc.
+TEST(Estimators, AHundredLightsByCompleteWithSharedNearFieldsAgreeWithTheBackwardWalks) {
+  const Scene s = hundred_light_room(0.5);
+  ASSERT_TRUE(CompleteEstimator(s, both_models()).shares_light_vertices());
+  const testing::Traced back = trace(s, EstimatorKind::backward, both_models(), 6000, 12);
+  const testing::Traced plain = trace(s, EstimatorKind::complete, both_models(), 1000, 23);
+  const testing::Traced q = trace(s, EstimatorKind::complete, both_models(), 1024, 24, 32);
+  for (std::size_t k = 0; k < s.detectors.size(); ++k) {
+    const Estimate a = back.at(k, Channel::pol);
+    for (const Estimate& b : {plain.at(k, Channel::pol), q.at(k, Channel::pol)}) {
+      EXPECT_NEAR(a.mean, b.mean, 4 * std::hypot(a.err, b.err)) << s.detectors[k].name;
+      EXPECT_LT(b.err, 0.02 * b.mean) << s.detectors[k].name;
+      EXPECT_GT(b.err, 0) << s.detectors[k].name;
+    }
+  }
 }
 
 TEST(Estimators, AHundredLightsByRqmcAgreeWithTheWalksFromTheLights) {
