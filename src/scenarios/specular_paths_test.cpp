@@ -316,3 +316,53 @@ simulation: {seed: 6, specular_chain_depth: 2}
 
 }  // namespace
 }  // namespace stokeslux
+
+namespace stokeslux {
+namespace {
+
+// A room lit only through a mirror: a point light in a black cup open to the mirror
+// ceiling, so every path's light has met the mirror. The walks find it by mirror images at
+// every vertex, past the first vertex by a Russian roulette of their own
+// (BackwardWalker::walk); the forward paths of complete's local part need no images for the
+// light that reaches the detectors after two diffuse reflections or more. The two must
+// agree, polarized, scalar and dE.
+TEST(SpecularPaths, ARoomLitThroughAMirrorAgreesAcrossEstimators) {
+  const char* text = R"(
+materials:
+  wall: {type: lambert, reflectance: 0.6}
+  floor: {type: lambert, reflectance: 0.3}
+  chrome: {type: rough_fresnel, ior: aluminium, roughness: 0}
+  black: {type: lambert, reflectance: 0}
+surfaces:
+  - {type: rect, center: [1.5, 1.5, 0], u: [1.5, 0, 0], v: [0, 1.5, 0], material: floor}
+  - {type: rect, center: [1.5, 1.5, 2.5], u: [0, 1.5, 0], v: [1.5, 0, 0], material: chrome}
+  - {type: rect, center: [1.5, 0, 1.25], u: [0, 0, 1.25], v: [1.5, 0, 0], material: wall}
+  - {type: rect, center: [1.5, 3, 1.25], u: [1.5, 0, 0], v: [0, 0, 1.25], material: wall}
+  - {type: rect, center: [0, 1.5, 1.25], u: [0, 1.5, 0], v: [0, 0, 1.25], material: wall}
+  - {type: rect, center: [3, 1.5, 1.25], u: [0, 0, 1.25], v: [0, 1.5, 0], material: wall}
+  - {type: rect, center: [1.5, 1.5, 1.4], u: [0.1, 0, 0], v: [0, 0.1, 0], material: black}
+  - {type: rect, center: [1.4, 1.5, 1.5], u: [0, 0.1, 0], v: [0, 0, 0.1], material: black}
+  - {type: rect, center: [1.6, 1.5, 1.5], u: [0, 0.1, 0], v: [0, 0, 0.1], material: black}
+  - {type: rect, center: [1.5, 1.4, 1.5], u: [0.1, 0, 0], v: [0, 0, 0.1], material: black}
+  - {type: rect, center: [1.5, 1.6, 1.5], u: [0.1, 0, 0], v: [0, 0, 0.1], material: black}
+lights: [{type: point, position: [1.5, 1.5, 1.45], flux: 1000}]
+detectors:
+  - {name: floor, position: [0.7, 0.8, 0.01], normal: [0, 0, 1]}
+  - {name: wall, position: [2.99, 2.2, 1.0], normal: [-1, 0, 0]}
+  - {name: corner, position: [0.2, 2.8, 0.5], normal: [0.7071, -0.7071, 0]}
+simulation: {seed: 4, polarization: both}
+)";
+  const SceneFile f = load_scene_text(text, "mirror-lit");
+  const RunResult back = testing::run(f, EstimatorKind::backward, 20000);
+  const RunResult complete = testing::run(f, EstimatorKind::complete, 20000);
+  testing::expect_agreement(back, complete, "backward and complete");
+  for (std::size_t i = 0; i < back.detectors.size(); ++i) {
+    const DetectorResult& d = back.detectors[i];
+    EXPECT_GT(d.pol.mean, 1) << i;  // lit, by a few tens of lux
+    EXPECT_LT(d.pol.err, 0.05 * d.pol.mean) << i;
+    EXPECT_LT(complete.detectors[i].pol.err, 0.05 * complete.detectors[i].pol.mean) << i;
+  }
+}
+
+}  // namespace
+}  // namespace stokeslux

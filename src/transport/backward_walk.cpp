@@ -64,15 +64,41 @@ void BackwardWalker::walk(WalkStateT<I> s, Rng& rng, WalkScore& score,
     const SurfaceFrame sf = hit.surface();
     const Vec3 d_out = -s.dir;  // the light leaves this vertex towards the previous one
     if (m.has_nondelta()) {
-      connect_to_light<I>(
-          hit.point, hit.primitive, sf.n,
-          [&](const Vec3& d_in, I& imp, double& sc) {
-            const LobeValue f = m.eval(sf, d_in, d_out);
-            if (pol_on) imp = interact_adjoint(s.pol, sf, d_in, f.m);
-            if (scalar_on) sc = s.scalar * f.scalar;
-          },
+      const auto response = [&](const Vec3& d_in, I& imp, double& sc) {
+        const LobeValue f = m.eval(sf, d_in, d_out);
+        if (pol_on) imp = interact_adjoint(s.pol, sf, d_in, f.m);
+        if (scalar_on) sc = s.scalar * f.scalar;
+      };
+      connect_to_sampled_light<I>(
+          hit.point, hit.primitive, sf.n, response,
           [&](const Vec3& d_in) { return m.pdf(sf, s.dir, -d_in); }, rng, score, s.reweight,
           counters);
+      // Mirror images (connect_via_mirrors): at the walk's first vertex always; further on,
+      // a Russian roulette of their own, made with the path's throughput as the chance and
+      // weighted by its inverse. A vertex tries every chain of facets to every light (in the
+      // office camera 52 chains per pixel sample, 70 % of its time), while past the first
+      // vertex their light is a small part of what the path carries; with the throughput as
+      // the chance, what the roulette adds to the variance is bounded by t (1 - t) of the
+      // start's square. Measured in docs/cameras.md.
+      if (images_) {
+        const double q =
+            bounce == 0
+                ? 1.0
+                : std::min(1.0, std::max({pol_on ? s.pol.first() : 0.0, scalar_on ? s.scalar : 0.0,
+                                          s.scalar * s.reweight}) /
+                                    start);
+        if (q >= 1 || rng.uniform() < q)
+          connect_via_mirrors<I>(
+              hit.point, hit.primitive, sf.n,
+              [&](const Vec3& d_in, I& imp, double& sc) {
+                response(d_in, imp, sc);
+                if (q < 1) {
+                  imp.scale(1 / q);
+                  sc /= q;
+                }
+              },
+              rng, score, s.reweight, counters);
+      }
     }
     const auto [u1, u2, u3] = draw3(rng);
     const BxdfSample smp = m.sample(sf, s.dir, u1, u2, u3, TransportMode::radiance);
