@@ -1053,12 +1053,18 @@ class SceneBuilder {
   // of their grid's metrics, said in one warning per grid; a grid left with no point is an
   // error. After the scene is built (the rays need it).
   void leave_out_blocked_grid_points(Scene& scene, const YAML::Node& detectors) {
+    const bool empty_room = inside_an_empty_room(scene);
+    std::size_t all_points = 0;
+    for (const DetectorGrid& grid : scene.grids)
+      all_points += grid.points();
+    const int rays = grid_check_rays(all_points);
     for (std::size_t g = 0; g < scene.grids.size(); ++g) {
       DetectorGrid& grid = scene.grids[g];
       std::size_t blocked = 0;
       std::string first;
       for (std::size_t k = 0; k < grid.points(); ++k) {
-        if (grid.is_left_out(k) || !grid_point_blocked(scene, scene.detectors[grid.first + k]))
+        if (grid.is_left_out(k) ||
+            !grid_point_blocked(scene, scene.detectors[grid.first + k], rays, empty_room))
           continue;
         grid.leave_out(k);
         if (blocked++ == 0) first = scene.detectors[grid.first + k].name;

@@ -6,10 +6,13 @@
 #include <cmath>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "io/grid_csv.h"
 #include "io/results_json.h"
 #include "io/scene_file.h"
 #include "run/runner.h"
+#include "scene/scene_check.h"
 
 namespace stokeslux {
 namespace {
@@ -164,6 +167,32 @@ TEST(Grid, DaylightFactorsAreTheAverageMedianAndFifthPercentilePoints) {
 // points). They are found when the scene is read, said in one warning, left out of the
 // metrics (which are those of the other 16 points), marked in the CSV and listed in the
 // JSON; a target run does not wait for them.
+// An empty room facing inwards needs no rays about its grid points (none can be inside an
+// object), a solid block does: a grid inside an outward box alone is all left out.
+TEST(Grid, AnEmptyRoomsPointsNeedNoRaysABlocksDo) {
+  const auto scene = [](const char* facing, const char* u) {
+    return fmt::format(R"(
+materials: {{wall: {{type: lambert, reflectance: 0.5}}}}
+surfaces: [{{type: box, min: [0, 0, 0], max: [2, 2, 2], material: wall, facing: {}}}]
+lights: [{{type: point, position: [1, 1, 1.9], flux: 1000}}]
+detectors: [{{type: grid, name: g, corner: [0.5, 0.5, 1], u: [{}, 0, 0], v: [0, 1, 0], nx: 2, ny: 1}}]
+)",
+                       facing, u);
+  };
+  const SceneFile room = load_scene_text(scene("inward", "1"), "room.yaml");
+  EXPECT_TRUE(inside_an_empty_room(room.scene));
+  EXPECT_EQ(room.scene.grids[0].left_out_count, 0u);
+  // A solid block: its grid's first point, inside it, is left out; the second, beyond it,
+  // is kept.
+  const SceneFile block = load_scene_text(scene("outward", "3"), "block.yaml");
+  EXPECT_FALSE(inside_an_empty_room(block.scene));
+  EXPECT_EQ(block.scene.grids[0].left_out_count, 1u);
+  EXPECT_TRUE(block.scene.grids[0].is_left_out(0));
+  EXPECT_EQ(grid_check_rays(1000), 64);
+  EXPECT_EQ(grid_check_rays(500'000), 8);
+  EXPECT_EQ(grid_check_rays(1'000'000), 4);
+}
+
 TEST(Grid, PointsInsideSolidsAreLeftOutOfTheMetrics) {
   std::string text = kRoom;
   text.replace(text.find("surfaces: ["), 11,

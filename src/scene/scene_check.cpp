@@ -1,5 +1,6 @@
 #include "scene/scene_check.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -68,10 +69,31 @@ Placement place_detector(const Scene& scene, const PointDetector& d, int rays) {
   return p;
 }
 
-bool grid_point_blocked(const Scene& scene, const PointDetector& d) {
-  // 64 rays: a grid may have a million points, and an object a point is inside of meets
-  // nearly all of them.
-  const Placement p = place_detector(scene, d, 64);
+bool inside_an_empty_room(const Scene& scene) {
+  if (!scene.all_bound_scene || scene.accelerator ||
+      scene.bounds_scene.size() != scene.primitives.size())
+    return false;
+  // Every surface planar and facing into the box (or two-sided): inside it nothing is
+  // the back of a surface.
+  const Vec3 centre = 0.5 * (scene.scene_lo + scene.scene_hi);
+  for (const Primitive& p : scene.primitives)
+    if (!p.planar() || (!p.two_sided && dot(centre - p.center, p.normal) <= 0)) return false;
+  return true;
+}
+
+int grid_check_rays(std::size_t points) {
+  // 64 rays, fewer for grids of more than 62,500 points (at least 4: an object a point is
+  // inside of meets nearly all of them), so that a grid of a million points is checked in
+  // about the time of 250,000 (a fuzzed scene of half a million took 33 s with sanitizers).
+  if (points <= 62'500) return 64;
+  return std::max(4, static_cast<int>(4'000'000 / points));
+}
+
+bool grid_point_blocked(const Scene& scene, const PointDetector& d, int rays, bool empty_room) {
+  // In an empty room, a point within its box is inside no object: only the look along the
+  // normal is left (no ray about it needed).
+  if (empty_room && scene.in_scene_box(d.position)) rays = 0;
+  const Placement p = place_detector(scene, d, rays);
   return p.inside() || p.along_normal < kFacingGap;
 }
 

@@ -38,7 +38,13 @@ Placement place_detector(const Scene& scene, const PointDetector& d, int rays = 
 // a surface closer than kFacingGap along its normal (a work plane passing just under a desk
 // top). The scene's loader leaves such points out of their grid's metrics.
 inline constexpr double kFacingGap = 5e-3;  // m
-bool grid_point_blocked(const Scene& scene, const PointDetector& d);
+// rays: about the point (grid_check_rays()); empty_room: inside_an_empty_room(scene).
+bool grid_point_blocked(const Scene& scene, const PointDetector& d, int rays, bool empty_room);
+// How many rays about each point a grid of `points` gets.
+int grid_check_rays(std::size_t points);
+// Whether the scene is an empty convex room whose surfaces all face into it (or are
+// two-sided): no point in its box is inside an object.
+bool inside_an_empty_room(const Scene& scene);
 
 // One message per detector (grid points aside: the loader reports those) that is inside an
 // object or has a surface closer than 1 mm in front of it (on the side its normal faces: a
