@@ -472,7 +472,7 @@ bool Scene::occluded_in_general(const Vec3& from, const Vec3& to, int skip) cons
       bounds_scene.size() == primitives.size() && in_scene_box(from) && in_scene_box(to);
   // An empty convex room (every primitive bounds it) and no triangles: nothing to test,
   // not even the ray to make (occluded() answers that before calling).
-  if (in_scene && all_bound_scene && !accelerator) return false;
+  if (in_scene && empty_convex_room()) return false;
   const Vec3 delta = to - from;
   const double dist = length(delta);
   const Ray ray{from, delta / dist};

@@ -184,10 +184,13 @@ struct Scene {
     // An empty convex room (every primitive bounds it, no triangles) with both ends in its
     // box: nothing to test. Inline: the local estimate asks this for every detector at
     // every collision.
-    if (all_bound_scene && !accelerator && bounds_scene.size() == primitives.size() &&
-        in_scene_box(from) && in_scene_box(to))
-      return false;
+    if (empty_convex_room() && in_scene_box(from) && in_scene_box(to)) return false;
     return occluded_in_general(from, to, skip);
+  }
+  // Every primitive's plane bounds the scene's box and there are no triangles: no segment
+  // with both ends in the box can be blocked (prepare_scene_bounds()).
+  bool empty_convex_room() const {
+    return all_bound_scene && !accelerator && bounds_scene.size() == primitives.size();
   }
   bool occluded_in_general(const Vec3& from, const Vec3& to, int skip) const;
   bool in_scene_box(const Vec3& p) const {

@@ -70,9 +70,7 @@ Placement place_detector(const Scene& scene, const PointDetector& d, int rays) {
 }
 
 bool inside_an_empty_room(const Scene& scene) {
-  if (!scene.all_bound_scene || scene.accelerator ||
-      scene.bounds_scene.size() != scene.primitives.size())
-    return false;
+  if (!scene.empty_convex_room()) return false;
   // Every surface planar and facing into the box (or two-sided): inside it nothing is
   // the back of a surface.
   const Vec3 centre = 0.5 * (scene.scene_lo + scene.scene_hi);

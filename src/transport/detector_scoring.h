@@ -83,9 +83,7 @@ struct DetectorArrays {
 // Whether no segment between a surface point and a detector can be blocked or pass a sheet:
 // an empty convex room (Scene::occluded) without thin sheets.
 inline bool detectors_always_visible(const Scene& scene) {
-  if (!scene.all_bound_scene || scene.accelerator || scene.has_sheets ||
-      scene.bounds_scene.size() != scene.primitives.size())
-    return false;
+  if (!scene.empty_convex_room() || scene.has_sheets) return false;
   for (const PointDetector& d : scene.detectors)
     if (!scene.in_scene_box(d.position)) return false;
   return true;

@@ -149,9 +149,14 @@ void forward_walk_every_light(const Scene& scene, const TransportOptions& option
   }
   const bool own_streams = rng.on_point();
   for (std::size_t k = 0; k < scene.lights.size(); ++k) {
-    Rng own = own_streams ? rng.derived(light_stream_key(k)) : Rng(0, 0);
+    if (!own_streams) {
+      forward_walk_from(scene, options, light_primitive, static_cast<int>(k), scene.lights[k].flux,
+                        rng, counters, on_emission, on_segment, on_collision);
+      continue;
+    }
+    Rng own = rng.derived(light_stream_key(k));
     forward_walk_from(scene, options, light_primitive, static_cast<int>(k), scene.lights[k].flux,
-                      own_streams ? own : rng, counters, on_emission, on_segment, on_collision);
+                      own, counters, on_emission, on_segment, on_collision);
   }
 }
 
