@@ -15,7 +15,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 SCENES = [ROOT / "examples/cameras/paper_room_corner.yaml",
           ROOT / "examples/window_room/window_room_camera.yaml",
-          ROOT / "examples/office/office_camera.yaml"]
+          ROOT / "examples/office/office_camera.yaml",
+          ROOT / "examples/classroom/classroom_camera.yaml"]
 
 
 def seconds_per_million(binary, scene, threads, tmp):

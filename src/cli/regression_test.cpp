@@ -6,7 +6,11 @@
 // detector's result no longer depends on the other detectors: the new values agreed with
 // the old within 2.1 standard errors at every detector). The run's 4,096 histories end
 // inside the pilot, which no longer balances `complete`'s split where a run stops (only at
-// the pilot's end): its specular_split is 1 everywhere, the numbers unchanged. Left out: times and
+// the pilot's end): its specular_split is 1 everywhere, the numbers unchanged. Rewritten
+// twice since for the mirror images' roulettes (past a walk's first vertex: every value
+// within 0.62 standard errors of the old; each chain by its bound against next-event
+// estimation's light, with every point-like light connected at a walk's first two vertices:
+// within 0.91). Left out: times and
 // what follows from them (seconds, histories/s, FOM), and the error of dE / E_scalar.
 // `complete`'s near fields (on by default since) are turned off here: the files hold the
 // estimate without them, history by history (CrossValidation.NearFields* checks them).

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "scenarios/test_scenes.h"
 #include "transport/complete.h"
@@ -156,9 +157,13 @@ TEST(CrossValidation, BalancedSplitFollowsWhereTheVarianceIs) {
                EstimatorKind::complete, 8192)
         .specular_split;
   };
-  // E_pol alone: the local part is the noisier at a = 0.6, the specular part at a = 1.
-  for (double s : balanced("0.6", "on"))
-    EXPECT_LT(s, 0.45);
+  // E_pol alone: the local part is the noisier at a = 0.6 (less than a pass per history at
+  // every point, under half a pass on average; the pilot's 8,192 histories leave single
+  // points scattered), the specular part at a = 1.
+  const std::vector<double> mixed = balanced("0.6", "on");
+  for (double s : mixed)
+    EXPECT_LT(s, 1.0);
+  EXPECT_LT(std::accumulate(mixed.begin(), mixed.end(), 0.0) / mixed.size(), 0.45);
   const std::vector<double> pure = balanced("1", "on");
   EXPECT_GT(*std::max_element(pure.begin(), pure.end()), 1.5);
   // With dE reported, at least half the passes remain (dE lives in the specular part).

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -361,6 +362,53 @@ simulation: {seed: 4, polarization: both}
     EXPECT_GT(d.pol.mean, 1) << i;  // lit, by a few tens of lux
     EXPECT_LT(d.pol.err, 0.05 * d.pol.mean) << i;
     EXPECT_LT(complete.detectors[i].pol.err, 0.05 * complete.detectors[i].pol.mean) << i;
+  }
+}
+
+// A chain's own roulette (BackwardWalker::connect_chain): a luminance detector looks at a
+// white wall lit by a point light directly and through its image in a glass floor; with one
+// vertex (max_bounces 1) the luminance is rho / pi (E_direct + R E_image) exactly, where
+// the image brings under a tenth of the direct light, so its chain is traced with the chance
+// u / (0.1 d), weighted by the inverse. The mean must be the formula's (without the weight
+// it falls short by 1.3 %, over 300 of its errors), the error must come from that roulette
+// alone and stay within its bound, 0.1 d u per history.
+TEST(SpecularPaths, AChainsRouletteKeepsItsImagesLight) {
+  const char* text = R"(
+materials:
+  white: {type: lambert, reflectance: 0.5}
+  glass: {type: fresnel, ior: 1.5}
+surfaces:
+  - {type: rect, center: [1, 0, 0], u: [3, 0, 0], v: [0, 3, 0], material: glass}
+  - {type: rect, center: [2, 0, 1.5], u: [0, 0, 1.5], v: [0, 3, 0], material: white}
+lights: [{type: point, position: [0, 0, 1], flux: 1000}]
+detectors:
+  - {type: luminance, name: wall, position: [0.5, 0, 1.5], direction: [1, 0, -0.25]}
+simulation: {seed: 8, polarization: both, max_bounces: 1}
+)";
+  const SceneFile f = load_scene_text(text, "image-roulette");
+  const int n = 20000;
+  const RunResult r = testing::run(f, EstimatorKind::backward, n);
+  const double I = 1000 / (4 * std::numbers::pi);
+  const Vec3 x{2, 0, 1.125}, light{0, 0, 1}, image{0, 0, -1};
+  const Vec3 d = x - light, D = x - image;
+  const double e_direct = I * (2 / length(d)) / length_squared(d);
+  const double cos_floor = 2.125 / length(D);
+  const double e_image =
+      fresnel_amplitudes(1.5, cos_floor).unpolarized() * I * (2 / length(D)) / length_squared(D);
+  ASSERT_LT(e_image, 0.1 * e_direct);  // the chain is in its roulette
+  const double l_direct = 0.5 / std::numbers::pi * e_direct,
+               l_image = 0.5 / std::numbers::pi * e_image;
+  const Estimate& pol = r.detectors[0].pol;
+  const Estimate& scalar = r.detectors[0].scalar;
+  for (const Estimate* e : {&pol, &scalar}) {
+    EXPECT_NEAR(e->mean, l_direct + l_image, 4 * e->err);
+    EXPECT_NEAR(e->mean, l_direct + l_image, 0.005 * l_direct);  // absolute sanity bound
+    EXPECT_GT(e->err, 0);                                        // the roulette is what varies
+    // Its variance per history, l_image^2 (1 / p - 1) with p = l_image / (0.1 l_direct),
+    // against the bound; the sample variance of 20,000 histories to a few per cent.
+    const double var = e->err * e->err * n;
+    EXPECT_NEAR(var, l_image * (0.1 * l_direct - l_image), 0.15 * l_image * 0.1 * l_direct);
+    EXPECT_LT(var, 1.15 * 0.1 * l_direct * l_image);
   }
 }
 

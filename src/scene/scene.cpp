@@ -313,8 +313,10 @@ void Scene::build() {
   for (std::size_t i = 0; i < lights.size(); ++i)
     if (lights[i].point_like() && !lights[i].opening.empty())
       opening_lights.push_back(static_cast<int>(i));
+  point_like_lights.clear();
   for (std::size_t i = 0; i < lights.size(); ++i)
     if (lights[i].point_like()) {
+      point_like_lights.push_back(static_cast<int>(i));
       mirror_point_slot[i] = static_cast<int>(fixed.size());
       fixed.push_back(lights[i].center);
     }

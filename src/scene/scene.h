@@ -92,6 +92,7 @@ struct Scene {
   // The point-like lights with a luminous opening, which cameras see (build();
   // scene/luminous_openings.h).
   std::vector<int> opening_lights;
+  std::vector<int> point_like_lights;  // (build())
   // The box of every surface, detector and point-like light, barely widened, and per
   // primitive whether its plane has the whole box on one side (a convex room's walls,
   // however split): no segment with both ends in the box can cross it, and occluded()

@@ -69,17 +69,31 @@ void BackwardWalker::walk(WalkStateT<I> s, Rng& rng, WalkScore& score,
         if (pol_on) imp = interact_adjoint(s.pol, sf, d_in, f.m);
         if (scalar_on) sc = s.scalar * f.scalar;
       };
+      // Next-event estimation: at the walk's first vertices to each point-like light for
+      // certain where there are few (kEveryPointLight), the sampled strategy then for the
+      // others only.
+      const double pol_before = score.pol, scalar_before = score.scalar;
+      const bool every_point_light = bounce < kEveryPointLightVertices &&
+                                     !scene_.point_like_lights.empty() &&
+                                     scene_.point_like_lights.size() <= kEveryPointLight;
+      if (every_point_light)
+        connect_to_every_point_light<I>(hit.point, hit.primitive, sf.n, response, score, s.reweight,
+                                        counters);
       connect_to_sampled_light<I>(
           hit.point, hit.primitive, sf.n, response,
           [&](const Vec3& d_in) { return m.pdf(sf, s.dir, -d_in); }, rng, score, s.reweight,
-          counters);
+          counters, every_point_light);
+      // What next-event estimation found here: the reference of the chains' own roulette.
+      const double found = std::max({0.0, score.pol - pol_before, score.scalar - scalar_before});
       // Mirror images (connect_via_mirrors): at the walk's first vertex always; further on,
       // a Russian roulette of their own, made with the path's throughput as the chance and
       // weighted by its inverse. A vertex tries every chain of facets to every light (in the
       // office camera 52 chains per pixel sample, 70 % of its time), while past the first
       // vertex their light is a small part of what the path carries; with the throughput as
       // the chance, what the roulette adds to the variance is bounded by t (1 - t) of the
-      // start's square. Measured in docs/cameras.md.
+      // start's square. Then each chain has a roulette of its own, against `found` (a chain
+      // whose light is under a tenth of it: BackwardWalker::kChainShare). Measured in
+      // docs/cameras.md.
       if (images_) {
         const double q =
             bounce == 0
@@ -97,7 +111,7 @@ void BackwardWalker::walk(WalkStateT<I> s, Rng& rng, WalkScore& score,
                   sc /= q;
                 }
               },
-              rng, score, s.reweight, counters);
+              rng, score, s.reweight, counters, Images::all, found);
       }
     }
     const auto [u1, u2, u3] = draw3(rng);

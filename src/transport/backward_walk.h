@@ -129,16 +129,39 @@ class BackwardWalker {
   void connect_to_sampled_light(const Vec3& x, int primitive, const Vec3& n, Response&& response,
                                 Pdf&& pdf_of, Rng& rng, WalkScore& score, double reweight,
                                 PathCounters& counters, bool area_only = false) const;
+  // Next-event estimation to each point-like light for certain (Scene::point_like_lights),
+  // one shadow ray each; the sampled strategy then runs with area_only. A walk does this at
+  // its first kEveryPointLightVertices vertices where there are at most kEveryPointLight
+  // such lights: the light tree's choice among them costs variance that one shadow ray per
+  // light removes, and it pays where the path still carries most of its weight (measured
+  // in docs/precision.md and docs/cameras.md).
+  static constexpr std::size_t kEveryPointLight = 32;
+  static constexpr int kEveryPointLightVertices = 2;
+  template <class I = Importance, class Response>
+  void connect_to_every_point_light(const Vec3& x, int primitive, const Vec3& n,
+                                    Response&& response, WalkScore& score, double reweight,
+                                    PathCounters& counters) const;
   // Mirror images: light reaching x through chains of 1 to specular_chain_depth planar
   // specular facets (point-like lights: 1 to point_chain_depth), each chain found by reflecting the
   // light's point through the facets' planes, every leg's visibility checked. The part of
   // the point-like lights draws no random number: at a fixed point (a detector) it is a
   // constant, computed once.
+  //
+  // reference >= 0 (a walk's vertex): each chain is traced (its shadow rays, its Mueller
+  // matrices) with a chance min(1, u / (kChainShare reference)), weighted by its inverse,
+  // where u bounds what the chain can add (its unblocked light through the facets'
+  // reflectances, read by the vertex) and reference is what next-event estimation found at
+  // the vertex; a reference of 0 traces every chain. Negative: every chain, no number drawn.
   enum class Images { all, point_lights, area_lights };
   template <class I = Importance, class Response>
   void connect_via_mirrors(const Vec3& x, int primitive, const Vec3& n, Response&& response,
                            Rng& rng, WalkScore& score, double reweight, PathCounters& counters,
-                           Images which = Images::all) const;
+                           Images which = Images::all, double reference = -1) const;
+  // A chain whose bound u is below this share of the vertex's next-event estimate is
+  // traced with the chance u / (share reference): what that adds to the variance is at most
+  // share x reference x (the chains' light), against the reference's square (docs/physics.md,
+  // "Point-like lights and mirrors"). Measured in docs/cameras.md.
+  static constexpr double kChainShare = 0.1;
 
   static constexpr int kMaxChain = 8;
 
@@ -153,6 +176,12 @@ class BackwardWalker {
   // MIS against next-event estimation's choice of it (full weight after a delta lobe).
   template <class I>
   void add_escape(const WalkStateT<I>& s, WalkScore& score, PathCounters& counters) const;
+  // Next-event estimation's connection to the chosen point lp of a light (not at infinity):
+  // a shadow ray, MIS against the walk's own direction for an area light.
+  template <class I, class Response, class Pdf>
+  void connect_to_light_point(const Vec3& x, int primitive, const Vec3& n, Response&& response,
+                              Pdf&& pdf_of, const LightPoint& lp, WalkScore& score, double reweight,
+                              PathCounters& counters) const;
 
   // What a connection to light `light` adds: its Stokes vector (emitted along w with
   // `amount`, through the transmission t) read by the importance, times g, and the scalar
@@ -181,8 +210,8 @@ class BackwardWalker {
   void for_each_chain(int k, int primitive, Visit&& visit) const;
   template <class I, class Response>
   void connect_chain(const Vec3& x, int primitive, const Vec3& n, Response&& response,
-                     const ImageTarget& target, const int* chain, int k, WalkScore& score,
-                     double reweight, PathCounters& counters) const;
+                     const ImageTarget& target, const int* chain, int k, Rng& rng, double reference,
+                     WalkScore& score, double reweight, PathCounters& counters) const;
 
   const Scene& scene_;
   TransportOptions options_;
@@ -233,6 +262,30 @@ void BackwardWalker::connect_to_sampled_light(const Vec3& x, int primitive, cons
     connect_to_infinite_light<I>(x, primitive, n, response, pdf_of, lp, score, reweight, counters);
     return;
   }
+  connect_to_light_point<I>(x, primitive, n, response, pdf_of, lp, score, reweight, counters);
+}
+
+template <class I, class Response>
+void BackwardWalker::connect_to_every_point_light(const Vec3& x, int primitive, const Vec3& n,
+                                                  Response&& response, WalkScore& score,
+                                                  double reweight, PathCounters& counters) const {
+  for (int li : scene_.point_like_lights) {
+    LightPoint lp;
+    lp.light = li;
+    lp.point = scene_.lights[li].center;
+    lp.delta = true;
+    lp.pdf_area = 1;  // chosen for certain
+    connect_to_light_point<I>(
+        x, primitive, n, response, [](const Vec3&) { return 0.0; }, lp, score, reweight, counters);
+  }
+}
+
+template <class I, class Response, class Pdf>
+void BackwardWalker::connect_to_light_point(const Vec3& x, int primitive, const Vec3& n,
+                                            Response&& response, Pdf&& pdf_of, const LightPoint& lp,
+                                            WalkScore& score, double reweight,
+                                            PathCounters& counters) const {
+  const Light& light = scene_.lights[lp.light];
   Vec3 w = x - lp.point;  // the light's direction of travel
   const double d2 = length_squared(w);
   if (d2 == 0) return;
@@ -321,8 +374,8 @@ void BackwardWalker::add_escape(const WalkStateT<I>& s, WalkScore& score,
 template <class I, class Response>
 void BackwardWalker::connect_via_mirrors(const Vec3& x, int primitive, const Vec3& n,
                                          Response&& response, Rng& rng, WalkScore& score,
-                                         double reweight, PathCounters& counters,
-                                         Images which) const {
+                                         double reweight, PathCounters& counters, Images which,
+                                         double reference) const {
   if (scene_.mirrors.empty()) return;
   const int depth = options_.specular_chain_depth;
   ImageTarget target;
@@ -330,7 +383,8 @@ void BackwardWalker::connect_via_mirrors(const Vec3& x, int primitive, const Vec
   // directions to x and to the light's point (the tree; every plane when there is none).
   const auto one_reflection = [&](const ImageTarget& t, int fixed) {
     auto one = [&](const int* chain) {
-      connect_chain<I>(x, primitive, n, response, t, chain, 1, score, reweight, counters);
+      connect_chain<I>(x, primitive, n, response, t, chain, 1, rng, reference, score, reweight,
+                       counters);
     };
     if (scene_.mirror_tree.empty()) {
       for_each_chain(1, primitive, one);
@@ -354,7 +408,8 @@ void BackwardWalker::connect_via_mirrors(const Vec3& x, int primitive, const Vec
                    li < scene_.mirror_point_slot.size() ? scene_.mirror_point_slot[li] : -1);
     for (int k = 2; k <= options_.point_chain_depth; ++k)
       for_each_chain(k, primitive, [&](const int* chain) {
-        connect_chain<I>(x, primitive, n, response, target, chain, k, score, reweight, counters);
+        connect_chain<I>(x, primitive, n, response, target, chain, k, rng, reference, score,
+                         reweight, counters);
       });
   }
   // Area lights: one sampled point for every chain, which then owns those paths (the walks
@@ -366,7 +421,8 @@ void BackwardWalker::connect_via_mirrors(const Vec3& x, int primitive, const Vec
     one_reflection(target, -1);
     for (int k = 2; k <= depth; ++k)
       for_each_chain(k, primitive, [&](const int* chain) {
-        connect_chain<I>(x, primitive, n, response, target, chain, k, score, reweight, counters);
+        connect_chain<I>(x, primitive, n, response, target, chain, k, rng, reference, score,
+                         reweight, counters);
       });
   }
 }
@@ -398,8 +454,8 @@ void BackwardWalker::for_each_chain(int k, int primitive, Visit&& visit) const {
 
 template <class I, class Response>
 void BackwardWalker::connect_chain(const Vec3& x, int primitive, const Vec3& n, Response&& response,
-                                   const ImageTarget& target, const int* chain, int k,
-                                   WalkScore& score, double reweight,
+                                   const ImageTarget& target, const int* chain, int k, Rng& rng,
+                                   double reference, WalkScore& score, double reweight,
                                    PathCounters& counters) const {
   const Light& light = scene_.lights[target.light];
   // The light's images through f_k, ..., f_1; the unfolded path runs straight from x to the
@@ -445,8 +501,31 @@ void BackwardWalker::connect_chain(const Vec3& x, int primitive, const Vec3& n, 
   double imp_scalar = 0;
   response(w_x, imp, imp_scalar);
   if (imp.first() == 0 && imp_scalar == 0) return;
-  // From the light along the chain: each leg passes thin sheets with their matrices, each
-  // facet reflects by its delta lobes.
+  // Each facet's reflection by its delta lobes, from the light along the chain.
+  LobeValue lobe[kMaxChain];
+  double reflected = 1;
+  {
+    Vec3 d_in = w_light;
+    for (int j = k; j >= 1; --j) {
+      const MirrorPlane& f = scene_.mirrors[chain[j - 1]];
+      const Vec3 d_out = normalize(at[j - 1] - at[j]);
+      lobe[j - 1] =
+          scene_.materials[f.material].delta_reflection(SurfaceFrame::from_normal(f.normal), d_in);
+      reflected *= lobe[j - 1].scalar;
+      d_in = d_out;
+    }
+  }
+  if (reference >= 0) {
+    // The chain's roulette (connect_via_mirrors): u, what it would add unblocked.
+    const double u = std::max(imp.first(), imp_scalar) * amount * g * reflected;
+    const double bar = kChainShare * reference;
+    if (u < bar) {
+      const double chance = u / bar;
+      if (!(rng.uniform() < chance)) return;
+      g /= chance;
+    }
+  }
+  // Each leg passes thin sheets with their matrices.
   counters.shadow_rays += k + 1;
   const SegmentTransmission first = scene_.transmission(at[k], target.point, hit[k], true);
   if (first.blocked) return;
@@ -459,9 +538,9 @@ void BackwardWalker::connect_chain(const Vec3& x, int primitive, const Vec3& n, 
     if (leg.blocked) return;
     const Vec3 d_out = normalize(at[j - 1] - at[j]);
     const SurfaceFrame sf = SurfaceFrame::from_normal(f.normal);
-    const LobeValue lobe = scene_.materials[f.material].delta_reflection(sf, d_in);
-    if (options_.polarized) light_stokes = leg.apply(interact(light_stokes, sf, d_out, lobe.m));
-    scalar *= lobe.scalar * leg.scalar;
+    if (options_.polarized)
+      light_stokes = leg.apply(interact(light_stokes, sf, d_out, lobe[j - 1].m));
+    scalar *= lobe[j - 1].scalar * leg.scalar;
     if (reweight > 0)
       factor *= scene_.reweighted.factor_reflection(f.material, dot(d_in, f.normal));
     d_in = d_out;
