@@ -412,5 +412,38 @@ simulation: {seed: 8, polarization: both, max_bounces: 1}
   }
 }
 
+// A pinhole's view splits at a pane (BackwardWalker::walk, WalkStateT::delta_splits): a
+// luminance detector looks through a thin pane at a lamp's face behind it and sees another
+// in the pane's reflection, L = T L_behind + R L_front with the pane's own T and R. Both
+// lobes are followed with their whole weights, so every history finds the same: the mean
+// is the formula's to rounding and its error nothing (chosen by albedo it would scatter,
+// the reflection taken 8 % of the time).
+TEST(SpecularPaths, APinholeSplitsItsViewAtAPane) {
+  const char* text = R"(
+materials: {pane: {type: thin_dielectric, ior: 1.52, absorptance: 0.02}}
+surfaces: [{type: rect, center: [1, 0, 0], u: [0, 2, 0], v: [0, 0, 2], material: pane}]
+lights:
+  - {type: rect, center: [2, 0, 0], u: [0, 0, 3], v: [0, 3, 0], flux: 1000}
+  - {type: rect, center: [-1, 0, 0], u: [0, 3, 0], v: [0, 0, 3], flux: 300}
+detectors:
+  - {type: luminance, name: pane, position: [0, 0, 0], direction: [1, 0, 0.3]}
+simulation: {seed: 2, polarization: both}
+)";
+  const SceneFile f = load_scene_text(text, "pane-view");
+  const RunResult r = testing::run(f, EstimatorKind::backward, 2000);
+  const Vec3 d = normalize(Vec3{1, 0, 0.3});
+  const Material& pane = f.scene.materials[0];
+  const SurfaceFrame sf = SurfaceFrame::from_normal({-1, 0, 0});
+  const double R = pane.delta_reflection(sf, {d.x, d.y, -d.z}).scalar;  // from the front lamp
+  const double T = pane.null_transmission(sf, d).scalar;
+  ASSERT_GT(R, 0.05);
+  ASSERT_LT(R, 0.2);
+  const double expected = T * f.scene.lights[0].radiance() + R * f.scene.lights[1].radiance();
+  for (const Estimate* e : {&r.detectors[0].pol, &r.detectors[0].scalar}) {
+    EXPECT_NEAR(e->mean, expected, 1e-9 * expected);
+    EXPECT_LT(e->err, 1e-9 * expected);
+  }
+}
+
 }  // namespace
 }  // namespace stokeslux

@@ -10,15 +10,55 @@
 namespace stokeslux {
 
 template <class I>
-void BackwardWalker::walk(WalkStateT<I> s, Rng& rng, WalkScore& score,
-                          PathCounters& counters) const {
+void BackwardWalker::advance(WalkStateT<I>& s, const Hit& hit, const Material& m,
+                             const SurfaceFrame& sf, const BxdfSample& smp) const {
+  if (options_.polarized) s.pol = interact_adjoint(s.pol, sf, -smp.direction, smp.weight);
+  s.scalar *= smp.scalar_weight;
+  log_path_event("vertex (detector walk)", hit.point, hit.primitive, hit.material, smp.lobe,
+                 s.pol.first(), s.scalar);
+  if (smp.delta() && s.reweight > 0)
+    s.reweight *= scene_.reweighted.factor(hit.material, smp.lobe, dot(s.dir, sf.n));
+  if (smp.flags & kNull) {
+    // Through a thin sheet: the direction, its density and what kind of light this is
+    // (direct or not) stay those of the last real vertex.
+    s.travelled += hit.t;
+  } else {
+    if (!smp.delta()) s.sees_openings = false;
+    if (!smp.delta())
+      s.chain = 0;  // this vertex connected by images itself
+    else if (s.chain >= 0 && smp.flags & kReflection && scene_.planar(hit.primitive))
+      ++s.chain;
+    else
+      s.chain = -1;
+    s.delta = smp.delta();
+    s.pdf = smp.delta() ? 0 : m.pdf(sf, s.dir, smp.direction);
+    s.travelled = 0;
+    s.normal = sf.n;
+    s.from_detector = false;
+  }
+  s.origin = hit.point;
+  s.primitive = hit.primitive;
+  s.dir = smp.direction;
+}
+
+template <class I>
+void BackwardWalker::walk(WalkStateT<I> s, Rng& rng, WalkScore& score, PathCounters& counters,
+                          int first_bounce) const {
   const bool pol_on = options_.polarized, scalar_on = options_.scalar;
-  const double start =
-      std::max({pol_on ? s.pol.first() : 0.0, scalar_on ? s.scalar : 0.0, s.scalar * s.reweight});
+  const auto carried = [&] {
+    return std::max(
+        {pol_on ? s.pol.first() : 0.0, scalar_on ? s.scalar : 0.0, s.scalar * s.reweight});
+  };
+  // What the walk carries: the scale of what it can find, against which its roulettes
+  // measure it. A pinhole's view through its first surfaces of delta lobes only (a mirror,
+  // a window pane: WalkStateT::delta_splits) is what the pixel sees, so there the scale
+  // follows the importance those lobes leave, up to the first vertex with a non-delta lobe.
+  double start = carried();
   if (start <= 0) return;
+  int diffuse_vertices = 0;  // vertices with a non-delta lobe met so far
   log_path_event("detector walk, from its first hit", s.origin, s.primitive, -1, -1, s.pol.first(),
                  s.scalar);
-  for (int bounce = 0; bounce < options_.max_bounces; ++bounce) {
+  for (int bounce = first_bounce; bounce < options_.max_bounces; ++bounce) {
     const Hit hit = scene_.intersect({s.origin, s.dir}, s.primitive);
     if (s.sees_openings && !scene_.opening_lights.empty()) {
       // A luminaire's opening in front of the surface hit: its luminance, and the path
@@ -61,6 +101,7 @@ void BackwardWalker::walk(WalkStateT<I> s, Rng& rng, WalkScore& score,
     }
     ++counters.collisions;
     const Material& m = scene_.materials[hit.material];
+    if (diffuse_vertices == 0 && s.delta_splits > 0) start = carried();
     const SurfaceFrame sf = hit.surface();
     const Vec3 d_out = -s.dir;  // the light leaves this vertex towards the previous one
     if (m.has_nondelta()) {
@@ -73,7 +114,7 @@ void BackwardWalker::walk(WalkStateT<I> s, Rng& rng, WalkScore& score,
       // certain where there are few (kEveryPointLight), the sampled strategy then for the
       // others only.
       const double pol_before = score.pol, scalar_before = score.scalar;
-      const bool every_point_light = bounce < kEveryPointLightVertices &&
+      const bool every_point_light = diffuse_vertices < kEveryPointLightVertices &&
                                      !scene_.point_like_lights.empty() &&
                                      scene_.point_like_lights.size() <= kEveryPointLight;
       if (every_point_light)
@@ -85,7 +126,8 @@ void BackwardWalker::walk(WalkStateT<I> s, Rng& rng, WalkScore& score,
           counters, every_point_light);
       // What next-event estimation found here: the reference of the chains' own roulette.
       const double found = std::max({0.0, score.pol - pol_before, score.scalar - scalar_before});
-      // Mirror images (connect_via_mirrors): at the walk's first vertex always; further on,
+      // Mirror images (connect_via_mirrors): at the walk's first vertex with a non-delta lobe
+      // always; further on,
       // a Russian roulette of their own, made with the path's throughput as the chance and
       // weighted by its inverse. A vertex tries every chain of facets to every light (in the
       // office camera 52 chains per pixel sample, 70 % of its time), while past the first
@@ -95,12 +137,7 @@ void BackwardWalker::walk(WalkStateT<I> s, Rng& rng, WalkScore& score,
       // whose light is under a tenth of it: BackwardWalker::kChainShare). Measured in
       // docs/cameras.md.
       if (images_) {
-        const double q =
-            bounce == 0
-                ? 1.0
-                : std::min(1.0, std::max({pol_on ? s.pol.first() : 0.0, scalar_on ? s.scalar : 0.0,
-                                          s.scalar * s.reweight}) /
-                                    start);
+        const double q = diffuse_vertices == 0 ? 1.0 : std::min(1.0, carried() / start);
         if (q >= 1 || rng.uniform() < q)
           connect_via_mirrors<I>(
               hit.point, hit.primitive, sf.n,
@@ -115,39 +152,35 @@ void BackwardWalker::walk(WalkStateT<I> s, Rng& rng, WalkScore& score,
       }
     }
     const auto [u1, u2, u3] = draw3(rng);
+    if (m.has_nondelta()) ++diffuse_vertices;
+    if (s.delta_splits > 0 && diffuse_vertices == 0 && !m.has_nondelta()) {
+      // A pinhole's view meeting a surface of delta lobes only (a pane: reflection and
+      // transmission) follows each lobe with its whole weight instead of choosing one by
+      // its albedo: the choice's variance (a window's reflection chosen 8 % of the time)
+      // is gone for a second walk, each on from here as a walk of its own.
+      const auto chance = m.choices(sf, s.dir);
+      if (std::count_if(chance.begin(), chance.end(), [](double c) { return c > 0; }) >= 2) {
+        for (int k = 0; k < Material::kMaxLobes; ++k) {
+          if (!(chance[k] > 0)) continue;
+          // The lobe with its share (Material::sample's weight times its choice).
+          BxdfSample smp = m.sample_lobe(k, sf, s.dir, u1, u2, TransportMode::radiance);
+          smp.weight = m.share[k] * smp.weight;
+          smp.scalar_weight *= m.share[k];
+          if (!(smp.scalar_weight > 0)) continue;
+          WalkStateT<I> branch = s;
+          --branch.delta_splits;
+          advance(branch, hit, m, sf, smp);
+          walk(branch, rng, score, counters, bounce + 1);
+        }
+        return;
+      }
+      --s.delta_splits;  // one lobe (a mirror): the view goes on
+    }
     const BxdfSample smp = m.sample(sf, s.dir, u1, u2, u3, TransportMode::radiance);
     if (!smp.valid) return;
-    if (pol_on) s.pol = interact_adjoint(s.pol, sf, -smp.direction, smp.weight);
-    s.scalar *= smp.scalar_weight;
-    log_path_event("vertex (detector walk)", hit.point, hit.primitive, hit.material, smp.lobe,
-                   s.pol.first(), s.scalar);
-    if (smp.delta() && s.reweight > 0)
-      s.reweight *= scene_.reweighted.factor(hit.material, smp.lobe, dot(s.dir, sf.n));
-    if (smp.flags & kNull) {
-      // Through a thin sheet: the direction, its density and what kind of light this is
-      // (direct or not) stay those of the last real vertex.
-      s.travelled += hit.t;
-    } else {
-      if (!smp.delta()) s.sees_openings = false;
-      if (!smp.delta())
-        s.chain = 0;  // this vertex connected by images itself
-      else if (s.chain >= 0 && smp.flags & kReflection && scene_.planar(hit.primitive))
-        ++s.chain;
-      else
-        s.chain = -1;
-      s.delta = smp.delta();
-      s.pdf = smp.delta() ? 0 : m.pdf(sf, s.dir, smp.direction);
-      s.travelled = 0;
-      s.normal = sf.n;
-      s.from_detector = false;
-    }
-    s.origin = hit.point;
-    s.primitive = hit.primitive;
-    s.dir = smp.direction;
+    advance(s, hit, m, sf, smp);
 
-    const double throughput = std::max({pol_on ? s.pol.first() : 0.0, scalar_on ? s.scalar : 0.0,
-                                        s.scalar * s.reweight}) /
-                              start;
+    const double throughput = carried() / start;
     if (throughput <= 0) return;
     if (bounce + 1 >= options_.roulette_depth && throughput < options_.roulette_threshold) {
       const double survive = throughput / options_.roulette_threshold;
@@ -186,6 +219,7 @@ void BackwardWalker::look_from(const Vec3& origin, const Vec3& dir, const I& imp
   s.from_detector = true;
   s.chain = -1;  // no mirror images from a pinhole: specular chains are found by hitting
   s.reweight = options_.reweighted ? 1.0 : 0.0;
+  s.delta_splits = kDeltaSplits;
   walk(s, rng, score, counters);
 }
 
@@ -206,8 +240,9 @@ void BackwardWalker::look_pixel(const Vec3& origin, const Vec3& dir, const Frame
   look_from(origin, dir, identity, rng, score, counters, /*sees_openings=*/true);
 }
 
-template void BackwardWalker::walk(WalkStateT<Importance>, Rng&, WalkScore&, PathCounters&) const;
-template void BackwardWalker::walk(WalkStateT<FullImportance>, Rng&, WalkScore&,
-                                   PathCounters&) const;
+template void BackwardWalker::walk(WalkStateT<Importance>, Rng&, WalkScore&, PathCounters&,
+                                   int) const;
+template void BackwardWalker::walk(WalkStateT<FullImportance>, Rng&, WalkScore&, PathCounters&,
+                                   int) const;
 
 }  // namespace stokeslux

@@ -41,6 +41,10 @@ struct WalkStateT {
   // A camera's walk that has met only delta lobes: it sees point-like lights' luminous
   // openings (scene/luminous_openings.h), which no other path may count.
   bool sees_openings = false;
+  // A pinhole's view (cameras, luminance detectors): how many more surfaces of delta lobes
+  // only (a pane, a mirror) it follows as what the pixel sees, each lobe of a pane with its
+  // whole weight instead of choosing one (BackwardWalker::walk). 0: any other walk.
+  int delta_splits = 0;
 };
 using WalkState = WalkStateT<Importance>;
 
@@ -97,9 +101,14 @@ class BackwardWalker {
     return false;
   }
 
-  // Follows the path from `s` to its end, adding what it finds.
+  // Follows the path from `s` to its end, adding what it finds; first_bounce: the vertices
+  // it has had (a branch of a split walk).
   template <class I>
-  void walk(WalkStateT<I> s, Rng& rng, WalkScore& score, PathCounters& counters) const;
+  void walk(WalkStateT<I> s, Rng& rng, WalkScore& score, PathCounters& counters,
+            int first_bounce = 0) const;
+  // How many surfaces of delta lobes only a pinhole's walk splits at (WalkStateT::
+  // delta_splits): up to 2^kDeltaSplits branches.
+  static constexpr int kDeltaSplits = 2;
   // A luminance detector: the radiance arriving at its position from its view direction
   // (the walk starts along it with importance 1, a delta direction: a light seen directly
   // counts whole and is its direct part).
@@ -176,6 +185,11 @@ class BackwardWalker {
   // MIS against next-event estimation's choice of it (full weight after a delta lobe).
   template <class I>
   void add_escape(const WalkStateT<I>& s, WalkScore& score, PathCounters& counters) const;
+  // The state after the vertex `hit` where lobe sample smp was taken: the importance
+  // through the lobe, and the vertex's kind (delta, a thin sheet, a planar mirror's chain).
+  template <class I>
+  void advance(WalkStateT<I>& s, const Hit& hit, const Material& m, const SurfaceFrame& sf,
+               const BxdfSample& smp) const;
   // Next-event estimation's connection to the chosen point lp of a light (not at infinity):
   // a shadow ray, MIS against the walk's own direction for an area light.
   template <class I, class Response, class Pdf>
