@@ -91,13 +91,13 @@ class BackwardWalker {
       : scene_(scene), options_(options), images_(needs_images(scene, options)) {}
 
   // Whether mirror-image connections can find anything: specular planes, and point-like
-  // lights or chains to area lights. Checked once, not at every vertex.
+  // lights or chains to area lights (lights at infinity have no images: a sky lit only
+  // by them draws nothing for images). Checked once, not at every vertex.
   bool uses_images() const { return images_; }
   static bool needs_images(const Scene& scene, const TransportOptions& options) {
     if (scene.mirrors.empty()) return false;
-    if (options.specular_chain_depth >= 1) return true;
     for (const Light& l : scene.lights)
-      if (l.point_like()) return true;
+      if (l.point_like() || (l.has_area() && options.specular_chain_depth >= 1)) return true;
     return false;
   }
 
