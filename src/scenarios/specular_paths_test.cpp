@@ -386,8 +386,8 @@ detectors:
 simulation: {seed: 8, polarization: both, max_bounces: 1}
 )";
   const SceneFile f = load_scene_text(text, "image-roulette");
-  const int n = 20000;
-  const RunResult r = testing::run(f, EstimatorKind::backward, n);
+  const int n = 20000;  // in every build: the variance per history below needs n
+  const RunResult r = testing::run_unscaled(f, EstimatorKind::backward, n);
   const double I = 1000 / (4 * std::numbers::pi);
   const Vec3 x{2, 0, 1.125}, light{0, 0, 1}, image{0, 0, -1};
   const Vec3 d = x - light, D = x - image;
