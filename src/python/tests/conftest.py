@@ -27,8 +27,11 @@ def run_cli(*args, check=True):
 
 
 # Fields that depend on the clock (or on nothing but the machine): every other number of a
-# run is a function of the scene, the seed and the histories.
-CLOCK_FIELDS = {"seconds", "histories_per_second", "FOM", "FOM_trend", "FOM_trend_ok"}
+# run is a function of the scene, the seed and the histories. A check's `passed` folds in
+# FOM_trend_ok (the figure of merit's drift over the run, timed): a trend near its bound
+# flips it from run to run on a loaded machine (the paper room's dE at P22, 0.496 against
+# 0.5), while its other parts (R_ok, VOV_ok, tail_slope_ok, R_decline_ok) are compared.
+CLOCK_FIELDS = {"seconds", "histories_per_second", "FOM", "FOM_trend", "FOM_trend_ok", "passed"}
 
 
 def without_clock(value):
