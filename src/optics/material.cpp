@@ -235,6 +235,15 @@ BxdfSample Material::sample_lobe(int k, const SurfaceFrame& sf, const Vec3& dir,
   return out;
 }
 
+BxdfSample Material::forced_lobe(int k, const SurfaceFrame& sf, const Vec3& dir, double u1,
+                                 double u2, TransportMode mode) const {
+  BxdfSample out = sample_lobe(k, sf, dir, u1, u2, mode);
+  out.weight = share[k] * out.weight;
+  out.scalar_weight = share[k] * out.scalar_weight;
+  out.valid = out.scalar_weight > 0;
+  return out;
+}
+
 void Material::sample_other_lobe(int k, const SurfaceFrame& sf, const Vec3& dir, double u1,
                                  double u2, TransportMode mode, BxdfSample& out) const {
   out.weight = Mueller::zero();

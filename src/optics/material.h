@@ -93,8 +93,13 @@ struct Material {
   // Chooses a lobe, then a direction. u_lobe, u1, u2 uniform in [0, 1).
   BxdfSample sample(const SurfaceFrame& sf, const Vec3& dir, double u_lobe, double u1, double u2,
                     TransportMode mode) const;
-  // Lobe k forced (complete estimator): its share times its own sample, no choice.
+  // Lobe k's own sample, no choice and without its share (the weight a mixture's chosen
+  // lobe has: share / choice = 1).
   BxdfSample sample_lobe(int k, const SurfaceFrame& sf, const Vec3& dir, double u1, double u2,
+                         TransportMode mode) const;
+  // Lobe k forced, no choice: its share times its own sample (complete's specular pass, a
+  // pinhole's view split at a pane: every lobe followed, the material's whole weight).
+  BxdfSample forced_lobe(int k, const SurfaceFrame& sf, const Vec3& dir, double u1, double u2,
                          TransportMode mode) const;
 
   // Direction-preserving transmission (null lobes) for light along d, shares included.

@@ -162,11 +162,8 @@ void BackwardWalker::walk(WalkStateT<I> s, Rng& rng, WalkScore& score, PathCount
       if (std::count_if(chance.begin(), chance.end(), [](double c) { return c > 0; }) >= 2) {
         for (int k = 0; k < Material::kMaxLobes; ++k) {
           if (!(chance[k] > 0)) continue;
-          // The lobe with its share (Material::sample's weight times its choice).
-          BxdfSample smp = m.sample_lobe(k, sf, s.dir, u1, u2, TransportMode::radiance);
-          smp.weight = m.share[k] * smp.weight;
-          smp.scalar_weight *= m.share[k];
-          if (!(smp.scalar_weight > 0)) continue;
+          const BxdfSample smp = m.forced_lobe(k, sf, s.dir, u1, u2, TransportMode::radiance);
+          if (!smp.valid) continue;
           WalkStateT<I> branch = s;
           --branch.delta_splits;
           advance(branch, hit, m, sf, smp);

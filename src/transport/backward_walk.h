@@ -515,19 +515,17 @@ void BackwardWalker::connect_chain(const Vec3& x, int primitive, const Vec3& n, 
   double imp_scalar = 0;
   response(w_x, imp, imp_scalar);
   if (imp.first() == 0 && imp_scalar == 0) return;
-  // Each facet's reflection by its delta lobes, from the light along the chain.
+  // Each facet's reflection by its delta lobes, from the light along the chain; leaving[j]:
+  // the light's direction from reflection point j + 1 towards point j (x at j = 0).
   LobeValue lobe[kMaxChain];
+  Vec3 leaving[kMaxChain];
   double reflected = 1;
-  {
-    Vec3 d_in = w_light;
-    for (int j = k; j >= 1; --j) {
-      const MirrorPlane& f = scene_.mirrors[chain[j - 1]];
-      const Vec3 d_out = normalize(at[j - 1] - at[j]);
-      lobe[j - 1] =
-          scene_.materials[f.material].delta_reflection(SurfaceFrame::from_normal(f.normal), d_in);
-      reflected *= lobe[j - 1].scalar;
-      d_in = d_out;
-    }
+  for (int j = k; j >= 1; --j) {
+    const MirrorPlane& f = scene_.mirrors[chain[j - 1]];
+    leaving[j - 1] = normalize(at[j - 1] - at[j]);
+    lobe[j - 1] = scene_.materials[f.material].delta_reflection(SurfaceFrame::from_normal(f.normal),
+                                                                j == k ? w_light : leaving[j]);
+    reflected *= lobe[j - 1].scalar;
   }
   if (reference >= 0) {
     // The chain's roulette (connect_via_mirrors): u, what it would add unblocked.
@@ -545,19 +543,17 @@ void BackwardWalker::connect_chain(const Vec3& x, int primitive, const Vec3& n, 
   if (first.blocked) return;
   Stokes light_stokes = first.apply(light.emitted(w_light, amount));
   double scalar = first.scalar, factor = 1;
-  Vec3 d_in = w_light;
   for (int j = k; j >= 1; --j) {
     const MirrorPlane& f = scene_.mirrors[chain[j - 1]];
     const SegmentTransmission leg = scene_.transmission(at[j - 1], at[j], hit[j - 1], true);
     if (leg.blocked) return;
-    const Vec3 d_out = normalize(at[j - 1] - at[j]);
     const SurfaceFrame sf = SurfaceFrame::from_normal(f.normal);
     if (options_.polarized)
-      light_stokes = leg.apply(interact(light_stokes, sf, d_out, lobe[j - 1].m));
+      light_stokes = leg.apply(interact(light_stokes, sf, leaving[j - 1], lobe[j - 1].m));
     scalar *= lobe[j - 1].scalar * leg.scalar;
     if (reweight > 0)
-      factor *= scene_.reweighted.factor_reflection(f.material, dot(d_in, f.normal));
-    d_in = d_out;
+      factor *= scene_.reweighted.factor_reflection(f.material,
+                                                    dot(j == k ? w_light : leaving[j], f.normal));
   }
   ++counters.contributions;
   const double pol = options_.polarized ? score.add_reading(imp, light_stokes, g) : 0;

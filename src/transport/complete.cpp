@@ -275,15 +275,14 @@ void CompleteEstimator::specular_pass(std::size_t k, double weight, Rng& rng, Hi
       const unsigned flags = m.lobe_flags(j);
       if (m.share[j] <= 0 || !(flags & kDelta) || (flags & kNull)) continue;
       // Forced delta lobe (reflection or refraction): its share times its own matrix.
-      const BxdfSample smp = m.sample_lobe(j, sf, dir, 0, 0, TransportMode::radiance);
+      const BxdfSample smp = m.forced_lobe(j, sf, dir, 0, 0, TransportMode::radiance);
       if (smp.scalar_weight <= 0 && smp.weight(0, 0) <= 0) continue;
       WalkState s;
       s.origin = hit.point;
       s.primitive = hit.primitive;
       s.dir = smp.direction;
-      if (options_.polarized)
-        s.pol = interact_adjoint(ray.imp, sf, -smp.direction, m.share[j] * smp.weight);
-      s.scalar = ray.imp_scalar * (m.share[j] * smp.scalar_weight);
+      if (options_.polarized) s.pol = interact_adjoint(ray.imp, sf, -smp.direction, smp.weight);
+      s.scalar = ray.imp_scalar * smp.scalar_weight;
       s.delta = true;
       // The detector connected by images: a planar reflection is the chain's first link.
       s.chain = flags & kReflection && scene_.planar(hit.primitive) ? 1 : -1;
