@@ -3,7 +3,8 @@
 build (and, with --old, of another, alternated run by run), and prints per build the
 medians over --runs seeds of the render's seconds and of its pixels' mean relative
 variance (S0_err / S0 squared, over the pixels with S0 > 0), their product (lower is
-sooner to a given noise), the median pixel's, and the image's mean luminance.
+sooner to a given noise), the median pixel's, and the image's mean luminance over the
+runs with its standard error.
 
     bench/camera_noise.py SCENE --module BUILD/python [--old OLD_BUILD/python]
         [--samples 16] [--runs 3] [--threads 2] [--set KEY=VALUE ...]
@@ -38,7 +39,8 @@ camera = result.camera()
 S, E = camera._arrays['S0'], camera._arrays['S0_err']
 lit = S > 0
 rel = (E[lit] / S[lit]) ** 2
-print(json.dumps([seconds, float(rel.mean()), float(np.median(rel)), float(S.mean())]))
+print(json.dumps([seconds, float(rel.mean()), float(np.median(rel)), float(S.mean()),
+                  float(np.sqrt((E ** 2).sum()) / S.size)]))
 '''
 
 
@@ -61,9 +63,12 @@ def main():
                                  check=True, capture_output=True, text=True).stdout
             results[name].append(json.loads(out))
     for name, rows in results.items():
-        t, v, m, mean = (statistics.median(r[i] for r in rows) for i in range(4))
+        t, v, m = (statistics.median(r[i] for r in rows) for i in range(3))
+        # The image's mean over the runs (independent seeds) with its standard error.
+        mean = statistics.mean(r[3] for r in rows)
+        err = sum(r[4] ** 2 for r in rows) ** 0.5 / len(rows)
         print(f"{name}: {t:.3f} s, mean relative variance {v:.5f} (x time {v * t:.5f}), "
-              f"median {m:.5f}, mean S0 {mean:.4f}")
+              f"median {m:.5f}, mean S0 {mean:.4f} +- {err:.4f} cd/m^2")
 
 
 if __name__ == "__main__":
